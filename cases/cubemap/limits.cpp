@@ -1,0 +1,110 @@
+// The GL limits and queries cube environment mapping depends on (ARB_texture_cube_map,
+// NV_texgen_reflection, ARB_seamless_cube_map; glspec21 2.11.4 and 3.8.1).
+#include <fmt/format.h>
+
+#include "cases/all_cases.hpp"
+#include "cases/common/rules.hpp"
+#include "harness/gl/enum_names.hpp"
+#include "harness/gl/objects.hpp"
+#include "reference/spec_minimums.hpp"
+
+namespace glassay::cases {
+
+namespace {
+
+const std::vector<Requirement> kCubeMaps = {{{1, 3}, {}}, {{1, 0}, {"GL_ARB_texture_cube_map"}}};
+// Texgen is fixed-function: a core profile has none of it.
+const std::vector<Requirement> kReflectionTexgen = {
+    {{1, 3}, {}}, {{1, 0}, {"GL_ARB_texture_cube_map"}}, {{1, 0}, {"GL_NV_texgen_reflection"}}};
+
+Verdict maxSize(CaseContext& ctx) {
+    GLint size = 0;
+    ctx.gl.GetIntegerv(GL_MAX_CUBE_MAP_TEXTURE_SIZE, &size);
+    const auto& m = reference::kMaxCubeMapTextureSize;
+    return atLeast(m.name, size, m.minimum, m.source);
+}
+
+// Cube faces are square: a face of another shape is an error, not a texture.
+Verdict facesMustBeSquare(CaseContext& ctx) {
+    const auto& gl = ctx.gl;
+    gl::Texture tex(gl);
+    gl.BindTexture(GL_TEXTURE_CUBE_MAP, tex.id());
+    Rules rules(gl);
+    const std::vector<unsigned char> texels(16 * 8 * 4, 0x80);
+    for (GLenum face = GL_TEXTURE_CUBE_MAP_POSITIVE_X; face <= GL_TEXTURE_CUBE_MAP_NEGATIVE_Z;
+         ++face) {
+        gl.TexImage2D(face, 0, GL_RGBA8, 16, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
+        rules.expectError(GL_INVALID_VALUE, fmt::format("TexImage2D({}, 16x8)", gl::enumName(face)),
+                          "ARB_texture_cube_map, Errors; glspec21 3.8.1");
+        gl.TexImage2D(face, 0, GL_RGBA8, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
+        rules.expectNoError(fmt::format("TexImage2D({}, 8x8)", gl::enumName(face)),
+                            "glspec21 3.8.1");
+    }
+    return rules.verdict("every face rejects a 16x8 image with INVALID_VALUE and accepts 8x8");
+}
+
+// REFLECTION_MAP and NORMAL_MAP generate s, t and r; they are an error for q, as SPHERE_MAP is
+// for r.
+Verdict texgenModes(CaseContext& ctx) {
+    const auto& gl = ctx.gl;
+    Rules rules(gl);
+    constexpr const char* kSource = "ARB_texture_cube_map 2.10.4 and Errors; glspec21 2.11.4";
+    for (GLenum mode : {GL_REFLECTION_MAP, GL_NORMAL_MAP}) {
+        for (GLenum coord : {GL_S, GL_T, GL_R}) {
+            const std::string call =
+                fmt::format("TexGeni({}, TEXTURE_GEN_MODE, {})", gl::enumName(coord),
+                            gl::enumName(mode));
+            gl.TexGeni(coord, GL_TEXTURE_GEN_MODE, static_cast<GLint>(mode));
+            rules.expectNoError(call, kSource);
+            GLint got = 0;
+            gl.GetTexGeniv(coord, GL_TEXTURE_GEN_MODE, &got);
+            rules.expectEnum("GetTexGeniv after " + call, got, mode, kSource);
+        }
+        gl.TexGeni(GL_Q, GL_TEXTURE_GEN_MODE, static_cast<GLint>(mode));
+        rules.expectError(GL_INVALID_ENUM,
+                          fmt::format("TexGeni(GL_Q, TEXTURE_GEN_MODE, {})", gl::enumName(mode)),
+                          kSource);
+    }
+    gl.TexGeni(GL_R, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP);
+    rules.expectError(GL_INVALID_ENUM, "TexGeni(GL_R, TEXTURE_GEN_MODE, GL_SPHERE_MAP)",
+                      "glspec21 2.11.4");
+    return rules.verdict("REFLECTION_MAP and NORMAL_MAP accepted for S, T, R and rejected for Q");
+}
+
+// Seamless filtering is global state, off until enabled.
+Verdict seamlessToggle(CaseContext& ctx) {
+    const auto& gl = ctx.gl;
+    Rules rules(gl);
+    constexpr const char* kSource = "ARB_seamless_cube_map, New State (initial FALSE)";
+    rules.expectTrue(gl.IsEnabled(GL_TEXTURE_CUBE_MAP_SEAMLESS) == GL_FALSE,
+                     "TEXTURE_CUBE_MAP_SEAMLESS is enabled in a new context", kSource);
+    gl.Enable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
+    rules.expectNoError("Enable(TEXTURE_CUBE_MAP_SEAMLESS)", kSource);
+    rules.expectTrue(gl.IsEnabled(GL_TEXTURE_CUBE_MAP_SEAMLESS) == GL_TRUE,
+                     "IsEnabled(TEXTURE_CUBE_MAP_SEAMLESS) is FALSE after Enable", kSource);
+    gl.Disable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
+    rules.expectTrue(gl.IsEnabled(GL_TEXTURE_CUBE_MAP_SEAMLESS) == GL_FALSE,
+                     "IsEnabled(TEXTURE_CUBE_MAP_SEAMLESS) is TRUE after Disable", kSource);
+    return rules.verdict("TEXTURE_CUBE_MAP_SEAMLESS starts FALSE and follows Enable/Disable");
+}
+
+}  // namespace
+
+void addCubemapLimits(Registry& r) {
+    r.add({"cubemap.limits.max_texture_size",
+           "MAX_CUBE_MAP_TEXTURE_SIZE is at least 16", kCubeMaps},
+          maxSize);
+    r.add({"cubemap.limits.faces_must_be_square",
+           "TexImage2D on a cube face rejects width != height with INVALID_VALUE", kCubeMaps},
+          facesMustBeSquare);
+    r.add({"cubemap.limits.texgen_modes",
+           "REFLECTION_MAP and NORMAL_MAP texgen are accepted for S, T, R and rejected for Q",
+           kReflectionTexgen},
+          texgenModes);
+    r.add({"cubemap.limits.seamless_toggle",
+           "TEXTURE_CUBE_MAP_SEAMLESS starts disabled and follows Enable/Disable",
+           {{{3, 2}, {}}, {{1, 0}, {"GL_ARB_seamless_cube_map"}}}},
+          seamlessToggle);
+}
+
+}  // namespace glassay::cases

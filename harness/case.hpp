@@ -1,0 +1,107 @@
+#pragma once
+// What a case is: an id, what it needs from the GL, and a body that returns a verdict.
+// Cases see the GL only through CaseContext; they never touch a platform API.
+#include <chrono>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "analysis/image.hpp"
+#include "harness/gl/api.hpp"
+#include "harness/gl/info.hpp"
+#include "reports/results.hpp"
+
+namespace glassay {
+
+using reports::Status;
+
+// One way to satisfy a case: at least this GL version and all of these extensions.
+struct Requirement {
+    gl::Version version{1, 0};
+    std::vector<std::string> extensions;
+};
+
+struct CaseInfo {
+    std::string id;  // feature.group.variant, e.g. "cubemap.limits.max_size"
+    std::string description;
+    // Satisfied when any alternative holds; empty means GL 1.0.
+    std::vector<Requirement> requiresAnyOf;
+};
+
+struct Verdict {
+    Status status = Status::Pass;
+    std::string message;
+    std::map<std::string, double> metrics;
+    std::map<std::string, std::string> info;
+
+    static Verdict pass(std::string msg = {}) { return {Status::Pass, std::move(msg), {}, {}}; }
+    static Verdict fail(std::string msg) { return {Status::Fail, std::move(msg), {}, {}}; }
+    static Verdict warn(std::string msg) { return {Status::Warn, std::move(msg), {}, {}}; }
+    static Verdict skip(std::string msg) { return {Status::Skip, std::move(msg), {}, {}}; }
+};
+
+enum class Phase { Setup, Render, Readback, Reference, Analysis };
+
+class CaseContext;
+
+// Adds the time until it is destroyed to one phase of the case's timing. Leaving the Render phase
+// calls glFinish, so that queued GL work is charged to rendering and not to whatever comes next.
+class PhaseScope {
+public:
+    PhaseScope(CaseContext& ctx, Phase phase);
+    ~PhaseScope();
+    PhaseScope(const PhaseScope&) = delete;
+    PhaseScope& operator=(const PhaseScope&) = delete;
+
+private:
+    CaseContext& ctx_;
+    Phase phase_;
+    std::chrono::steady_clock::time_point start_;
+};
+
+// What the harness hands a case body: the GL of a fresh context, with the harness's FBO
+// (RGBA8 + DEPTH24_STENCIL8, width() x height()) bound for drawing and reading.
+class CaseContext {
+public:
+    CaseContext(const gl::Api& api, const gl::Info& info, int width, int height,
+                std::string artifactDir, std::string artifactPrefix);
+
+    const gl::Api& gl;
+    const gl::Info& glInfo;
+    int width() const { return width_; }
+    int height() const { return height_; }
+
+    PhaseScope phase(Phase p) { return PhaseScope(*this, p); }
+
+    // Read the bound framebuffer: RGBA8 color, or the stencil index as one 8-bit channel.
+    analysis::Image8 readColor();
+    analysis::Image8 readStencil();
+
+    // Artifacts land in the report as cases/<id>/<name>.png or .exr.
+    void savePng(const std::string& name, const analysis::Image8& img);
+    void saveExr(const std::string& name, const analysis::ImageF& img);
+
+    const reports::Timing& timing() const { return timing_; }
+    const std::map<std::string, std::string>& artifacts() const { return artifacts_; }
+
+private:
+    friend class PhaseScope;
+    void addTime(Phase p, double seconds);
+
+    int width_, height_;
+    std::string artifactDir_;     // absolute directory for this case's files
+    std::string artifactPrefix_;  // the same directory relative to the report root
+    reports::Timing timing_;
+    std::map<std::string, std::string> artifacts_;
+};
+
+using CaseBody = std::function<Verdict(CaseContext&)>;
+
+struct Case {
+    CaseInfo info;
+    CaseBody body;
+    std::string feature() const { return info.id.substr(0, info.id.find('.')); }
+};
+
+}  // namespace glassay

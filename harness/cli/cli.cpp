@@ -1,0 +1,157 @@
+#include "harness/cli/cli.hpp"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <iostream>
+#include <thread>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "cases/all_cases.hpp"
+#include "harness/cli/info_text.hpp"
+#include "harness/runner/runner.hpp"
+#include "harness/runner/worker_main.hpp"
+#include "harness/version.hpp"
+#include "reports/writers.hpp"
+
+namespace glassay::cli {
+
+namespace {
+
+constexpr int kExitUsage = 2;
+constexpr int kExitNoContext = 3;
+
+int usageError(const std::string& line) {
+    std::fprintf(stderr, "glassay: %s\n", line.c_str());
+    return kExitUsage;
+}
+
+struct BackendFlags {
+    std::string name = "osmesa";
+    int device = -1;
+
+    void addTo(CLI::App* app) {
+        app->add_option("--backend", name, "GL backend")
+            ->check(CLI::IsMember({"osmesa", "egl"}))
+            ->capture_default_str();
+        app->add_option("--device", device, "EGL device index (eglQueryDevicesEXT order)")
+            ->check(CLI::NonNegativeNumber);
+    }
+    backend::Options options() const {
+        backend::Options o;
+        o.name = name;
+        if (device >= 0) o.device = device;
+        return o;
+    }
+};
+
+void parseSize(const std::string& s, runner::CaseSettings& out) {
+    int w = 0, h = 0;
+    char x = 0, extra = 0;
+    if (std::sscanf(s.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || x != 'x' || w < 16 ||
+        h < 16 || w > 8192 || h > 8192)
+        throw runner::UsageError("--size " + s + ": expected WIDTHxHEIGHT between 16 and 8192");
+    out.width = w;
+    out.height = h;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    Registry registry;
+    cases::addAll(registry);
+
+    CLI::App app{"glassay: GL conformance for cube maps, anisotropic filtering, DOT3 combiners "
+                 "and stencil shadow volumes"};
+    app.set_version_flag("--version", std::string(kVersion));
+    app.require_subcommand(1);
+
+    std::vector<std::string> filters;
+    auto* list = app.add_subcommand("list", "Print the id of every case, one per line");
+    list->add_option("--filter", filters, "Shell-style glob over the id (repeatable, OR'ed)");
+
+    BackendFlags backendFlags;
+    bool json = false;
+    auto* info = app.add_subcommand("info", "Describe the GL context a backend creates");
+    backendFlags.addTo(info);
+    info->add_flag("--json", json, "Machine-readable output");
+
+    runner::RunOptions runOpt;
+    std::string outDir = "glassay-report", size = "256x256";
+    runOpt.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    auto* run = app.add_subcommand("run", "Run cases and write a report");
+    backendFlags.addTo(run);
+    run->add_option("--filter", runOpt.filters, "Shell-style glob over the id (repeatable)");
+    run->add_option("--out", outDir, "Report directory")->capture_default_str();
+    run->add_option("--jobs", runOpt.jobs, "Worker processes in parallel")
+        ->check(CLI::Range(1, 256))
+        ->capture_default_str();
+    run->add_option("--timeout", runOpt.timeoutS, "Seconds before a case's process is killed")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    run->add_option("--size", size, "Framebuffer size, WIDTHxHEIGHT")->capture_default_str();
+
+    std::string reportDir;
+    auto* report = app.add_subcommand("report", "Rebuild index.html and junit.xml of a report");
+    report->add_option("DIR", reportDir, "Report directory holding results.json")->required();
+
+    runner::WorkerArgs workerArgs;
+    auto* worker = app.add_subcommand("worker", "");  // internal: started by `run`
+    worker->group("");
+    backendFlags.addTo(worker);
+    worker->add_option("--out", outDir);
+    worker->add_option("--size", size);
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        return usageError(e.what());
+    }
+
+    try {
+        if (*list) {
+            for (const Case* c : registry.select(filters)) std::printf("%s\n", c->info.id.c_str());
+            return 0;
+        }
+        if (*info) {
+            const nlohmann::json j = runner::probeContext(backendFlags.options(), 60);
+            std::cout << (json ? j.dump(2) + "\n" : infoText(j));
+            return 0;
+        }
+        if (*report) {
+            const std::filesystem::path dir = reportDir;
+            const auto results = reports::readResultsJson(dir / "results.json");
+            reports::writeHtml(dir, results);
+            reports::writeJunit(dir, results);
+            std::printf("glassay: report: %s\n", (dir / "index.html").c_str());
+            return 0;
+        }
+        if (*worker) {
+            workerArgs.backend = backendFlags.options();
+            workerArgs.settings.outDir = outDir;
+            parseSize(size, workerArgs.settings);
+            return runner::workerMain(workerArgs, registry);
+        }
+        runOpt.backend = backendFlags.options();
+        runOpt.settings.outDir = std::filesystem::absolute(outDir);
+        parseSize(size, runOpt.settings);
+        return runner::runSuite(runOpt, registry);
+    } catch (const runner::UsageError& e) {
+        return usageError(e.what());
+    } catch (const backend::BackendOptionError& e) {
+        return usageError(e.what());
+    } catch (const reports::ResultsError& e) {
+        return usageError(e.what());
+    } catch (const runner::NoContextError& e) {
+        std::fprintf(stderr, "glassay: %s\n", e.what());
+        return kExitNoContext;
+    }
+}
+
+}  // namespace glassay::cli

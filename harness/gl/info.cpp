@@ -1,0 +1,123 @@
+#include "harness/gl/info.hpp"
+
+#include <cstdio>
+#include <regex>
+#include <sstream>
+
+namespace glassay::gl {
+
+namespace {
+
+std::string str(const Api& gl, GLenum name) {
+    const GLubyte* s = gl.GetString(name);
+    return s ? reinterpret_cast<const char*>(s) : "";
+}
+
+std::set<std::string> extensionsOf(const Api& gl, Version v) {
+    std::set<std::string> out;
+    if (v >= Version{3, 0} && gl.GetStringi) {
+        GLint n = 0;
+        gl.GetIntegerv(GL_NUM_EXTENSIONS, &n);
+        for (GLint i = 0; i < n; ++i) {
+            if (const GLubyte* e = gl.GetStringi(GL_EXTENSIONS, i))
+                out.insert(reinterpret_cast<const char*>(e));
+        }
+        if (!out.empty()) return out;
+    }
+    std::istringstream words(str(gl, GL_EXTENSIONS));
+    for (std::string w; words >> w;) out.insert(w);
+    return out;
+}
+
+struct LimitQuery {
+    const char* name;
+    GLenum pname;
+    int count;  // values returned
+    bool isFloat;
+    Version since;            // core version that guarantees the query
+    const char* extension;    // or this extension; null when only the version counts
+};
+
+// The limits glassay's four effects depend on, each with where the spec introduces it.
+constexpr LimitQuery kLimits[] = {
+    {"MAX_TEXTURE_SIZE", GL_MAX_TEXTURE_SIZE, 1, false, {1, 0}, nullptr},
+    {"MAX_VIEWPORT_DIMS", GL_MAX_VIEWPORT_DIMS, 2, false, {1, 0}, nullptr},
+    {"SUBPIXEL_BITS", GL_SUBPIXEL_BITS, 1, false, {1, 0}, nullptr},
+    {"MAX_CUBE_MAP_TEXTURE_SIZE", GL_MAX_CUBE_MAP_TEXTURE_SIZE, 1, false, {1, 3},
+     "GL_ARB_texture_cube_map"},
+    {"MAX_TEXTURE_UNITS", GL_MAX_TEXTURE_UNITS, 1, false, {1, 3}, "GL_ARB_multitexture"},
+    {"MAX_TEXTURE_IMAGE_UNITS", GL_MAX_TEXTURE_IMAGE_UNITS, 1, false, {2, 0}, nullptr},
+    {"MAX_TEXTURE_LOD_BIAS", GL_MAX_TEXTURE_LOD_BIAS, 1, true, {1, 4}, "GL_EXT_texture_lod_bias"},
+    {"MAX_TEXTURE_MAX_ANISOTROPY", GL_MAX_TEXTURE_MAX_ANISOTROPY, 1, true, {4, 6},
+     "GL_EXT_texture_filter_anisotropic"},
+    {"MAX_RENDERBUFFER_SIZE", GL_MAX_RENDERBUFFER_SIZE, 1, false, {3, 0},
+     "GL_ARB_framebuffer_object"},
+};
+
+}  // namespace
+
+Version parseVersion(const std::string& s) {
+    static const std::regex re(R"((\d+)\.(\d+))");
+    std::smatch m;
+    if (!std::regex_search(s, m, re)) return {};
+    return {std::stoi(m[1]), std::stoi(m[2])};
+}
+
+Info queryInfo(const Api& gl) {
+    Info info;
+    info.vendor = str(gl, GL_VENDOR);
+    info.renderer = str(gl, GL_RENDERER);
+    info.versionString = str(gl, GL_VERSION);
+    info.version = parseVersion(info.versionString);
+    if (info.version >= Version{2, 0}) info.glslVersion = str(gl, GL_SHADING_LANGUAGE_VERSION);
+    info.extensions = extensionsOf(gl, info.version);
+    if (info.version >= Version{3, 2}) {
+        GLint mask = 0;
+        gl.GetIntegerv(GL_CONTEXT_PROFILE_MASK, &mask);
+        info.compatibilityProfile = (mask & GL_CONTEXT_CORE_PROFILE_BIT) == 0;
+    }
+    for (const LimitQuery& q : kLimits) {
+        if (!(info.version >= q.since || (q.extension && info.has(q.extension)))) continue;
+        GLfloat f[4] = {};
+        GLint i[4] = {};
+        if (q.isFloat)
+            gl.GetFloatv(q.pname, f);
+        else
+            gl.GetIntegerv(q.pname, i);
+        auto value = [&](int k) -> nlohmann::json {
+            if (q.isFloat) return f[k];
+            return i[k];
+        };
+        if (q.count == 1) {
+            info.limits[q.name] = value(0);
+        } else {
+            nlohmann::json arr = nlohmann::json::array();
+            for (int k = 0; k < q.count; ++k) arr.push_back(value(k));
+            info.limits[q.name] = arr;
+        }
+    }
+    // Bounded: a lost context may report an error on every call.
+    for (int k = 0; k < 16 && gl.GetError() != GL_NO_ERROR; ++k) {
+    }
+    return info;
+}
+
+std::string errorName(GLenum e) {
+    switch (e) {
+        case GL_NO_ERROR: return "GL_NO_ERROR";
+        case GL_INVALID_ENUM: return "GL_INVALID_ENUM";
+        case GL_INVALID_VALUE: return "GL_INVALID_VALUE";
+        case GL_INVALID_OPERATION: return "GL_INVALID_OPERATION";
+        case GL_STACK_OVERFLOW: return "GL_STACK_OVERFLOW";
+        case GL_STACK_UNDERFLOW: return "GL_STACK_UNDERFLOW";
+        case GL_OUT_OF_MEMORY: return "GL_OUT_OF_MEMORY";
+        case GL_INVALID_FRAMEBUFFER_OPERATION: return "GL_INVALID_FRAMEBUFFER_OPERATION";
+        default: {
+            char buf[16];
+            std::snprintf(buf, sizeof buf, "0x%04X", e);
+            return buf;
+        }
+    }
+}
+
+}  // namespace glassay::gl

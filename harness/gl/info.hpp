@@ -1,0 +1,38 @@
+#pragma once
+// What a context says about itself: strings, version, extensions, and the limits glassay's
+// effects depend on.
+#include <set>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "harness/gl/api.hpp"
+
+namespace glassay::gl {
+
+struct Version {
+    int major = 0, minor = 0;
+    auto operator<=>(const Version&) const = default;
+};
+
+struct Info {
+    std::string vendor, renderer, versionString, glslVersion;
+    Version version;
+    bool compatibilityProfile = true;
+    std::set<std::string> extensions;
+    nlohmann::json limits = nlohmann::json::object();
+
+    bool has(const std::string& extension) const { return extensions.count(extension) > 0; }
+    bool atLeast(int major, int minor) const { return version >= Version{major, minor}; }
+};
+
+// Parses "4.5 (Compatibility Profile) Mesa 22.3.6" or "OpenGL ES 3.2 ..." into 4.5.
+Version parseVersion(const std::string& s);
+
+// Queries the current context. Limits are read only where the version or extension exposes them.
+Info queryInfo(const Api& gl);
+
+// A GL error enum as its name ("GL_INVALID_ENUM"), or hex when unknown.
+std::string errorName(GLenum e);
+
+}  // namespace glassay::gl

@@ -1,0 +1,131 @@
+#include "harness/runner/execute_case.hpp"
+
+#include <chrono>
+#include <exception>
+#include <optional>
+
+#include <fmt/format.h>
+
+#include "harness/gl/objects.hpp"
+
+namespace glassay::runner {
+
+namespace {
+
+std::string describe(const Requirement& r) {
+    std::string s = fmt::format("GL {}.{}", r.version.major, r.version.minor);
+    for (const std::string& e : r.extensions) s += " with " + e;
+    return s;
+}
+
+struct LoadedContext {
+    std::unique_ptr<backend::Context> context;
+    gl::Api api;
+    gl::Info info;
+};
+
+LoadedContext load(backend::Backend& backend) {
+    LoadedContext l;
+    l.context = backend.createContext();
+    l.api.load(l.context->loader(), l.context->loaderData());
+    l.info = gl::queryInfo(l.api);
+    return l;
+}
+
+}  // namespace
+
+std::string unmetRequirement(const CaseInfo& info, const gl::Info& gl) {
+    if (info.requiresAnyOf.empty()) return {};
+    std::string wanted;
+    for (const Requirement& r : info.requiresAnyOf) {
+        bool ok = gl.version >= r.version;
+        for (const std::string& e : r.extensions) ok = ok && gl.has(e);
+        if (ok) return {};
+        wanted += (wanted.empty() ? "" : " or ") + describe(r);
+    }
+    return fmt::format("needs {}; the context is GL {}.{} without it", wanted, gl.version.major,
+                       gl.version.minor);
+}
+
+reports::CaseResult executeCase(const Case& c, backend::Backend& backend, const CaseSettings& s) {
+    const auto start = std::chrono::steady_clock::now();
+    reports::CaseResult r;
+    r.id = c.info.id;
+    r.feature = c.feature();
+    r.description = c.info.description;
+    auto finish = [&] {
+        r.duration_s =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        return r;
+    };
+
+    // Artifacts of an earlier run into the same directory must not pass for this run's.
+    std::error_code ec;
+    std::filesystem::remove_all(s.outDir / "cases" / c.info.id, ec);
+
+    LoadedContext l;
+    try {
+        l = load(backend);
+    } catch (const backend::ContextError& e) {
+        r.status = Status::Crash;
+        r.message = std::string("no GL context for this case: ") + e.what();
+        return finish();
+    }
+    if (std::string why = unmetRequirement(c.info, l.info); !why.empty()) {
+        r.status = Status::Skip;
+        r.message = why;
+        return finish();
+    }
+
+    const std::string prefix = "cases/" + c.info.id;
+    CaseContext ctx(l.api, l.info, s.width, s.height, (s.outDir / prefix).string(), prefix);
+    std::optional<gl::CaseFramebuffer> fbo;
+    {
+        auto setup = ctx.phase(Phase::Setup);
+        fbo.emplace(l.api, s.width, s.height);
+        if (fbo->status() != GL_FRAMEBUFFER_COMPLETE) {
+            r.status = Status::Fail;
+            r.message = fmt::format(
+                "the harness framebuffer (RGBA8 color, DEPTH24_STENCIL8, {}x{}) is incomplete: "
+                "status 0x{:04X}; GL 3.0 section 4.4.4 requires these formats to be renderable",
+                s.width, s.height, fbo->status());
+            return finish();
+        }
+        fbo->bind();
+        l.api.Viewport(0, 0, s.width, s.height);
+        l.api.ClearColor(0, 0, 0, 0);
+        l.api.ClearDepth(1.0);
+        l.api.ClearStencil(0);
+        l.api.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    }
+    try {
+        Verdict v = c.body(ctx);
+        r.status = v.status;
+        r.message = std::move(v.message);
+        r.metrics = std::move(v.metrics);
+        r.info = std::move(v.info);
+    } catch (const std::exception& e) {
+        r.status = Status::Fail;
+        r.message = std::string("internal error in glassay (not a driver verdict): ") + e.what();
+    }
+    fbo.reset();
+    r.timing = ctx.timing();
+    r.artifacts = ctx.artifacts();
+    l = {};
+    return finish();
+}
+
+nlohmann::json describeContext(backend::Backend& backend) {
+    LoadedContext l = load(backend);
+    return {{"backend", backend.name()},
+            {"backend_detail", backend.detail()},
+            {"gl_vendor", l.info.vendor},
+            {"gl_renderer", l.info.renderer},
+            {"gl_version", l.info.versionString},
+            {"glsl_version", l.info.glslVersion},
+            {"compatibility_profile", l.info.compatibilityProfile},
+            {"extensions", l.info.extensions},
+            {"limits", l.info.limits}};
+}
+
+}  // namespace glassay::runner

@@ -1,0 +1,26 @@
+#pragma once
+// Runs one case in the current process: fresh context, the harness FBO, the body, teardown.
+#include <filesystem>
+#include <string>
+
+#include "harness/backend/backend.hpp"
+#include "harness/case.hpp"
+#include "reports/results.hpp"
+
+namespace glassay::runner {
+
+struct CaseSettings {
+    std::filesystem::path outDir;  // the report directory; artifacts go to outDir/cases/<id>/
+    int width = 256, height = 256;
+};
+
+reports::CaseResult executeCase(const Case& c, backend::Backend& backend, const CaseSettings& s);
+
+// Why the context cannot run the case ("needs GL 1.3 or GL_ARB_texture_cube_map; ..."), or
+// empty when one of its requirements holds.
+std::string unmetRequirement(const CaseInfo& info, const gl::Info& gl);
+
+// A fresh context's description: what `glassay info` prints and results.json's environment.
+nlohmann::json describeContext(backend::Backend& backend);
+
+}  // namespace glassay::runner

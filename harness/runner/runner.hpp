@@ -1,0 +1,44 @@
+#pragma once
+// `glassay run` and `glassay info`: cases run in worker processes, so a crash or a hang inside
+// the driver costs only the case that caused it.
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "harness/backend/backend.hpp"
+#include "harness/registry.hpp"
+#include "harness/runner/execute_case.hpp"
+
+namespace glassay::runner {
+
+// Bad arguments or input: exit 2 with what() as the one line on stderr.
+struct UsageError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+// No context could be created on the backend: exit 3.
+struct NoContextError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+struct RunOptions {
+    backend::Options backend;
+    CaseSettings settings;
+    std::vector<std::string> filters;
+    int jobs = 1;
+    double timeoutS = 60;
+};
+
+// Runs the selected cases and writes DIR/results.json (after every case), index.html and
+// junit.xml. Returns the exit code: 0 nothing failed, 1 something failed, crashed or timed out,
+// 130 interrupted. Throws UsageError, NoContextError.
+int runSuite(const RunOptions& options, const Registry& registry);
+
+// Describes a fresh context, created in a worker process so that a driver that crashes while
+// creating one is reported, not inherited. Throws NoContextError.
+nlohmann::json probeContext(const backend::Options& backend, double timeoutS);
+
+// argv for `glassay worker ...` re-executing this binary.
+std::vector<std::string> workerCommand(const backend::Options& backend, const CaseSettings& s);
+
+}  // namespace glassay::runner
