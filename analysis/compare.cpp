@@ -8,10 +8,9 @@ namespace glassay::analysis {
 
 ExactDiff compareExact(const Image8& actual, const Image8& expected) {
     if (!actual.sameShape(expected))
-        throw std::invalid_argument(fmt::format("image shapes differ: {}x{}x{} vs {}x{}x{}",
-                                                actual.width, actual.height, actual.channels,
-                                                expected.width, expected.height,
-                                                expected.channels));
+        throw std::invalid_argument(
+            fmt::format("image shapes differ: {}x{}x{} vs {}x{}x{}", actual.width, actual.height,
+                        actual.channels, expected.width, expected.height, expected.channels));
     ExactDiff d;
     d.errorMap = Image8(actual.width, actual.height, 1);
     d.compared = actual.pixelCount();

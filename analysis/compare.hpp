@@ -11,7 +11,7 @@ namespace glassay::analysis {
 struct ExactDiff {
     std::size_t mismatches = 0;
     std::size_t compared = 0;
-    int firstX = -1, firstY = -1;  // first mismatch in row order from the bottom row
+    int firstX = -1, firstY = -1;            // first mismatch in row order from the bottom row
     int firstActual = 0, firstExpected = 0;  // channel 0 values there
     Image8 errorMap;  // one channel: 255 where any channel differs, 0 elsewhere
 };

@@ -26,11 +26,21 @@ CaseContext::CaseContext(const gl::Api& api, const gl::Info& info, int width, in
 
 void CaseContext::addTime(Phase p, double s) {
     switch (p) {
-        case Phase::Setup: timing_.setup_s += s; break;
-        case Phase::Render: timing_.render_s += s; break;
-        case Phase::Readback: timing_.readback_s += s; break;
-        case Phase::Reference: timing_.reference_s += s; break;
-        case Phase::Analysis: timing_.analysis_s += s; break;
+        case Phase::Setup:
+            timing_.setup_s += s;
+            break;
+        case Phase::Render:
+            timing_.render_s += s;
+            break;
+        case Phase::Readback:
+            timing_.readback_s += s;
+            break;
+        case Phase::Reference:
+            timing_.reference_s += s;
+            break;
+        case Phase::Analysis:
+            timing_.analysis_s += s;
+            break;
     }
 }
 

@@ -48,13 +48,13 @@ class CaseContext;
 // Adds the time until it is destroyed to one phase of the case's timing. Leaving the Render phase
 // calls glFinish, so that queued GL work is charged to rendering and not to whatever comes next.
 class PhaseScope {
-public:
+  public:
     PhaseScope(CaseContext& ctx, Phase phase);
     ~PhaseScope();
     PhaseScope(const PhaseScope&) = delete;
     PhaseScope& operator=(const PhaseScope&) = delete;
 
-private:
+  private:
     CaseContext& ctx_;
     Phase phase_;
     std::chrono::steady_clock::time_point start_;
@@ -63,7 +63,7 @@ private:
 // What the harness hands a case body: the GL of a fresh context, with the harness's FBO
 // (RGBA8 + DEPTH24_STENCIL8, width() x height()) bound for drawing and reading.
 class CaseContext {
-public:
+  public:
     CaseContext(const gl::Api& api, const gl::Info& info, int width, int height,
                 std::string artifactDir, std::string artifactPrefix);
 
@@ -85,7 +85,7 @@ public:
     const reports::Timing& timing() const { return timing_; }
     const std::map<std::string, std::string>& artifacts() const { return artifacts_; }
 
-private:
+  private:
     friend class PhaseScope;
     void addTime(Phase p, double seconds);
 

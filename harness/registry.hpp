@@ -13,7 +13,7 @@ namespace glassay {
 inline constexpr std::string_view kFeatures[] = {"cubemap", "aniso", "dot3", "stencil"};
 
 class Registry {
-public:
+  public:
     // Throws std::logic_error for a malformed or duplicate id: a glassay bug, caught by tests.
     void add(CaseInfo info, CaseBody body);
 
@@ -22,7 +22,7 @@ public:
     // Cases whose id matches any of the shell-style globs; every case when there are none.
     std::vector<const Case*> select(std::span<const std::string> globs) const;
 
-private:
+  private:
     std::vector<Case> cases_;
 };
 

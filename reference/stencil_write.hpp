@@ -8,8 +8,7 @@
 
 namespace glassay::reference {
 
-constexpr std::uint8_t maskedStencilWrite(std::uint8_t old, std::uint8_t value,
-                                          std::uint8_t mask) {
+constexpr std::uint8_t maskedStencilWrite(std::uint8_t old, std::uint8_t value, std::uint8_t mask) {
     return static_cast<std::uint8_t>((old & ~mask) | (value & mask));
 }
 

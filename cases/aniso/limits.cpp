@@ -66,8 +66,8 @@ Verdict parameterRoundTrip(CaseContext& ctx) {
     GLfloat got = 0;
     gl.GetTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY, &got);
     rules.expectFloat("GetTexParameterfv(TEXTURE_MAX_ANISOTROPY)", got, wanted, kStateSource);
-    return rules.verdict(fmt::format("TEXTURE_MAX_ANISOTROPY set to {} reads back as {}", wanted,
-                                     got));
+    return rules.verdict(
+        fmt::format("TEXTURE_MAX_ANISOTROPY set to {} reads back as {}", wanted, got));
 }
 
 Verdict belowOneIsInvalid(CaseContext& ctx) {

@@ -27,15 +27,15 @@ void Rules::expectEnum(std::string_view query, GLint actual, GLenum expected,
                        std::string_view source) {
     if (static_cast<GLenum>(actual) == expected) return;
     broken_.push_back(fmt::format("{} returned {} where the spec demands {}; {}", query,
-                                  gl::enumName(static_cast<GLenum>(actual)),
-                                  gl::enumName(expected), source));
+                                  gl::enumName(static_cast<GLenum>(actual)), gl::enumName(expected),
+                                  source));
 }
 
 void Rules::expectInt(std::string_view query, GLint actual, GLint expected,
                       std::string_view source) {
     if (actual == expected) return;
-    broken_.push_back(
-        fmt::format("{} returned {} where the spec demands {}; {}", query, actual, expected, source));
+    broken_.push_back(fmt::format("{} returned {} where the spec demands {}; {}", query, actual,
+                                  expected, source));
 }
 
 void Rules::expectFloat(std::string_view query, float actual, float expected,
@@ -57,11 +57,12 @@ Verdict Rules::verdict(std::string passMessage) const {
 }
 
 Verdict atLeast(std::string_view name, double value, double minimum, std::string_view source) {
-    Verdict v = value >= minimum
-                    ? Verdict::pass(fmt::format("{} is {} (the spec's minimum is {})", name,
-                                                value, minimum))
-                    : Verdict::fail(fmt::format("{} is {}, below the minimum {} the spec demands; {}",
-                                                name, value, minimum, source));
+    Verdict v =
+        value >= minimum
+            ? Verdict::pass(
+                  fmt::format("{} is {} (the spec's minimum is {})", name, value, minimum))
+            : Verdict::fail(fmt::format("{} is {}, below the minimum {} the spec demands; {}", name,
+                                        value, minimum, source));
     v.metrics[std::string(name)] = value;
     return v;
 }

@@ -10,7 +10,7 @@
 namespace glassay::cases {
 
 class Rules {
-public:
+  public:
     explicit Rules(const gl::Api& gl) : gl_(gl) { drainErrors(); }
 
     // The error the previous calls produced must be `expected` (GL_NO_ERROR for none).
@@ -28,7 +28,7 @@ public:
     // Pass with `passMessage`, or fail listing every broken rule.
     Verdict verdict(std::string passMessage) const;
 
-private:
+  private:
     GLenum drainErrors();
 
     const gl::Api& gl_;

@@ -51,9 +51,8 @@ Verdict texgenModes(CaseContext& ctx) {
     constexpr const char* kSource = "ARB_texture_cube_map 2.10.4 and Errors; glspec21 2.11.4";
     for (GLenum mode : {GL_REFLECTION_MAP, GL_NORMAL_MAP}) {
         for (GLenum coord : {GL_S, GL_T, GL_R}) {
-            const std::string call =
-                fmt::format("TexGeni({}, TEXTURE_GEN_MODE, {})", gl::enumName(coord),
-                            gl::enumName(mode));
+            const std::string call = fmt::format("TexGeni({}, TEXTURE_GEN_MODE, {})",
+                                                 gl::enumName(coord), gl::enumName(mode));
             gl.TexGeni(coord, GL_TEXTURE_GEN_MODE, static_cast<GLint>(mode));
             rules.expectNoError(call, kSource);
             GLint got = 0;
@@ -91,9 +90,9 @@ Verdict seamlessToggle(CaseContext& ctx) {
 }  // namespace
 
 void addCubemapLimits(Registry& r) {
-    r.add({"cubemap.limits.max_texture_size",
-           "MAX_CUBE_MAP_TEXTURE_SIZE is at least 16", kCubeMaps},
-          maxSize);
+    r.add(
+        {"cubemap.limits.max_texture_size", "MAX_CUBE_MAP_TEXTURE_SIZE is at least 16", kCubeMaps},
+        maxSize);
     r.add({"cubemap.limits.faces_must_be_square",
            "TexImage2D on a cube face rejects width != height with INVALID_VALUE", kCubeMaps},
           facesMustBeSquare);

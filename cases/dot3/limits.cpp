@@ -11,8 +11,7 @@ namespace glassay::cases {
 
 namespace {
 
-const std::vector<Requirement> kMultitexture = {{{1, 3}, {}},
-                                                {{1, 0}, {"GL_ARB_multitexture"}}};
+const std::vector<Requirement> kMultitexture = {{{1, 3}, {}}, {{1, 0}, {"GL_ARB_multitexture"}}};
 const std::vector<Requirement> kArbDot3 = {
     {{1, 3}, {}}, {{1, 0}, {"GL_ARB_texture_env_combine", "GL_ARB_texture_env_dot3"}}};
 const std::vector<Requirement> kExtDot3 = {
@@ -75,10 +74,10 @@ Verdict scaleValues(CaseContext& ctx) {
 }  // namespace
 
 void addDot3Limits(Registry& r) {
-    r.add({"dot3.limits.texture_units",
-           "MAX_TEXTURE_UNITS is at least 2, enough for the two-stage DOT3 pipeline",
-           kMultitexture},
-          textureUnits);
+    r.add(
+        {"dot3.limits.texture_units",
+         "MAX_TEXTURE_UNITS is at least 2, enough for the two-stage DOT3 pipeline", kMultitexture},
+        textureUnits);
     r.add({"dot3.limits.arb_tokens",
            "COMBINE_RGB accepts DOT3_RGB and DOT3_RGBA (ARB tokens) and reads them back", kArbDot3},
           arbTokens);

@@ -13,8 +13,8 @@ namespace glassay::cases {
 
 namespace {
 
-const std::vector<Requirement> kFramebufferQueries = {
-    {{3, 0}, {}}, {{1, 0}, {"GL_ARB_framebuffer_object"}}};
+const std::vector<Requirement> kFramebufferQueries = {{{3, 0}, {}},
+                                                      {{1, 0}, {"GL_ARB_framebuffer_object"}}};
 
 GLint integer(const gl::Api& gl, GLenum pname) {
     GLint v = -1;
@@ -153,12 +153,12 @@ Verdict separateState(CaseContext& ctx, void (*setBack)(const gl::Api&), const c
                      integer(gl, GL_STENCIL_BACK_PASS_DEPTH_FAIL), GL_DECR_WRAP, source);
     rules.expectEnum("GetIntegerv(STENCIL_BACK_PASS_DEPTH_PASS)",
                      integer(gl, GL_STENCIL_BACK_PASS_DEPTH_PASS), GL_INVERT, source);
-    rules.expectEnum("GetIntegerv(STENCIL_BACK_FUNC)", integer(gl, GL_STENCIL_BACK_FUNC),
-                     GL_GEQUAL, source);
+    rules.expectEnum("GetIntegerv(STENCIL_BACK_FUNC)", integer(gl, GL_STENCIL_BACK_FUNC), GL_GEQUAL,
+                     source);
     rules.expectEnum("GetIntegerv(STENCIL_FAIL) of the untouched front face",
                      integer(gl, GL_STENCIL_FAIL), GL_KEEP, source);
-    rules.expectEnum("GetIntegerv(STENCIL_FUNC) of the front face",
-                     integer(gl, GL_STENCIL_FUNC), GL_ALWAYS, source);
+    rules.expectEnum("GetIntegerv(STENCIL_FUNC) of the front face", integer(gl, GL_STENCIL_FUNC),
+                     GL_ALWAYS, source);
     return rules.verdict("back-face stencil ops and function are set apart from the front face");
 }
 
@@ -183,7 +183,8 @@ void addStencilLimits(Registry& r) {
            "Scissored, masked stencil clears read back exactly through ReadPixels(STENCIL_INDEX)",
            {}},
           clearReadback);
-    r.add({"stencil.limits.wrap_ops", "StencilOp accepts INCR_WRAP and DECR_WRAP",
+    r.add({"stencil.limits.wrap_ops",
+           "StencilOp accepts INCR_WRAP and DECR_WRAP",
            {{{1, 4}, {}}, {{1, 0}, {"GL_EXT_stencil_wrap"}}}},
           wrapOps);
     r.add({"stencil.limits.two_side_state",

@@ -20,20 +20,20 @@ struct BackendOptionError : std::invalid_argument {
 };
 
 struct Options {
-    std::string name = "osmesa";        // osmesa | egl
-    std::optional<int> device;          // egl only: index into eglQueryDevicesEXT
+    std::string name = "osmesa";  // osmesa | egl
+    std::optional<int> device;    // egl only: index into eglQueryDevicesEXT
 };
 
 // A current context; destroying it releases and destroys the context.
 class Context {
-public:
+  public:
     virtual ~Context() = default;
     virtual gl::ProcLoader loader() const = 0;
     virtual void* loaderData() const = 0;
 };
 
 class Backend {
-public:
+  public:
     virtual ~Backend() = default;
     virtual std::string name() const = 0;
     // Platform details worth a report line, e.g. "device 0 (EGL_MESA_device_software)".

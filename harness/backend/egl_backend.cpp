@@ -90,15 +90,16 @@ Display openDisplay(std::optional<int> wanted) {
         d.display = getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
         d.detail = "surfaceless platform";
     } else {
-        throw ContextError("EGL offers neither EGL_EXT_platform_device nor "
-                           "EGL_MESA_platform_surfaceless");
+        throw ContextError(
+            "EGL offers neither EGL_EXT_platform_device nor "
+            "EGL_MESA_platform_surfaceless");
     }
     if (d.display == EGL_NO_DISPLAY) throw ContextError(eglErrorText("eglGetPlatformDisplayEXT"));
     return d;
 }
 
 class EglContext final : public Context {
-public:
+  public:
     EglContext(EGLDisplay display, EGLConfig config, bool surfaceless) : display_(display) {
         const EGLint attribs[] = {EGL_CONTEXT_OPENGL_PROFILE_MASK,
                                   EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT, EGL_NONE};
@@ -126,7 +127,7 @@ public:
     gl::ProcLoader loader() const override { return &eglLoader; }
     void* loaderData() const override { return nullptr; }
 
-private:
+  private:
     void release() {
         if (surface_ != EGL_NO_SURFACE) eglDestroySurface(display_, surface_);
         eglDestroyContext(display_, ctx_);
@@ -137,7 +138,7 @@ private:
 };
 
 class EglBackend final : public Backend {
-public:
+  public:
     explicit EglBackend(std::optional<int> device) {
         Display d = openDisplay(device);
         display_ = d.display;
@@ -169,7 +170,7 @@ public:
         return std::make_unique<EglContext>(display_, config_, surfaceless_);
     }
 
-private:
+  private:
     EGLDisplay display_ = EGL_NO_DISPLAY;
     EGLConfig config_ = nullptr;  // EGL_NO_CONFIG_KHR where configless contexts are offered
     bool surfaceless_ = false;

@@ -14,13 +14,22 @@ void* osmesaLoader(const char* name, void*) {
 }
 
 class OsmesaContext final : public Context {
-public:
+  public:
     OsmesaContext() {
-        const int attribs[] = {OSMESA_FORMAT,  OSMESA_RGBA,          OSMESA_DEPTH_BITS, 0,
-                               OSMESA_STENCIL_BITS, 0,               OSMESA_ACCUM_BITS, 0,
-                               OSMESA_PROFILE, OSMESA_COMPAT_PROFILE, 0};
+        const int attribs[] = {OSMESA_FORMAT,
+                               OSMESA_RGBA,
+                               OSMESA_DEPTH_BITS,
+                               0,
+                               OSMESA_STENCIL_BITS,
+                               0,
+                               OSMESA_ACCUM_BITS,
+                               0,
+                               OSMESA_PROFILE,
+                               OSMESA_COMPAT_PROFILE,
+                               0};
         ctx_ = OSMesaCreateContextAttribs(attribs, nullptr);
-        if (!ctx_) throw ContextError("OSMesaCreateContextAttribs failed for a compatibility profile");
+        if (!ctx_)
+            throw ContextError("OSMesaCreateContextAttribs failed for a compatibility profile");
         // Cases draw into their own FBO; this buffer only satisfies OSMesaMakeCurrent.
         if (!OSMesaMakeCurrent(ctx_, buffer_.data(), GL_UNSIGNED_BYTE, kSize, kSize)) {
             OSMesaDestroyContext(ctx_);
@@ -34,14 +43,14 @@ public:
     gl::ProcLoader loader() const override { return &osmesaLoader; }
     void* loaderData() const override { return nullptr; }
 
-private:
+  private:
     static constexpr int kSize = 4;
     OSMesaContext ctx_ = nullptr;
     std::array<unsigned char, kSize * kSize * 4> buffer_{};
 };
 
 class OsmesaBackend final : public Backend {
-public:
+  public:
     std::string name() const override { return "osmesa"; }
     std::string detail() const override { return "OSMesa compatibility profile"; }
     std::unique_ptr<Context> createContext() override { return std::make_unique<OsmesaContext>(); }
@@ -49,6 +58,8 @@ public:
 
 }  // namespace
 
-std::unique_ptr<Backend> openOsmesa() { return std::make_unique<OsmesaBackend>(); }
+std::unique_ptr<Backend> openOsmesa() {
+    return std::make_unique<OsmesaBackend>();
+}
 
 }  // namespace glassay::backend

@@ -4,10 +4,11 @@
 
 #include <cstdio>
 #include <iostream>
+#include <set>
 #include <thread>
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include "cases/all_cases.hpp"
 #include "harness/cli/info_text.hpp"
@@ -63,8 +64,9 @@ int main(int argc, char** argv) {
     Registry registry;
     cases::addAll(registry);
 
-    CLI::App app{"glassay: GL conformance for cube maps, anisotropic filtering, DOT3 combiners "
-                 "and stencil shadow volumes"};
+    CLI::App app{
+        "glassay: GL conformance for cube maps, anisotropic filtering, DOT3 combiners "
+        "and stencil shadow volumes"};
     app.set_version_flag("--version", std::string(kVersion));
     app.require_subcommand(1);
 
@@ -104,6 +106,10 @@ int main(int argc, char** argv) {
     worker->add_option("--out", outDir);
     worker->add_option("--size", size);
 
+    const std::set<std::string> commands = {"list", "info", "run", "report", "worker"};
+    if (argc > 1 && argv[1][0] != '-' && !commands.count(argv[1]))
+        return usageError(
+            fmt::format("unknown command '{}' (known: list, info, run, report)", argv[1]));
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

@@ -1,3 +1,5 @@
 #include "harness/cli/cli.hpp"
 
-int main(int argc, char** argv) { return glassay::cli::main(argc, argv); }
+int main(int argc, char** argv) {
+    return glassay::cli::main(argc, argv);
+}

@@ -34,8 +34,8 @@ struct LimitQuery {
     GLenum pname;
     int count;  // values returned
     bool isFloat;
-    Version since;            // core version that guarantees the query
-    const char* extension;    // or this extension; null when only the version counts
+    Version since;          // core version that guarantees the query
+    const char* extension;  // or this extension; null when only the version counts
 };
 
 // The limits glassay's four effects depend on, each with where the spec introduces it.
@@ -43,14 +43,26 @@ constexpr LimitQuery kLimits[] = {
     {"MAX_TEXTURE_SIZE", GL_MAX_TEXTURE_SIZE, 1, false, {1, 0}, nullptr},
     {"MAX_VIEWPORT_DIMS", GL_MAX_VIEWPORT_DIMS, 2, false, {1, 0}, nullptr},
     {"SUBPIXEL_BITS", GL_SUBPIXEL_BITS, 1, false, {1, 0}, nullptr},
-    {"MAX_CUBE_MAP_TEXTURE_SIZE", GL_MAX_CUBE_MAP_TEXTURE_SIZE, 1, false, {1, 3},
+    {"MAX_CUBE_MAP_TEXTURE_SIZE",
+     GL_MAX_CUBE_MAP_TEXTURE_SIZE,
+     1,
+     false,
+     {1, 3},
      "GL_ARB_texture_cube_map"},
     {"MAX_TEXTURE_UNITS", GL_MAX_TEXTURE_UNITS, 1, false, {1, 3}, "GL_ARB_multitexture"},
     {"MAX_TEXTURE_IMAGE_UNITS", GL_MAX_TEXTURE_IMAGE_UNITS, 1, false, {2, 0}, nullptr},
     {"MAX_TEXTURE_LOD_BIAS", GL_MAX_TEXTURE_LOD_BIAS, 1, true, {1, 4}, "GL_EXT_texture_lod_bias"},
-    {"MAX_TEXTURE_MAX_ANISOTROPY", GL_MAX_TEXTURE_MAX_ANISOTROPY, 1, true, {4, 6},
+    {"MAX_TEXTURE_MAX_ANISOTROPY",
+     GL_MAX_TEXTURE_MAX_ANISOTROPY,
+     1,
+     true,
+     {4, 6},
      "GL_EXT_texture_filter_anisotropic"},
-    {"MAX_RENDERBUFFER_SIZE", GL_MAX_RENDERBUFFER_SIZE, 1, false, {3, 0},
+    {"MAX_RENDERBUFFER_SIZE",
+     GL_MAX_RENDERBUFFER_SIZE,
+     1,
+     false,
+     {3, 0},
      "GL_ARB_framebuffer_object"},
 };
 
@@ -104,14 +116,22 @@ Info queryInfo(const Api& gl) {
 
 std::string errorName(GLenum e) {
     switch (e) {
-        case GL_NO_ERROR: return "GL_NO_ERROR";
-        case GL_INVALID_ENUM: return "GL_INVALID_ENUM";
-        case GL_INVALID_VALUE: return "GL_INVALID_VALUE";
-        case GL_INVALID_OPERATION: return "GL_INVALID_OPERATION";
-        case GL_STACK_OVERFLOW: return "GL_STACK_OVERFLOW";
-        case GL_STACK_UNDERFLOW: return "GL_STACK_UNDERFLOW";
-        case GL_OUT_OF_MEMORY: return "GL_OUT_OF_MEMORY";
-        case GL_INVALID_FRAMEBUFFER_OPERATION: return "GL_INVALID_FRAMEBUFFER_OPERATION";
+        case GL_NO_ERROR:
+            return "GL_NO_ERROR";
+        case GL_INVALID_ENUM:
+            return "GL_INVALID_ENUM";
+        case GL_INVALID_VALUE:
+            return "GL_INVALID_VALUE";
+        case GL_INVALID_OPERATION:
+            return "GL_INVALID_OPERATION";
+        case GL_STACK_OVERFLOW:
+            return "GL_STACK_OVERFLOW";
+        case GL_STACK_UNDERFLOW:
+            return "GL_STACK_UNDERFLOW";
+        case GL_OUT_OF_MEMORY:
+            return "GL_OUT_OF_MEMORY";
+        case GL_INVALID_FRAMEBUFFER_OPERATION:
+            return "GL_INVALID_FRAMEBUFFER_OPERATION";
         default: {
             char buf[16];
             std::snprintf(buf, sizeof buf, "0x%04X", e);

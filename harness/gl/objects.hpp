@@ -8,7 +8,7 @@ namespace glassay::gl {
 
 template <auto Gen, auto Delete>
 class Handle {
-public:
+  public:
     explicit Handle(const Api& gl) : gl_(&gl) { (gl.*Gen)(1, &id_); }
     ~Handle() {
         if (id_) (gl_->*Delete)(1, &id_);
@@ -24,7 +24,7 @@ public:
 
     GLuint id() const { return id_; }
 
-private:
+  private:
     const Api* gl_;
     GLuint id_ = 0;
 };
@@ -37,13 +37,13 @@ using Sampler = Handle<&Api::GenSamplers, &Api::DeleteSamplers>;
 // The framebuffer every case draws into: RGBA8 color and DEPTH24_STENCIL8, the same on every
 // backend. The default framebuffer is never used (a surfaceless one has no stencil).
 class CaseFramebuffer {
-public:
+  public:
     CaseFramebuffer(const Api& gl, int width, int height);
     // GL_FRAMEBUFFER_COMPLETE, or the status that prevented completeness.
     GLenum status() const { return status_; }
     void bind() const;
 
-private:
+  private:
     const Api& gl_;
     Renderbuffer color_, depthStencil_;
     Framebuffer fbo_;

@@ -17,7 +17,9 @@ std::string counts(const std::map<reports::Status, int>& c, bool all) {
     return s;
 }
 
-std::string firstLine(const std::string& s) { return s.substr(0, s.find('\n')); }
+std::string firstLine(const std::string& s) {
+    return s.substr(0, s.find('\n'));
+}
 
 }  // namespace
 

@@ -12,7 +12,7 @@
 namespace glassay::runner {
 
 class Progress {
-public:
+  public:
     Progress(std::FILE* out, bool terminal, std::size_t total);
     void started(const std::string& id);
     void finished(const reports::CaseResult& r);
@@ -20,7 +20,7 @@ public:
     void summary(const reports::RunResults& results, const std::string& reportPath,
                  bool interrupted);
 
-private:
+  private:
     void redraw();
 
     std::FILE* out_;

@@ -25,11 +25,13 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 volatile std::sig_atomic_t gInterrupted = 0;  // set by SIGINT/SIGTERM; the loop checks it
-extern "C" void onInterrupt(int) { gInterrupted = 1; }
+extern "C" void onInterrupt(int) {
+    gInterrupted = 1;
+}
 
 // Installed for the run only, without SA_RESTART, so that poll() returns at once.
 class InterruptGuard {
-public:
+  public:
     InterruptGuard() {
         gInterrupted = 0;
         struct sigaction sa = {};
@@ -47,7 +49,7 @@ public:
         sigaction(SIGPIPE, &oldPipe_, nullptr);
     }
 
-private:
+  private:
     struct sigaction oldInt_ = {}, oldTerm_ = {}, oldPipe_ = {};
 };
 
@@ -86,7 +88,8 @@ std::optional<nlohmann::json> awaitReply(WorkerProcess& w, double timeoutS, std:
             why = w.kill();
             return std::nullopt;
         }
-        const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
+        const auto left =
+            std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
         if (left.count() <= 0) {
             w.kill();
             why = fmt::format("no answer within {} s", timeoutS);
@@ -100,7 +103,8 @@ std::optional<nlohmann::json> awaitReply(WorkerProcess& w, double timeoutS, std:
 std::string tailForMessage(const std::string& tail) {
     constexpr std::size_t kShown = 1500;
     if (tail.empty()) return "it printed nothing";
-    const std::string shown = tail.size() > kShown ? "..." + tail.substr(tail.size() - kShown) : tail;
+    const std::string shown =
+        tail.size() > kShown ? "..." + tail.substr(tail.size() - kShown) : tail;
     return "its output ended with:\n" + shown;
 }
 
@@ -120,7 +124,7 @@ reports::Environment environmentFrom(const nlohmann::json& info) {
 }
 
 class SuiteRun {
-public:
+  public:
     SuiteRun(const RunOptions& o, std::vector<const Case*> cases)
         : opt_(o),
           cases_(std::move(cases)),
@@ -149,7 +153,7 @@ public:
         return 0;
     }
 
-private:
+  private:
     struct Slot {
         std::unique_ptr<WorkerProcess> proc;
         std::optional<std::size_t> running;  // index into cases_
@@ -232,8 +236,8 @@ private:
         r.description = c.info.description;
         r.status = status;
         r.message = std::move(message);
-        r.duration_s = opt_.timeoutS -
-                       std::chrono::duration<double>(s.deadline - Clock::now()).count();
+        r.duration_s =
+            opt_.timeoutS - std::chrono::duration<double>(s.deadline - Clock::now()).count();
         const std::string& tail = s.proc->outputTail();
         if (!tail.empty()) {
             const std::string rel = "cases/" + c.info.id + "/output.txt";
@@ -248,8 +252,9 @@ private:
         const std::size_t i = *s.running;
         s.running.reset();
         if (r.id != cases_[i]->info.id) {
-            r = died(s, reports::Status::Crash, "the worker reported case '" + r.id +
-                                                    "' while running '" + cases_[i]->info.id + "'");
+            r = died(s, reports::Status::Crash,
+                     "the worker reported case '" + r.id + "' while running '" +
+                         cases_[i]->info.id + "'");
         }
         progress_.finished(r);
         results_[i] = std::move(r);
@@ -284,9 +289,10 @@ std::unique_ptr<WorkerProcess> startProbe(const backend::Options& b, const CaseS
     w->send("info");
     auto reply = awaitReply(*w, timeoutS, why);
     if (!reply) {
-        throw NoContextError(fmt::format("no context could be created on backend {}: the "
-                                         "process creating it {}; {}",
-                                         b.name, why, tailForMessage(w->outputTail())));
+        throw NoContextError(
+            fmt::format("no context could be created on backend {}: the "
+                        "process creating it {}; {}",
+                        b.name, why, tailForMessage(w->outputTail())));
     }
     if (reply->contains("error")) {
         const std::string err = (*reply)["error"].get<std::string>();
@@ -300,9 +306,9 @@ std::unique_ptr<WorkerProcess> startProbe(const backend::Options& b, const CaseS
 }  // namespace
 
 std::vector<std::string> workerCommand(const backend::Options& b, const CaseSettings& s) {
-    std::vector<std::string> argv = {selfExe(),  "worker", "--backend", b.name,
-                                     "--out",    s.outDir.string(),
-                                     "--size",   fmt::format("{}x{}", s.width, s.height)};
+    std::vector<std::string> argv = {
+        selfExe(), "worker",          "--backend", b.name,
+        "--out",   s.outDir.string(), "--size",    fmt::format("{}x{}", s.width, s.height)};
     if (b.device) {
         argv.push_back("--device");
         argv.push_back(std::to_string(*b.device));

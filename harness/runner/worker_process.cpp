@@ -143,7 +143,8 @@ std::string WorkerProcess::reap() {
     if (WIFSIGNALED(status)) {
         const int sig = WTERMSIG(status);
         const char* abbrev = sigabbrev_np(sig);
-        return "was killed by signal " + std::to_string(sig) + " (SIG" + (abbrev ? abbrev : "?") + ")";
+        return "was killed by signal " + std::to_string(sig) + " (SIG" + (abbrev ? abbrev : "?") +
+               ")";
     }
     if (WIFEXITED(status)) return "exited with status " + std::to_string(WEXITSTATUS(status));
     return "ended with wait status " + std::to_string(status);

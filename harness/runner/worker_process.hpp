@@ -11,7 +11,7 @@
 namespace glassay::runner {
 
 class WorkerProcess {
-public:
+  public:
     // Starts `argv` (argv[0] is the executable path) with the caller's environment unchanged.
     // Throws std::runtime_error when the process cannot be started.
     explicit WorkerProcess(const std::vector<std::string>& argv);
@@ -40,7 +40,7 @@ public:
     // keeps the status it died with: the kernel closes its pipes only after it is gone.
     std::string kill();
 
-private:
+  private:
     std::string reap();
 
     pid_t pid_ = -1;

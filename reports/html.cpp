@@ -1,0 +1,206 @@
+// index.html: one self-contained page (inline style and script, images as data: URIs) that opens
+// offline. Everything that comes from the driver, the results or the file system is escaped, and
+// a Content-Security-Policy with a per-file nonce stops any markup that slipped through from
+// running script or loading anything from outside.
+#include <algorithm>
+#include <random>
+
+#include <OpenImageIO/strutil.h>
+#include <fmt/format.h>
+
+#include "reports/escape.hpp"
+#include "reports/html_parts.hpp"
+#include "reports/writers.hpp"
+
+namespace glassay::reports {
+namespace {
+
+// Features in the order of the conformance matrix; features not listed follow alphabetically.
+constexpr std::string_view kKnownFeatures[] = {"cubemap", "aniso", "dot3", "stencil"};
+
+std::string makeNonce() {
+    std::random_device random;
+    std::string bytes;
+    for (int i = 0; i < 16; ++i) bytes += static_cast<char>(random() & 0xFF);
+    return OIIO::Strutil::base64_encode(bytes);
+}
+
+std::string orDash(std::string_view s) {
+    return s.empty() ? "-" : escapeHtml(s);
+}
+
+void appendFact(std::string& out, std::string_view name, std::string_view value) {
+    fmt::format_to(std::back_inserter(out), "<dt>{}</dt><dd>{}</dd>", name, orDash(value));
+}
+
+void appendHead(std::string& out, const RunResults& r, const std::string& nonce) {
+    fmt::format_to(std::back_inserter(out),
+                   "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+                   "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
+                   "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; "
+                   "img-src data:; style-src 'nonce-{0}'; script-src 'nonce-{0}'; "
+                   "base-uri 'none'; form-action 'none'\">\n"
+                   "<title>glassay report: {1}</title>\n<style nonce=\"{0}\">{2}</style>\n"
+                   "</head>\n",
+                   nonce, orDash(r.environment.gl_renderer), html::styleSheet());
+}
+
+void appendBanner(std::string& out, const RunResults& r) {
+    const std::map<Status, int> counts = r.summary();
+    const int failures =
+        counts.at(Status::Fail) + counts.at(Status::Crash) + counts.at(Status::Timeout);
+    std::string_view verdict = "passed", statusClass = "pass";
+    if (r.cases.empty()) {
+        verdict = "no cases", statusClass = "skip";
+    } else if (failures > 0) {
+        verdict = "failed", statusClass = "fail";
+    } else if (counts.at(Status::Warn) > 0) {
+        verdict = "passed with warnings", statusClass = "warn";
+    }
+    const Environment& e = r.environment;
+    fmt::format_to(std::back_inserter(out),
+                   "<header class=\"top\"><div class=\"brand\">glassay</div>"
+                   "<div class=\"headline\"><h1>Conformance report</h1><p class=\"sub\">"
+                   "{} &middot; {} &middot; started {}</p></div>"
+                   "<div class=\"verdict status-{}\">{}</div></header>\n",
+                   orDash(e.gl_renderer), orDash(e.backend), orDash(e.started), statusClass,
+                   verdict);
+}
+
+void appendSummary(std::string& out, const RunResults& r,
+                   const std::vector<const CaseResult*>& ordered) {
+    out += "<section class=\"panel\" id=\"summary\">\n<h2>Summary</h2>\n<div class=\"tiles\">";
+    fmt::format_to(std::back_inserter(out),
+                   "<div class=\"tile\"><span class=\"n\">{}</span><span class=\"label\">cases"
+                   "</span></div>",
+                   r.cases.size());
+    for (const auto& [status, count] : r.summary())
+        fmt::format_to(std::back_inserter(out),
+                       "<div class=\"tile status-{0}{1}\"><span class=\"n\">{2}</span>"
+                       "<span class=\"label\">{0}</span></div>",
+                       toString(status), count == 0 ? " zero" : "", count);
+    fmt::format_to(std::back_inserter(out),
+                   "<div class=\"tile\"><span class=\"n\">{}</span><span class=\"label\">duration"
+                   "</span></div></div>\n<dl class=\"facts\">",
+                   html::formatSeconds(r.environment.duration_s));
+    appendFact(out, "Backend", r.environment.backend);
+    appendFact(out, "Renderer", r.environment.gl_renderer);
+    appendFact(out, "GL version", r.environment.gl_version);
+    out += "</dl>\n";
+
+    std::string failing;
+    for (std::size_t i = 0; i < ordered.size() && isFailure(ordered[i]->status); ++i)
+        fmt::format_to(std::back_inserter(failing), "<a href=\"#{}\">{}</a> ", html::caseAnchor(i),
+                       escapeHtml(ordered[i]->id));
+    if (!failing.empty())
+        fmt::format_to(std::back_inserter(out),
+                       "<p class=\"failing\"><strong>Failing:</strong> {}</p>\n", failing);
+    out += "</section>\n";
+}
+
+std::vector<std::string> matrixFeatures(const RunResults& r) {
+    std::vector<std::string> features(std::begin(kKnownFeatures), std::end(kKnownFeatures));
+    std::vector<std::string> others;
+    for (const CaseResult& c : r.cases) {
+        if (std::find(features.begin(), features.end(), c.feature) == features.end() &&
+            std::find(others.begin(), others.end(), c.feature) == others.end())
+            others.push_back(c.feature);
+    }
+    std::sort(others.begin(), others.end());
+    features.insert(features.end(), others.begin(), others.end());
+    return features;
+}
+
+void appendMatrix(std::string& out, const RunResults& r) {
+    out +=
+        "<section class=\"panel\" id=\"matrix\">\n<h2>Conformance matrix</h2>\n"
+        "<table class=\"matrix\"><thead><tr><th>Feature</th>";
+    for (const Status s : kAllStatuses)
+        fmt::format_to(std::back_inserter(out), "<th>{}</th>", toString(s));
+    out += "<th>total</th></tr></thead>\n<tbody>\n";
+    for (const std::string& feature : matrixFeatures(r)) {
+        std::map<Status, int> counts;
+        int total = 0;
+        for (const CaseResult& c : r.cases) {
+            if (c.feature != feature) continue;
+            ++counts[c.status];
+            ++total;
+        }
+        fmt::format_to(std::back_inserter(out), "<tr><th>{}</th>", orDash(feature));
+        for (const Status s : kAllStatuses) {
+            const int n = counts[s];
+            if (n == 0)
+                out += "<td class=\"zero\">0</td>";
+            else
+                fmt::format_to(std::back_inserter(out), "<td class=\"count status-{}\">{}</td>",
+                               toString(s), n);
+        }
+        fmt::format_to(std::back_inserter(out), "<td class=\"total{}\">{}</td></tr>\n",
+                       total == 0 ? " zero" : "", total == 0 ? "not run" : std::to_string(total));
+    }
+    out += "</tbody></table>\n</section>\n";
+}
+
+void appendEnvironment(std::string& out, const Environment& e) {
+    out +=
+        "<section class=\"panel\" id=\"environment\">\n<h2>Environment</h2>\n<dl class=\"facts\">";
+    appendFact(out, "Vendor", e.gl_vendor);
+    appendFact(out, "Renderer", e.gl_renderer);
+    appendFact(out, "GL version", e.gl_version);
+    appendFact(out, "GLSL version", e.glsl_version);
+    appendFact(out, "Backend", e.backend);
+    appendFact(out, "Host", e.host);
+    appendFact(out, "glassay version", e.glassay_version);
+    appendFact(out, "Started", e.started);
+    appendFact(out, "Duration", html::formatSeconds(e.duration_s));
+    out += "</dl>\n";
+
+    if (e.limits.is_object() && !e.limits.empty()) {
+        out += "<h3 class=\"sub\">Limits</h3>\n<table class=\"kv\">";
+        for (const auto& [name, value] : e.limits.items()) {
+            const std::string shown =
+                value.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+            fmt::format_to(std::back_inserter(out), "<tr><td>{}</td><td>{}</td></tr>",
+                           escapeHtml(name), escapeHtml(shown));
+        }
+        out += "</table>\n";
+    }
+
+    std::vector<std::string> extensions = e.extensions;
+    std::sort(extensions.begin(), extensions.end());
+    fmt::format_to(std::back_inserter(out),
+                   "<details class=\"extensions-box\"><summary>Extensions ({})</summary>"
+                   "<ul class=\"extensions\">",
+                   extensions.size());
+    for (const std::string& ext : extensions)
+        fmt::format_to(std::back_inserter(out), "<li><code>{}</code></li>", escapeHtml(ext));
+    out += "</ul></details>\n</section>\n";
+}
+
+}  // namespace
+
+std::string renderHtml(const RunResults& r, const std::filesystem::path& dir) {
+    const std::string nonce = makeNonce();
+    const std::vector<const CaseResult*> ordered = html::casesInReportOrder(r);
+    std::string out;
+    appendHead(out, r, nonce);
+    out += "<body>\n";
+    appendBanner(out, r);
+    out += "<main>\n";
+    appendSummary(out, r, ordered);
+    appendMatrix(out, r);
+    appendEnvironment(out, r.environment);
+    html::appendCases(out, ordered, dir);
+    fmt::format_to(std::back_inserter(out),
+                   "</main>\n<footer>glassay {} &middot; <a href=\"results.json\">results.json</a> "
+                   "&middot; <a href=\"junit.xml\">junit.xml</a></footer>\n"
+                   "<script nonce=\"{}\">{}</script>\n</body>\n</html>\n",
+                   orDash(r.environment.glassay_version), nonce, html::script());
+    return out;
+}
+
+void writeHtml(const std::filesystem::path& dir, const RunResults& r) {
+    writeFileAtomically(dir / "index.html", renderHtml(r, dir));
+}
+
+}  // namespace glassay::reports

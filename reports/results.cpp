@@ -1,0 +1,265 @@
+// results.json <-> RunResults. Parsing is strict (every field of the schema must be present with
+// its type) because the only producer is our own writer: anything else is a truncated or foreign
+// file, and the error names the exact field so it can be found.
+#include "reports/results.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "reports/escape.hpp"
+
+namespace glassay::reports {
+
+using nlohmann::json;
+
+std::string_view toString(Status s) {
+    switch (s) {
+        case Status::Pass:
+            return "pass";
+        case Status::Fail:
+            return "fail";
+        case Status::Warn:
+            return "warn";
+        case Status::Skip:
+            return "skip";
+        case Status::Crash:
+            return "crash";
+        case Status::Timeout:
+            return "timeout";
+    }
+    return "unknown";
+}
+
+std::optional<Status> statusFromString(std::string_view s) {
+    for (const Status status : kAllStatuses) {
+        if (toString(status) == s) return status;
+    }
+    return std::nullopt;
+}
+
+bool isFailure(Status s) {
+    return s == Status::Fail || s == Status::Crash || s == Status::Timeout;
+}
+
+std::map<Status, int> RunResults::summary() const {
+    std::map<Status, int> counts;
+    for (const Status status : kAllStatuses) counts[status] = 0;
+    for (const CaseResult& c : cases) ++counts[c.status];
+    return counts;
+}
+
+// ---- writing ----------------------------------------------------------------------------------
+
+namespace {
+
+// JSON has no NaN or infinity; null stands for "not a number" and reads back as NaN.
+json finiteOrNull(double v) {
+    return std::isfinite(v) ? json(v) : json(nullptr);
+}
+
+// Driver strings may be broken UTF-8, which nlohmann::json refuses to serialise.
+json stringMapToJson(const std::map<std::string, std::string>& m) {
+    json out = json::object();
+    for (const auto& [key, value] : m) out[toValidUtf8(key)] = toValidUtf8(value);
+    return out;
+}
+
+}  // namespace
+
+json toJson(const CaseResult& c) {
+    json metrics = json::object();
+    for (const auto& [name, value] : c.metrics) metrics[toValidUtf8(name)] = finiteOrNull(value);
+    return {
+        {"id", toValidUtf8(c.id)},
+        {"feature", toValidUtf8(c.feature)},
+        {"description", toValidUtf8(c.description)},
+        {"status", toString(c.status)},
+        {"message", toValidUtf8(c.message)},
+        {"duration_s", finiteOrNull(c.duration_s)},
+        {"timing",
+         {{"setup_s", finiteOrNull(c.timing.setup_s)},
+          {"render_s", finiteOrNull(c.timing.render_s)},
+          {"readback_s", finiteOrNull(c.timing.readback_s)},
+          {"reference_s", finiteOrNull(c.timing.reference_s)},
+          {"analysis_s", finiteOrNull(c.timing.analysis_s)}}},
+        {"metrics", std::move(metrics)},
+        {"info", stringMapToJson(c.info)},
+        {"artifacts", stringMapToJson(c.artifacts)},
+    };
+}
+
+json toJson(const Environment& e) {
+    json extensions = json::array();
+    for (const std::string& ext : e.extensions) extensions.push_back(toValidUtf8(ext));
+    return {
+        {"backend", toValidUtf8(e.backend)},
+        {"gl_vendor", toValidUtf8(e.gl_vendor)},
+        {"gl_renderer", toValidUtf8(e.gl_renderer)},
+        {"gl_version", toValidUtf8(e.gl_version)},
+        {"glsl_version", toValidUtf8(e.glsl_version)},
+        {"extensions", std::move(extensions)},
+        {"limits", e.limits.is_object() ? e.limits : json::object()},
+        {"host", toValidUtf8(e.host)},
+        {"glassay_version", toValidUtf8(e.glassay_version)},
+        {"started", toValidUtf8(e.started)},
+        {"duration_s", finiteOrNull(e.duration_s)},
+    };
+}
+
+json toJson(const RunResults& r) {
+    json summary = json::object();
+    for (const auto& [status, count] : r.summary()) summary[std::string(toString(status))] = count;
+    json cases = json::array();
+    for (const CaseResult& c : r.cases) cases.push_back(toJson(c));
+    return {
+        {"schema", kResultsSchema},
+        {"environment", toJson(r.environment)},
+        {"summary", std::move(summary)},
+        {"cases", std::move(cases)},
+    };
+}
+
+// ---- reading ----------------------------------------------------------------------------------
+
+namespace {
+
+// `path` is where a value sits in the document, e.g. "cases[3].timing"; empty at the top level.
+std::string join(const std::string& path, std::string_view key) {
+    return path.empty() ? std::string(key) : fmt::format("{}.{}", path, key);
+}
+
+[[noreturn]] void fail(const std::string& path, std::string_view problem) {
+    throw ResultsError(fmt::format("{}: {}", path.empty() ? "top level" : path, problem));
+}
+
+void expectObject(const json& j, const std::string& path) {
+    if (!j.is_object()) fail(path, fmt::format("expected an object, got {}", j.type_name()));
+}
+
+const json& member(const json& object, std::string_view key, const std::string& path) {
+    const auto it = object.find(key);
+    if (it == object.end()) fail(join(path, key), "missing field");
+    return *it;
+}
+
+std::string readString(const json& j, const std::string& path) {
+    if (!j.is_string()) fail(path, fmt::format("expected a string, got {}", j.type_name()));
+    return j.get<std::string>();
+}
+
+std::string stringField(const json& object, std::string_view key, const std::string& path) {
+    return readString(member(object, key, path), join(path, key));
+}
+
+// A number, or null for a value that was not finite when written.
+double readNumber(const json& j, const std::string& path) {
+    if (j.is_null()) return std::numeric_limits<double>::quiet_NaN();
+    if (!j.is_number()) fail(path, fmt::format("expected a number, got {}", j.type_name()));
+    return j.get<double>();
+}
+
+double numberField(const json& object, std::string_view key, const std::string& path) {
+    return readNumber(member(object, key, path), join(path, key));
+}
+
+const json& objectField(const json& object, std::string_view key, const std::string& path) {
+    const json& j = member(object, key, path);
+    expectObject(j, join(path, key));
+    return j;
+}
+
+std::map<std::string, std::string> stringMapField(const json& object, std::string_view key,
+                                                  const std::string& path) {
+    const std::string mapPath = join(path, key);
+    std::map<std::string, std::string> out;
+    for (const auto& [name, value] : objectField(object, key, path).items())
+        out[name] = readString(value, join(mapPath, quoteForMessage(name)));
+    return out;
+}
+
+CaseResult parseCase(const json& j, const std::string& path) {
+    expectObject(j, path);
+    CaseResult c;
+    c.id = stringField(j, "id", path);
+    c.feature = stringField(j, "feature", path);
+    c.description = stringField(j, "description", path);
+    const std::string status = stringField(j, "status", path);
+    const std::optional<Status> parsed = statusFromString(status);
+    if (!parsed)
+        fail(join(path, "status"), fmt::format("unknown status '{}'", quoteForMessage(status)));
+    c.status = *parsed;
+    c.message = stringField(j, "message", path);
+    c.duration_s = numberField(j, "duration_s", path);
+
+    const json& timing = objectField(j, "timing", path);
+    const std::string timingPath = join(path, "timing");
+    c.timing.setup_s = numberField(timing, "setup_s", timingPath);
+    c.timing.render_s = numberField(timing, "render_s", timingPath);
+    c.timing.readback_s = numberField(timing, "readback_s", timingPath);
+    c.timing.reference_s = numberField(timing, "reference_s", timingPath);
+    c.timing.analysis_s = numberField(timing, "analysis_s", timingPath);
+
+    const std::string metricsPath = join(path, "metrics");
+    for (const auto& [name, value] : objectField(j, "metrics", path).items())
+        c.metrics[name] = readNumber(value, join(metricsPath, quoteForMessage(name)));
+    c.info = stringMapField(j, "info", path);
+    c.artifacts = stringMapField(j, "artifacts", path);
+    return c;
+}
+
+Environment parseEnvironment(const json& j, const std::string& path) {
+    expectObject(j, path);
+    Environment e;
+    e.backend = stringField(j, "backend", path);
+    e.gl_vendor = stringField(j, "gl_vendor", path);
+    e.gl_renderer = stringField(j, "gl_renderer", path);
+    e.gl_version = stringField(j, "gl_version", path);
+    e.glsl_version = stringField(j, "glsl_version", path);
+
+    const json& extensions = member(j, "extensions", path);
+    const std::string extensionsPath = join(path, "extensions");
+    if (!extensions.is_array())
+        fail(extensionsPath, fmt::format("expected an array, got {}", extensions.type_name()));
+    for (std::size_t i = 0; i < extensions.size(); ++i)
+        e.extensions.push_back(readString(extensions[i], fmt::format("{}[{}]", extensionsPath, i)));
+
+    e.limits = objectField(j, "limits", path);
+    e.host = stringField(j, "host", path);
+    e.glassay_version = stringField(j, "glassay_version", path);
+    e.started = stringField(j, "started", path);
+    e.duration_s = numberField(j, "duration_s", path);
+    return e;
+}
+
+}  // namespace
+
+CaseResult caseFromJson(const json& j) {
+    return parseCase(j, "");
+}
+
+Environment environmentFromJson(const json& j) {
+    return parseEnvironment(j, "");
+}
+
+RunResults resultsFromJson(const json& j) {
+    expectObject(j, "");
+    const std::string schema = stringField(j, "schema", "");
+    if (schema != kResultsSchema)
+        fail("schema",
+             fmt::format("expected '{}', got '{}'", kResultsSchema, quoteForMessage(schema)));
+
+    RunResults r;
+    r.environment = parseEnvironment(member(j, "environment", ""), "environment");
+    // The summary is derived from the cases, so its stored counts are not read back.
+    objectField(j, "summary", "");
+    const json& cases = member(j, "cases", "");
+    if (!cases.is_array())
+        fail("cases", fmt::format("expected an array, got {}", cases.type_name()));
+    for (std::size_t i = 0; i < cases.size(); ++i)
+        r.cases.push_back(parseCase(cases[i], fmt::format("cases[{}]", i)));
+    return r;
+}
+
+}  // namespace glassay::reports

@@ -1,0 +1,29 @@
+#pragma once
+// Files of a report directory. Every writer replaces its file atomically (temporary file in the
+// same directory, then rename), so a reader never sees a half-written file.
+#include <filesystem>
+#include <string>
+
+#include "analysis/image.hpp"
+#include "reports/results.hpp"
+
+namespace glassay::reports {
+
+// Write `contents` to `path` atomically; throws std::runtime_error naming the path on failure.
+void writeFileAtomically(const std::filesystem::path& path, const std::string& contents);
+
+void writeResultsJson(const std::filesystem::path& dir, const RunResults& r);  // dir/results.json
+RunResults readResultsJson(const std::filesystem::path& file);  // throws ResultsError
+
+std::string renderJunit(const RunResults& r);
+std::string renderHtml(const RunResults& r, const std::filesystem::path& dir);  // embeds artifacts
+void writeJunit(const std::filesystem::path& dir, const RunResults& r);         // dir/junit.xml
+void writeHtml(const std::filesystem::path& dir, const RunResults& r);          // dir/index.html
+
+// Images. 8-bit images (1..4 channels) go to PNG through OpenImageIO; float images to EXR through
+// OpenEXR. Row 0 of an Image is the bottom row; files store the top row first.
+void writePng(const std::filesystem::path& path, const analysis::Image8& img);
+void writeExr(const std::filesystem::path& path, const analysis::ImageF& img);
+analysis::Image8 readPng(const std::filesystem::path& path);  // for tests and the HTML embedder
+
+}  // namespace glassay::reports

@@ -1,0 +1,90 @@
+// Faults that attack the harness itself rather than a rendering check: a driver that crashes or
+// hangs inside a call, strings that try to inject markup into the report, and harmless changes
+// that every check must survive.
+#include "fault_effects.hpp"
+#include "fault_registry.hpp"
+
+namespace glassay::fault_injector {
+
+namespace {
+
+bool is_cube_map_face(GLenum target) {
+    return target >= GL_TEXTURE_CUBE_MAP_POSITIVE_X && target <= GL_TEXTURE_CUBE_MAP_NEGATIVE_Z;
+}
+
+void crash_on_cube_face_upload(Next<ep::glTexImage2D> next, GLenum target, GLint level,
+                               GLint internalformat, GLsizei width, GLsizei height, GLint border,
+                               GLenum format, GLenum type, const void* pixels) {
+    if (is_cube_map_face(target)) crash_with_segfault();
+    next(target, level, internalformat, width, height, border, format, type, pixels);
+}
+
+// One body for the eight glTexParameter* / glSamplerParameter* forms: the object (a target or
+// a sampler) and the value (scalar or pointer) differ, pname is always second.
+template <class E, class Object, class Value>
+void hang_on_anisotropy(Next<E> next, Object object, GLenum pname, Value value) {
+    if (pname == GL_TEXTURE_MAX_ANISOTROPY_EXT) hang_forever();
+    next(object, pname, value);
+}
+
+constexpr const char kMarkup[] =
+    "<script>document.body.dataset.pwned=1</script>"
+    "<img src=x onerror=\"document.body.dataset.pwned=1\">";
+constexpr const char kHarmlessSuffix[] = " (fault injector: harmless)";
+
+const GLubyte* markup_renderer(Next<ep::glGetString> next, GLenum name) {
+    const GLubyte* real = next(name);
+    return name == GL_RENDERER ? decorated_string(real, kMarkup, "") : real;
+}
+
+const GLubyte* harmless_renderer_suffix(Next<ep::glGetString> next, GLenum name) {
+    const GLubyte* real = next(name);
+    return name == GL_RENDERER ? decorated_string(real, "", kHarmlessSuffix) : real;
+}
+
+void finish_before_read_pixels(Next<ep::glReadPixels> next, GLint x, GLint y, GLsizei width,
+                               GLsizei height, GLenum format, GLenum type, void* pixels) {
+    if (auto finish = next.real<ep::glFinish>()) finish();
+    next(x, y, width, height, format, type, pixels);
+}
+
+}  // namespace
+
+std::span<const Fault> harness_faults() {
+    // Function-local statics: built on first use, which may come before constructors run.
+    static const Hook crash_hooks[] = {
+        hook<ep::glTexImage2D>(&crash_on_cube_face_upload),
+    };
+    static const Hook hang_hooks[] = {
+        hook<ep::glTexParameterf>(&hang_on_anisotropy<ep::glTexParameterf>),
+        hook<ep::glTexParameteri>(&hang_on_anisotropy<ep::glTexParameteri>),
+        hook<ep::glTexParameterfv>(&hang_on_anisotropy<ep::glTexParameterfv>),
+        hook<ep::glTexParameteriv>(&hang_on_anisotropy<ep::glTexParameteriv>),
+        hook<ep::glSamplerParameterf>(&hang_on_anisotropy<ep::glSamplerParameterf>),
+        hook<ep::glSamplerParameteri>(&hang_on_anisotropy<ep::glSamplerParameteri>),
+        hook<ep::glSamplerParameterfv>(&hang_on_anisotropy<ep::glSamplerParameterfv>),
+        hook<ep::glSamplerParameteriv>(&hang_on_anisotropy<ep::glSamplerParameteriv>),
+    };
+    static const Hook markup_hooks[] = {hook<ep::glGetString>(&markup_renderer)};
+    static const Hook suffix_hooks[] = {hook<ep::glGetString>(&harmless_renderer_suffix)};
+    static const Hook finish_hooks[] = {hook<ep::glReadPixels>(&finish_before_read_pixels)};
+
+    static const Fault faults[] = {
+        {"crash-cube-face-upload",
+         "glTexImage2D on a cube-map face (+X..-Z) segfaults inside the driver", crash_hooks},
+        {"hang-aniso-parameter",
+         "setting GL_TEXTURE_MAX_ANISOTROPY_EXT (glTexParameter*, glSamplerParameter*) never "
+         "returns",
+         hang_hooks},
+        {"markup-renderer",
+         "glGetString(GL_RENDERER) starts with <script> and <img onerror> markup", markup_hooks},
+        {"harmless-renderer-suffix",
+         "glGetString(GL_RENDERER) ends in \" (fault injector: harmless)\"; every check must pass",
+         suffix_hooks},
+        {"harmless-extra-finish", "glReadPixels runs glFinish first; every check must pass",
+         finish_hooks},
+    };
+    return faults;
+}
+
+}  // namespace glassay::fault_injector

@@ -1,0 +1,25 @@
+# The glassay binary end to end: real drivers, injected faults, exit codes.
+add_executable(glassay_integration_tests
+  glassay_process.cpp
+  test_run.cpp
+  test_faults.cpp
+  test_exit_codes.cpp)
+target_link_libraries(glassay_integration_tests PRIVATE glassay_reports GTest::gtest_main)
+target_compile_definitions(glassay_integration_tests PRIVATE
+  GLASSAY_BINARY="$<TARGET_FILE:glassay>"
+  GLASSAY_FAULT_INJECTOR="$<TARGET_FILE:glassay_fault_injector>")
+add_dependencies(glassay_integration_tests glassay glassay_fault_injector)
+gtest_discover_tests(glassay_integration_tests TEST_PREFIX "integration."
+  PROPERTIES TIMEOUT 120)
+
+# A real run with markup as GL_RENDERER, then its index.html in headless Chromium.
+set(markup_report ${CMAKE_CURRENT_BINARY_DIR}/markup-report)
+add_test(NAME integration.markup_report_run
+  COMMAND ${CMAKE_COMMAND} -E env
+    LD_PRELOAD=$<TARGET_FILE:glassay_fault_injector> GLASSAY_FAULT=markup-renderer
+    $<TARGET_FILE:glassay> run --out ${markup_report})
+set_tests_properties(integration.markup_report_run PROPERTIES FIXTURES_SETUP markup_report)
+add_test(NAME browser.real_run_with_markup_renderer
+  COMMAND ${GLASSAY_CHECK_REPORT_SCRIPT} ${markup_report})
+set_tests_properties(browser.real_run_with_markup_renderer PROPERTIES
+  FIXTURES_REQUIRED markup_report TIMEOUT 120)

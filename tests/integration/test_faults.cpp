@@ -1,0 +1,72 @@
+// Injected driver bugs: a crash or a hang costs only the case that met it, the report stays
+// valid, and a harmless change keeps every case passing.
+#include <gtest/gtest.h>
+
+#include "glassay_process.hpp"
+#include "reports/writers.hpp"
+
+namespace glassay::testing {
+namespace {
+
+TEST(Faults, ACrashInsideAGlCallIsChargedToItsCaseAndTheRestStillRun) {
+    const auto dir = freshDir("crash");
+    // One worker: the cases after the crash must be run again in a fresh process.
+    const Finished f =
+        runGlassay({"run", "--out", dir.string(), "--filter", "cubemap.*", "--jobs", "1"},
+                   withFaults("crash-cube-face-upload"));
+    EXPECT_EQ(f.exitCode, 1) << f.out << f.err;
+    const auto results = reports::readResultsJson(dir / "results.json");
+    ASSERT_EQ(results.cases.size(), 4u);
+    for (const auto& c : results.cases) {
+        if (c.id == "cubemap.limits.faces_must_be_square") {
+            EXPECT_EQ(c.status, reports::Status::Crash);
+            EXPECT_NE(c.message.find("signal 11 (SIGSEGV)"), std::string::npos) << c.message;
+        } else {
+            EXPECT_EQ(c.status, reports::Status::Pass) << c.id << ": " << c.message;
+        }
+    }
+    const std::string junit = readText(dir / "junit.xml");
+    EXPECT_NE(junit.find("cubemap.limits.faces_must_be_square"), std::string::npos);
+    EXPECT_NE(junit.find("<failure"), std::string::npos);
+}
+
+TEST(Faults, AHangBecomesATimeoutAndItsProcessGroupIsKilled) {
+    const auto dir = freshDir("hang");
+    const Finished f = runGlassay(
+        {"run", "--out", dir.string(), "--filter", "aniso.*", "--timeout", "2", "--jobs", "2"},
+        withFaults("hang-aniso-parameter"));
+    EXPECT_EQ(f.exitCode, 1) << f.out << f.err;
+    const auto j = readJson(dir / "results.json");
+    for (const char* id :
+         {"aniso.limits.parameter_round_trip", "aniso.limits.below_one_is_invalid"})
+        EXPECT_EQ(findCase(j, id)["status"], "timeout") << id;
+    for (const char* id : {"aniso.limits.max_anisotropy_ext", "aniso.limits.initial_value"})
+        EXPECT_EQ(findCase(j, id)["status"], "pass") << id;
+    EXPECT_EQ(j["summary"]["timeout"], 2);
+}
+
+TEST(Faults, MarkupInTheRendererStringIsDataNotCode) {
+    const auto dir = freshDir("markup");
+    const Finished f = runGlassay({"run", "--out", dir.string()}, withFaults("markup-renderer"));
+    EXPECT_EQ(f.exitCode, 0) << f.out << f.err;
+    const auto j = readJson(dir / "results.json");
+    const std::string renderer = j["environment"]["gl_renderer"];
+    EXPECT_EQ(renderer.rfind("<script>", 0), 0u) << renderer;
+    const std::string html = readText(dir / "index.html");
+    EXPECT_EQ(html.find("<script>document.body.dataset.pwned"), std::string::npos);
+    EXPECT_EQ(html.find("<img src=x"), std::string::npos);
+    EXPECT_NE(html.find("&lt;script&gt;document.body.dataset.pwned"), std::string::npos);
+}
+
+TEST(Faults, HarmlessChangesKeepEveryCasePassing) {
+    const auto dir = freshDir("harmless");
+    const Finished f = runGlassay({"run", "--out", dir.string()},
+                                  withFaults("harmless-renderer-suffix,harmless-extra-finish"));
+    EXPECT_EQ(f.exitCode, 0) << f.out << f.err;
+    const auto j = readJson(dir / "results.json");
+    EXPECT_EQ(j["summary"]["fail"], 0);
+    EXPECT_NE(std::string(j["environment"]["gl_renderer"]).find("harmless"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace glassay::testing

@@ -1,0 +1,98 @@
+// `glassay run` end to end on the real drivers of this machine.
+#include <gtest/gtest.h>
+
+#include "glassay_process.hpp"
+#include "reports/writers.hpp"
+
+namespace glassay::testing {
+namespace {
+
+// results.json without what legitimately changes between runs: times and the start date.
+nlohmann::json withoutTimes(nlohmann::json j) {
+    j["environment"].erase("started");
+    j["environment"].erase("duration_s");
+    for (auto& c : j["cases"]) {
+        c.erase("duration_s");
+        c.erase("timing");
+    }
+    return j;
+}
+
+TEST(Run, TheWholeSuitePassesOnLlvmpipeAndWritesEveryOutput) {
+    const auto dir = freshDir("clean");
+    const Finished f = runGlassay({"run", "--out", dir.string()}, {{"GALLIUM_DRIVER", "llvmpipe"}});
+    ASSERT_EQ(f.exitCode, 0) << f.out << f.err;
+    EXPECT_NE(f.out.find("report: " + (dir / "index.html").string()), std::string::npos) << f.out;
+
+    const auto results = reports::readResultsJson(dir / "results.json");  // validates the schema
+    EXPECT_EQ(results.environment.backend, "osmesa");
+    EXPECT_NE(results.environment.gl_renderer.find("llvmpipe"), std::string::npos);
+    EXPECT_FALSE(results.environment.extensions.empty());
+    EXPECT_TRUE(results.environment.limits.contains("MAX_CUBE_MAP_TEXTURE_SIZE"));
+    const Finished list = runGlassay({"list"});
+    EXPECT_EQ(std::count(list.out.begin(), list.out.end(), '\n'),
+              static_cast<long>(results.cases.size()));
+    for (const auto& c : results.cases) {
+        EXPECT_TRUE(c.status == reports::Status::Pass || c.status == reports::Status::Skip)
+            << c.id << ": " << c.message;
+    }
+    EXPECT_TRUE(std::filesystem::exists(dir / "index.html"));
+    EXPECT_TRUE(std::filesystem::exists(dir / "junit.xml"));
+    EXPECT_TRUE(std::filesystem::exists(dir / "cases/stencil.limits.clear_readback/actual.png"));
+}
+
+TEST(Run, WorkersInheritTheEnvironmentThatPicksTheDriver) {
+    const auto dir = freshDir("softpipe");
+    const Finished f = runGlassay({"run", "--out", dir.string(), "--filter", "stencil.*"},
+                                  {{"GALLIUM_DRIVER", "softpipe"}});
+    ASSERT_EQ(f.exitCode, 0) << f.out << f.err;
+    const auto j = readJson(dir / "results.json");
+    EXPECT_EQ(j["environment"]["gl_renderer"], "softpipe");
+}
+
+TEST(Run, EglBackendRunsTheSameCases) {
+    const auto dir = freshDir("egl");
+    const Finished f = runGlassay({"run", "--backend", "egl", "--out", dir.string()});
+    ASSERT_EQ(f.exitCode, 0) << f.out << f.err;
+    const auto j = readJson(dir / "results.json");
+    EXPECT_EQ(j["environment"]["backend"], "egl");
+    EXPECT_EQ(j["summary"]["fail"], 0);
+}
+
+TEST(Run, TheSameDriverGivesTheSameResultsApartFromTimes) {
+    const auto a = freshDir("det-a"), b = freshDir("det-b");
+    ASSERT_EQ(runGlassay({"run", "--out", a.string(), "--jobs", "2"}).exitCode, 0);
+    ASSERT_EQ(runGlassay({"run", "--out", b.string(), "--jobs", "1"}).exitCode, 0);
+    EXPECT_EQ(withoutTimes(readJson(a / "results.json")).dump(2),
+              withoutTimes(readJson(b / "results.json")).dump(2));
+}
+
+TEST(Run, FiltersSelectCasesAndNoMatchIsAUsageError) {
+    const auto dir = freshDir("filter");
+    const Finished f = runGlassay(
+        {"run", "--out", dir.string(), "--filter", "dot3.limits.*", "--filter", "*.two_side_*"});
+    ASSERT_EQ(f.exitCode, 0) << f.err;
+    const auto j = readJson(dir / "results.json");
+    for (const auto& c : j["cases"]) {
+        const std::string id = c["id"];
+        EXPECT_TRUE(id.rfind("dot3.limits.", 0) == 0 || id == "stencil.limits.two_side_state")
+            << id;
+    }
+    const Finished list = runGlassay({"list", "--filter", "dot3.limits.*"});
+    EXPECT_EQ(j["cases"].size(),
+              static_cast<std::size_t>(std::count(list.out.begin(), list.out.end(), '\n')) + 1);
+}
+
+TEST(Report, RebuildsHtmlAndJunitFromResults) {
+    const auto dir = freshDir("report");
+    ASSERT_EQ(runGlassay({"run", "--out", dir.string(), "--filter", "dot3.*"}).exitCode, 0);
+    std::filesystem::remove(dir / "index.html");
+    std::filesystem::remove(dir / "junit.xml");
+    const Finished f = runGlassay({"report", dir.string()});
+    EXPECT_EQ(f.exitCode, 0) << f.err;
+    EXPECT_TRUE(std::filesystem::exists(dir / "index.html"));
+    EXPECT_TRUE(std::filesystem::exists(dir / "junit.xml"));
+}
+
+}  // namespace
+}  // namespace glassay::testing

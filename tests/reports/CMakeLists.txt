@@ -1,0 +1,15 @@
+# Unit tests of the report writers: schema, escaping, atomic writes, JUnit, HTML and images.
+add_executable(glassay_reports_tests
+  test_atomic_file.cpp
+  test_escape.cpp
+  test_html.cpp
+  test_images.cpp
+  test_junit.cpp
+  test_results_file.cpp
+  test_results_json.cpp
+)
+# The EXR test reads files back with OpenEXR itself; the JUnit test parses XML with the pugixml
+# that OpenImageIO installs (header-only).
+target_link_libraries(glassay_reports_tests PRIVATE
+  glassay_reports GTest::gtest_main PkgConfig::OIIO PkgConfig::OPENEXR fmt::fmt)
+gtest_discover_tests(glassay_reports_tests TEST_PREFIX "reports." DISCOVERY_TIMEOUT 30)

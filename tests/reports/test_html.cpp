@@ -1,0 +1,195 @@
+// index.html: self-contained, failures first, images embedded, and every string from the driver,
+// the results or the file system escaped.
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include <OpenImageIO/strutil.h>
+#include <gtest/gtest.h>
+
+#include "reports/escape.hpp"
+#include "reports/writers.hpp"
+#include "sample_results.hpp"
+#include "temp_dir.hpp"
+
+namespace glassay::reports {
+namespace {
+
+using testing::kMarkupRenderer;
+using testing::makeSampleResults;
+using testing::TempDir;
+
+std::size_t countOf(const std::string& haystack, const std::string& needle) {
+    std::size_t count = 0;
+    for (auto at = haystack.find(needle); at != std::string::npos;
+         at = haystack.find(needle, at + 1))
+        ++count;
+    return count;
+}
+
+std::string fileBytes(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream buffer;
+    buffer << in.rdbuf();
+    return buffer.str();
+}
+
+// The position of a case's block; npos when absent.
+std::size_t casePosition(const std::string& html, const std::string& id) {
+    return html.find("<h3 class=\"case-id\">" + id + "</h3>");
+}
+
+TEST(Html, MarkupRendererIsShownAsText) {
+    RunResults r = makeSampleResults();
+    r.environment.gl_renderer = kMarkupRenderer;
+    const std::string html = renderHtml(r, "/nonexistent");
+    EXPECT_EQ(html.find("<script>document"), std::string::npos);
+    EXPECT_EQ(html.find("<img src=x"), std::string::npos);
+    EXPECT_EQ(html.find("onerror=\""), std::string::npos);
+    EXPECT_NE(html.find(escapeHtml(kMarkupRenderer)), std::string::npos);
+    EXPECT_EQ(countOf(html, "<script"), 1u);  // only ours
+}
+
+TEST(Html, EveryStringFromTheResultsIsEscaped) {
+    const std::string evil = "<b class='evil'>\"&";
+    RunResults r = makeSampleResults();
+    Environment& e = r.environment;
+    e.backend = e.gl_vendor = e.gl_version = e.glsl_version = e.host = e.glassay_version =
+        e.started = evil;
+    e.extensions.push_back(evil);
+    e.limits[evil] = evil;
+    CaseResult& c = r.cases[1];
+    c.id = c.feature = c.description = c.message = evil;
+    c.metrics[evil] = 1;
+    c.info[evil] = evil;
+    c.artifacts[evil] = evil + ".exr";
+    c.artifacts["missing"] = evil + ".png";
+
+    const std::string html = renderHtml(r, "/nonexistent");
+    EXPECT_EQ(html.find("<b class"), std::string::npos);
+    EXPECT_EQ(html.find("'evil'"), std::string::npos);
+    EXPECT_GT(countOf(html, escapeHtml(evil)), 15u);
+}
+
+TEST(Html, IsSelfContained) {
+    const std::string html = renderHtml(makeSampleResults(), "/nonexistent");
+    EXPECT_EQ(html.find("http:"), std::string::npos);
+    EXPECT_EQ(html.find("https:"), std::string::npos);
+    EXPECT_EQ(html.find("<link"), std::string::npos);
+    EXPECT_EQ(html.find("src=\"/"), std::string::npos);
+    EXPECT_EQ(html.find("url("), std::string::npos);
+    // Every src is inline data.
+    const std::regex src(R"(src="([^"]*))");
+    for (auto it = std::sregex_iterator(html.begin(), html.end(), src);
+         it != std::sregex_iterator(); ++it)
+        EXPECT_TRUE((*it)[1].str().starts_with("data:image/png;base64,")) << (*it)[1].str();
+}
+
+TEST(Html, ContentSecurityPolicyAllowsOnlyTheInlineNonce) {
+    const std::string html = renderHtml(makeSampleResults(), "/nonexistent");
+    const std::smatch csp = [&] {
+        std::smatch m;
+        std::regex_search(html, m, std::regex(R"(script-src 'nonce-([A-Za-z0-9+/=]+)')"));
+        return m;
+    }();
+    ASSERT_FALSE(csp.empty());
+    EXPECT_NE(html.find("default-src 'none'"), std::string::npos);
+    EXPECT_NE(html.find("<script nonce=\"" + csp[1].str() + "\">"), std::string::npos);
+    EXPECT_NE(html.find("<style nonce=\"" + csp[1].str() + "\">"), std::string::npos);
+    EXPECT_EQ(html.find(" style=\""), std::string::npos);  // the policy would block it
+}
+
+TEST(Html, ScriptInstallsOnErrorFirstAndSignalsReadyLast) {
+    const std::string html = renderHtml(makeSampleResults(), "/nonexistent");
+    const auto script = html.find("<script nonce=");
+    const auto body = html.find('>', script) + 1;
+    EXPECT_EQ(html.find_first_not_of(" \n", body), html.find("window.onerror", body));
+    EXPECT_NE(html.find("document.body.dataset.ready = '1'"), std::string::npos);
+    EXPECT_NE(html.find("dataset.scriptErrors"), std::string::npos);
+}
+
+TEST(Html, FailuresComeFirstThenWarningsThenTheRest) {
+    const std::string html = renderHtml(makeSampleResults(), "/nonexistent");
+    const std::size_t fail = casePosition(html, "aniso.ratio");
+    const std::size_t crash = casePosition(html, "stencil.wrap");
+    const std::size_t timeout = casePosition(html, "cubemap.lod");
+    const std::size_t warn = casePosition(html, "dot3.basic");
+    const std::size_t pass = casePosition(html, "cubemap.faces");
+    const std::size_t skip = casePosition(html, "stencil.ops");
+    for (const std::size_t p : {fail, crash, timeout, warn, pass, skip})
+        ASSERT_NE(p, std::string::npos);
+    EXPECT_LT(fail, crash);  // stable: in run order within a group
+    EXPECT_LT(crash, timeout);
+    EXPECT_LT(timeout, warn);
+    EXPECT_LT(warn, pass);
+    EXPECT_LT(pass, skip);
+}
+
+TEST(Html, SummaryMatrixAndEnvironment) {
+    const std::string html = renderHtml(makeSampleResults(), "/nonexistent");
+    for (const char* feature : {"cubemap", "aniso", "dot3", "stencil"})
+        EXPECT_NE(html.find(std::string("<tr><th>") + feature + "</th>"), std::string::npos)
+            << feature;
+    EXPECT_NE(html.find("<td class=\"count status-crash\">1</td>"), std::string::npos);
+    EXPECT_NE(html.find("<summary>Extensions (2)</summary>"), std::string::npos);
+    EXPECT_NE(html.find("GL_MAX_VIEWPORT_DIMS"), std::string::npos);
+    EXPECT_NE(html.find("[16384,16384]"), std::string::npos);
+    EXPECT_NE(html.find("llvmpipe (LLVM 15.0.6, 256 bits)"), std::string::npos);
+    EXPECT_NE(html.find("<pre class=\"message\">ratio 2 != 16</pre>"), std::string::npos);
+    EXPECT_NE(html.find("image-rendering: pixelated"), std::string::npos);
+    EXPECT_NE(html.find(">failed</div>"), std::string::npos);
+}
+
+TEST(Html, PngArtifactsAreEmbeddedAndExrArtifactsLinked) {
+    TempDir dir;
+    std::filesystem::create_directories(dir.path() / "cases/cubemap.faces");
+    const auto png = dir.path() / "cases/cubemap.faces/actual.png";
+    writePng(png, analysis::Image8(7, 5, 4, 200));
+    writeExr(dir.path() / "cases/cubemap.faces/actual.exr", analysis::ImageF(7, 5, 4, 0.5f));
+
+    RunResults r = makeSampleResults();
+    r.cases[0].artifacts = {{"actual", "cases/cubemap.faces/actual.png"},
+                            {"expected", "cases/cubemap.faces/missing.png"},
+                            {"actual_float", "cases/cubemap.faces/actual.exr"},
+                            {"sneaky", "javascript:alert(1).exr"}};
+    const std::string html = renderHtml(r, dir.path());
+    EXPECT_NE(html.find("src=\"data:image/png;base64," +
+                        OIIO::Strutil::base64_encode(fileBytes(png)) + "\""),
+              std::string::npos);
+    // A 7x5 image starts at 8x zoom so that it can be seen at all.
+    EXPECT_NE(html.find("<div class=\"images\" data-zoom=\"8\">"), std::string::npos);
+    EXPECT_NE(html.find("width=\"56\" height=\"40\" data-w=\"7\" data-h=\"5\""), std::string::npos);
+    EXPECT_EQ(countOf(html, "data:image/png"), 1u);
+    EXPECT_NE(html.find("<a href=\"cases/cubemap.faces/actual.exr\">"), std::string::npos);
+    EXPECT_NE(html.find("not embedded"), std::string::npos);
+    EXPECT_EQ(html.find("href=\"javascript:"), std::string::npos);
+    // actual before expected, whatever the map order.
+    EXPECT_LT(html.find("alt=\"actual\""), html.find("missing.png"));
+}
+
+TEST(Html, FilesThatAreNotPngAreNotEmbeddedAsPng) {
+    TempDir dir;
+    std::ofstream(dir.path() / "fake.png") << "<svg onload=alert(1)>definitely not a png</svg>";
+    RunResults r = makeSampleResults();
+    r.cases[0].artifacts = {{"actual", "fake.png"}};
+    const std::string html = renderHtml(r, dir.path());
+    EXPECT_EQ(html.find("data:image"), std::string::npos);
+    EXPECT_NE(html.find("not embedded"), std::string::npos);
+}
+
+TEST(Html, EmptyRunStillRenders) {
+    const std::string html = renderHtml(RunResults{}, "/nonexistent");
+    EXPECT_NE(html.find("No cases were run."), std::string::npos);
+    EXPECT_NE(html.find("id=\"toolbar\""), std::string::npos);  // the script needs it
+    EXPECT_NE(html.find("</html>"), std::string::npos);
+}
+
+TEST(Html, WriteHtmlCreatesIndexHtml) {
+    TempDir dir;
+    writeHtml(dir.path(), makeSampleResults());
+    const std::string html = fileBytes(dir.path() / "index.html");
+    EXPECT_TRUE(html.starts_with("<!DOCTYPE html>"));
+}
+
+}  // namespace
+}  // namespace glassay::reports
