@@ -32,6 +32,14 @@ ExactDiff compareExact(const Image8& actual, const Image8& expected) {
     return d;
 }
 
+ImageF difference(const Image8& actual, const Image8& expected) {
+    if (!actual.sameShape(expected)) throw std::invalid_argument("image shapes differ");
+    ImageF d(actual.width, actual.height, actual.channels);
+    for (std::size_t i = 0; i < d.data.size(); ++i)
+        d.data[i] = static_cast<float>(actual.data[i]) - static_cast<float>(expected.data[i]);
+    return d;
+}
+
 std::string describe(const ExactDiff& d) {
     if (d.mismatches == 0) return fmt::format("none of {} pixels", d.compared);
     return fmt::format("{} of {} pixels (first at {},{}: got {}, expected {})", d.mismatches,

@@ -19,6 +19,9 @@ struct ExactDiff {
 // Throws std::invalid_argument when the shapes differ.
 ExactDiff compareExact(const Image8& actual, const Image8& expected);
 
+// actual - expected per channel, as floats: the signed error where an 8-bit image cannot hold it.
+ImageF difference(const Image8& actual, const Image8& expected);
+
 // "412 of 65536 pixels (first at 37,120: got 3, expected 1)"; "none of 65536 pixels".
 std::string describe(const ExactDiff& d);
 

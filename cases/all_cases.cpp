@@ -3,10 +3,10 @@
 namespace glassay::cases {
 
 void addAll(Registry& r) {
-    addCubemapLimits(r);
-    addAnisoLimits(r);
-    addDot3Limits(r);
-    addStencilLimits(r);
+    addCubemap(r);
+    addAniso(r);
+    addDot3(r);
+    addStencil(r);
 }
 
 }  // namespace glassay::cases

@@ -83,6 +83,7 @@ Verdict clearReadback(CaseContext& ctx) {
     ctx.savePng("actual", actual);
     ctx.savePng("expected", expected);
     ctx.savePng("error", diff.errorMap);
+    ctx.saveExr("difference", analysis::difference(actual, expected));
 
     Verdict v = diff.mismatches == 0
                     ? Verdict::pass(fmt::format("stencil after two scissored, masked clears "

@@ -157,6 +157,9 @@ int main(int argc, char** argv) {
     } catch (const runner::NoContextError& e) {
         std::fprintf(stderr, "glassay: %s\n", e.what());
         return kExitNoContext;
+    } catch (const std::exception& e) {
+        // An unwritable report directory, a full disk: what was written stays as it was.
+        return usageError(e.what());
     }
 }
 

@@ -119,3 +119,8 @@ GLASSAY_GL_FUNCTION(GetSamplerParameterfv)
 GLASSAY_GL_FUNCTION(ActiveStencilFaceEXT)
 GLASSAY_GL_FUNCTION(StencilOpSeparateATI)
 GLASSAY_GL_FUNCTION(StencilFuncSeparateATI)
+// Per feature
+#include "harness/gl/functions_cubemap.inc"
+#include "harness/gl/functions_aniso.inc"
+#include "harness/gl/functions_dot3.inc"
+#include "harness/gl/functions_stencil.inc"

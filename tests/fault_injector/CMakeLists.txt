@@ -11,6 +11,10 @@ add_library(glassay_fault_table OBJECT
   fault_registry.cpp
   real_entry_points.cpp
   faults_harness.cpp
+  faults_cubemap.cpp
+  faults_aniso.cpp
+  faults_dot3.cpp
+  faults_stencil.cpp
 )
 target_compile_features(glassay_fault_table PUBLIC cxx_std_20)
 target_compile_options(glassay_fault_table PUBLIC -Wall -Wextra)

@@ -28,3 +28,9 @@ GLASSAY_ENTRY_POINT(glSamplerParameterfv, void,
                     (GLuint sampler, GLenum pname, const GLfloat* param), (sampler, pname, param))
 GLASSAY_ENTRY_POINT(glSamplerParameteriv, void, (GLuint sampler, GLenum pname, const GLint* param),
                     (sampler, pname, param))
+GLASSAY_ENTRY_POINT(glGetIntegerv, void, (GLenum pname, GLint* data), (pname, data))
+// Per feature
+#include "entry_points_cubemap.inc"
+#include "entry_points_aniso.inc"
+#include "entry_points_dot3.inc"
+#include "entry_points_stencil.inc"

@@ -8,9 +8,9 @@ namespace {
 
 using FamilyFn = std::span<const Fault> (*)();
 
-// One line per family file; later families (cubemap, aniso, dot3, stencil) go below.
+// One line per family file.
 constexpr FamilyFn kFamilies[] = {
-    &harness_faults,
+    &harness_faults, &cubemap_faults, &aniso_faults, &dot3_faults, &stencil_faults,
 };
 
 }  // namespace

@@ -48,6 +48,22 @@ void finish_before_read_pixels(Next<ep::glReadPixels> next, GLint x, GLint y, GL
     next(x, y, width, height, format, type, pixels);
 }
 
+// One unit in the last place, in both directions (v ^ 1 is v + 1 or v - 1, never out of range):
+// checks with precision bounds must absorb it. Only 8-bit color reads: stencil and depth values
+// are exact, and a harmless fault must not touch them.
+void readback_one_ulp(Next<ep::glReadPixels> next, GLint x, GLint y, GLsizei width, GLsizei height,
+                      GLenum format, GLenum type, void* pixels) {
+    next(x, y, width, height, format, type, pixels);
+    if (type != GL_UNSIGNED_BYTE || (format != GL_RGBA && format != GL_BGRA) || !pixels) return;
+    GLint alignment = 4;
+    if (auto get = next.real<ep::glGetIntegerv>()) get(GL_PACK_ALIGNMENT, &alignment);
+    const std::size_t row = static_cast<std::size_t>(width) * 4;
+    const std::size_t stride = (row + alignment - 1) / alignment * alignment;
+    auto* bytes = static_cast<unsigned char*>(pixels);
+    for (GLsizei r = 0; r < height; ++r)
+        for (std::size_t i = 0; i < row; ++i) bytes[r * stride + i] ^= 1;
+}
+
 }  // namespace
 
 std::span<const Fault> harness_faults() {
@@ -68,6 +84,7 @@ std::span<const Fault> harness_faults() {
     static const Hook markup_hooks[] = {hook<ep::glGetString>(&markup_renderer)};
     static const Hook suffix_hooks[] = {hook<ep::glGetString>(&harmless_renderer_suffix)};
     static const Hook finish_hooks[] = {hook<ep::glReadPixels>(&finish_before_read_pixels)};
+    static const Hook ulp_hooks[] = {hook<ep::glReadPixels>(&readback_one_ulp)};
 
     static const Fault faults[] = {
         {"crash-cube-face-upload",
@@ -83,6 +100,10 @@ std::span<const Fault> harness_faults() {
          suffix_hooks},
         {"harmless-extra-finish", "glReadPixels runs glFinish first; every check must pass",
          finish_hooks},
+        {"harmless-readback-ulp",
+         "glReadPixels of 8-bit RGBA moves every value by one unit in the last place (v ^ 1); "
+         "every check with a precision bound must pass",
+         ulp_hooks},
     };
     return faults;
 }

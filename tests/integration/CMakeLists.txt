@@ -1,14 +1,17 @@
 # The glassay binary end to end: real drivers, injected faults, exit codes.
+add_library(glassay_it_support STATIC glassay_process.cpp)
+target_include_directories(glassay_it_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(glassay_it_support PUBLIC glassay_reports GTest::gtest)
+target_compile_definitions(glassay_it_support PRIVATE
+  GLASSAY_BINARY="$<TARGET_FILE:glassay>"
+  GLASSAY_FAULT_INJECTOR="$<TARGET_FILE:glassay_fault_injector>")
+add_dependencies(glassay_it_support glassay glassay_fault_injector)
+
 add_executable(glassay_integration_tests
-  glassay_process.cpp
   test_run.cpp
   test_faults.cpp
   test_exit_codes.cpp)
-target_link_libraries(glassay_integration_tests PRIVATE glassay_reports GTest::gtest_main)
-target_compile_definitions(glassay_integration_tests PRIVATE
-  GLASSAY_BINARY="$<TARGET_FILE:glassay>"
-  GLASSAY_FAULT_INJECTOR="$<TARGET_FILE:glassay_fault_injector>")
-add_dependencies(glassay_integration_tests glassay glassay_fault_injector)
+target_link_libraries(glassay_integration_tests PRIVATE glassay_it_support GTest::gtest_main)
 gtest_discover_tests(glassay_integration_tests TEST_PREFIX "integration."
   PROPERTIES TIMEOUT 120)
 
@@ -23,3 +26,7 @@ add_test(NAME browser.real_run_with_markup_renderer
   COMMAND ${GLASSAY_CHECK_REPORT_SCRIPT} ${markup_report})
 set_tests_properties(browser.real_run_with_markup_renderer PROPERTIES
   FIXTURES_REQUIRED markup_report TIMEOUT 120)
+
+foreach(feature cubemap aniso dot3 stencil)
+  add_subdirectory(${feature})
+endforeach()

@@ -60,8 +60,9 @@ TEST(Faults, MarkupInTheRendererStringIsDataNotCode) {
 
 TEST(Faults, HarmlessChangesKeepEveryCasePassing) {
     const auto dir = freshDir("harmless");
-    const Finished f = runGlassay({"run", "--out", dir.string()},
-                                  withFaults("harmless-renderer-suffix,harmless-extra-finish"));
+    const Finished f = runGlassay(
+        {"run", "--out", dir.string()},
+        withFaults("harmless-renderer-suffix,harmless-extra-finish,harmless-readback-ulp"));
     EXPECT_EQ(f.exitCode, 0) << f.out << f.err;
     const auto j = readJson(dir / "results.json");
     EXPECT_EQ(j["summary"]["fail"], 0);

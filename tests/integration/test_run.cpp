@@ -39,6 +39,8 @@ TEST(Run, TheWholeSuitePassesOnLlvmpipeAndWritesEveryOutput) {
     EXPECT_TRUE(std::filesystem::exists(dir / "index.html"));
     EXPECT_TRUE(std::filesystem::exists(dir / "junit.xml"));
     EXPECT_TRUE(std::filesystem::exists(dir / "cases/stencil.limits.clear_readback/actual.png"));
+    EXPECT_TRUE(
+        std::filesystem::exists(dir / "cases/stencil.limits.clear_readback/difference.exr"));
 }
 
 TEST(Run, WorkersInheritTheEnvironmentThatPicksTheDriver) {

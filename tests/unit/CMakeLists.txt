@@ -6,3 +6,7 @@ add_executable(glassay_unit_tests
   test_worker_process.cpp)
 target_link_libraries(glassay_unit_tests PRIVATE glassay_cli GTest::gtest_main)
 gtest_discover_tests(glassay_unit_tests TEST_PREFIX "unit.")
+
+foreach(feature cubemap aniso dot3 stencil)
+  add_subdirectory(${feature})
+endforeach()

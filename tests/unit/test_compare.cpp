@@ -36,3 +36,18 @@ TEST(CompareExact, IdenticalImagesAndShapeMismatch) {
 
 }  // namespace
 }  // namespace glassay::analysis
+
+namespace glassay::analysis {
+namespace {
+
+TEST(Difference, IsSignedPerChannel) {
+    Image8 a(2, 1, 1), b(2, 1, 1);
+    a.at(0, 0) = 3;
+    b.at(1, 0) = 5;
+    const ImageF d = difference(a, b);
+    EXPECT_EQ(d.at(0, 0), 3.0f);
+    EXPECT_EQ(d.at(1, 0), -5.0f);
+}
+
+}  // namespace
+}  // namespace glassay::analysis

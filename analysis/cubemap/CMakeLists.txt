@@ -1,0 +1,2 @@
+# cubemap metrics and comparisons: pure C++, no GL headers.
+target_sources(glassay_analysis PRIVATE)

@@ -1,0 +1,2 @@
+# dot3 metrics and comparisons: pure C++, no GL headers.
+target_sources(glassay_analysis PRIVATE)

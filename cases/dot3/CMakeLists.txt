@@ -1,0 +1,3 @@
+target_sources(glassay_cases PRIVATE
+  register.cpp
+  limits.cpp)

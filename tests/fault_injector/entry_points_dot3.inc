@@ -1,0 +1,2 @@
+// Entry points that only the dot3 faults wrap or call (same form as entry_points.inc). An entry
+// point is listed once across entry_points*.inc: check the others first.

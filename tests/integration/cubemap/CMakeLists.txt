@@ -1,0 +1,1 @@
+# cubemap cases end to end: each injected cubemap fault fails a cubemap case and nothing else.

@@ -1,0 +1,1 @@
+# Units of reference/aniso and analysis/aniso (and of helpers under cases/aniso).

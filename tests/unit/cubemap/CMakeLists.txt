@@ -1,0 +1,1 @@
+# Units of reference/cubemap and analysis/cubemap (and of helpers under cases/cubemap).

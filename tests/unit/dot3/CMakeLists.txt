@@ -1,0 +1,1 @@
+# Units of reference/dot3 and analysis/dot3 (and of helpers under cases/dot3).

@@ -1,0 +1,1 @@
+# Units of reference/stencil and analysis/stencil (and of helpers under cases/stencil).
