@@ -20,11 +20,16 @@ target_link_libraries(glassay_harness_core
 
 # Processes, the worker protocol, progress and the command line.
 add_library(glassay_cli STATIC
+  gate/lists.cpp
+  gate/judge.cpp
+  gate/shard.cpp
+  gate/merge.cpp
   runner/execute_case.cpp
   runner/worker_main.cpp
   runner/worker_process.cpp
   runner/progress.cpp
   runner/runner.cpp
   cli/cli.cpp
-  cli/info_text.cpp)
+  cli/info_text.cpp
+  cli/compare_command.cpp)
 target_link_libraries(glassay_cli PUBLIC glassay_harness_core glassay_cases CLI11::CLI11)

@@ -167,7 +167,8 @@ std::string quoteForMessage(std::string_view s, std::size_t maxChars) {
             break;
         }
         const char32_t cp = decodeNext(s, i);
-        appendUtf8(out, (cp < 0x20 || cp == 0x7F) ? U'?' : cp);
+        // C1 controls too: some terminals read U+009B as the start of an escape sequence.
+        appendUtf8(out, (cp < 0x20 || (cp >= 0x7F && cp < 0xA0)) ? U'?' : cp);
     }
     return out;
 }

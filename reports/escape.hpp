@@ -25,8 +25,8 @@ std::string escapeXmlAttribute(std::string_view s);
 // encoded too, the result can never be read as a URL with a scheme (javascript:, http:).
 std::string encodeUrlPath(std::string_view path);
 
-// One line for an error message: valid UTF-8, control characters shown as '?', at most
-// `maxChars` bytes (then "...").
+// One line for an error message: valid UTF-8, control characters (C0, DEL, C1) shown as '?', at
+// most `maxChars` bytes (then "...").
 std::string quoteForMessage(std::string_view s, std::size_t maxChars = 60);
 
 }  // namespace glassay::reports

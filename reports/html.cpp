@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "reports/escape.hpp"
+#include "reports/gate_text.hpp"
 #include "reports/html_parts.hpp"
 #include "reports/writers.hpp"
 
@@ -17,13 +18,6 @@ namespace {
 
 // Features in the order of the conformance matrix; features not listed follow alphabetically.
 constexpr std::string_view kKnownFeatures[] = {"cubemap", "aniso", "dot3", "stencil"};
-
-std::string makeNonce() {
-    std::random_device random;
-    std::string bytes;
-    for (int i = 0; i < 16; ++i) bytes += static_cast<char>(random() & 0xFF);
-    return OIIO::Strutil::base64_encode(bytes);
-}
 
 std::string orDash(std::string_view s) {
     return s.empty() ? "-" : escapeHtml(s);
@@ -47,13 +41,21 @@ void appendHead(std::string& out, const RunResults& r, const std::string& nonce)
 
 void appendBanner(std::string& out, const RunResults& r) {
     const std::map<Status, int> counts = r.summary();
-    const int failures =
-        counts.at(Status::Fail) + counts.at(Status::Crash) + counts.at(Status::Timeout);
+    const auto countIf = [&](auto predicate) {
+        int n = 0;
+        for (const auto& [status, count] : counts)
+            if (predicate(status)) n += count;
+        return n;
+    };
+    // The verdict is the gate's: the same statuses that make `glassay run` exit 1.
+    const int failures = countIf(isFailure);
     std::string_view verdict = "passed", statusClass = "pass";
     if (r.cases.empty()) {
         verdict = "no cases", statusClass = "skip";
     } else if (failures > 0) {
         verdict = "failed", statusClass = "fail";
+    } else if (countIf(isFlaky) > 0) {
+        verdict = "passed with flakes", statusClass = "flake";
     } else if (counts.at(Status::Warn) > 0) {
         verdict = "passed with warnings", statusClass = "warn";
     }
@@ -68,17 +70,19 @@ void appendBanner(std::string& out, const RunResults& r) {
 }
 
 void appendSummary(std::string& out, const RunResults& r,
-                   const std::vector<const CaseResult*>& ordered) {
+                   const std::vector<const CaseResult*>& ordered,
+                   const std::vector<Status>& statuses) {
     out += "<section class=\"panel\" id=\"summary\">\n<h2>Summary</h2>\n<div class=\"tiles\">";
     fmt::format_to(std::back_inserter(out),
                    "<div class=\"tile\"><span class=\"n\">{}</span><span class=\"label\">cases"
                    "</span></div>",
                    r.cases.size());
-    for (const auto& [status, count] : r.summary())
+    const std::map<Status, int> counts = r.summary();
+    for (const Status status : statuses)
         fmt::format_to(std::back_inserter(out),
                        "<div class=\"tile status-{0}{1}\"><span class=\"n\">{2}</span>"
                        "<span class=\"label\">{0}</span></div>",
-                       toString(status), count == 0 ? " zero" : "", count);
+                       toString(status), counts.at(status) == 0 ? " zero" : "", counts.at(status));
     fmt::format_to(std::back_inserter(out),
                    "<div class=\"tile\"><span class=\"n\">{}</span><span class=\"label\">duration"
                    "</span></div></div>\n<dl class=\"facts\">",
@@ -111,11 +115,11 @@ std::vector<std::string> matrixFeatures(const RunResults& r) {
     return features;
 }
 
-void appendMatrix(std::string& out, const RunResults& r) {
+void appendMatrix(std::string& out, const RunResults& r, const std::vector<Status>& statuses) {
     out +=
         "<section class=\"panel\" id=\"matrix\">\n<h2>Conformance matrix</h2>\n"
         "<table class=\"matrix\"><thead><tr><th>Feature</th>";
-    for (const Status s : kAllStatuses)
+    for (const Status s : statuses)
         fmt::format_to(std::back_inserter(out), "<th>{}</th>", toString(s));
     out += "<th>total</th></tr></thead>\n<tbody>\n";
     for (const std::string& feature : matrixFeatures(r)) {
@@ -127,7 +131,7 @@ void appendMatrix(std::string& out, const RunResults& r) {
             ++total;
         }
         fmt::format_to(std::back_inserter(out), "<tr><th>{}</th>", orDash(feature));
-        for (const Status s : kAllStatuses) {
+        for (const Status s : statuses) {
             const int n = counts[s];
             if (n == 0)
                 out += "<td class=\"zero\">0</td>";
@@ -139,6 +143,42 @@ void appendMatrix(std::string& out, const RunResults& r) {
                        total == 0 ? " zero" : "", total == 0 ? "not run" : std::to_string(total));
     }
     out += "</tbody></table>\n</section>\n";
+}
+
+// A field of a shard's environment as text; "" when absent or not a string or number, since the
+// shards' entries are copied verbatim from their results.json files.
+std::string shardField(const nlohmann::json& shard, std::string_view key) {
+    const auto it = shard.find(key);
+    if (it == shard.end()) return "";
+    if (it->is_string()) return it->get<std::string>();
+    if (it->is_number()) return html::formatNumber(it->get<double>());
+    return "";
+}
+
+// A merged report: which machines ran which part, so a surprise can be traced to one shard.
+void appendShards(std::string& out, const nlohmann::json& shards) {
+    if (!shards.is_array() || shards.empty()) return;
+    fmt::format_to(std::back_inserter(out),
+                   "<h3 class=\"sub\">Shards ({})</h3>\n<table class=\"shards\"><thead><tr>"
+                   "<th>shard</th><th>renderer</th><th>GL version</th><th>glassay</th>"
+                   "<th>host</th><th>started</th><th>duration</th></tr></thead><tbody>\n",
+                   shards.size());
+    for (std::size_t i = 0; i < shards.size(); ++i) {
+        const nlohmann::json& s = shards[i].is_object() ? shards[i] : nlohmann::json::object();
+        const std::string shard = shardField(s, "shard");
+        const auto duration = s.find("duration_s");
+        fmt::format_to(std::back_inserter(out),
+                       "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>"
+                       "<td>{}</td></tr>\n",
+                       shard.empty() ? std::to_string(i + 1) : escapeHtml(shard),
+                       orDash(shardField(s, "gl_renderer")), orDash(shardField(s, "gl_version")),
+                       orDash(shardField(s, "glassay_version")), orDash(shardField(s, "host")),
+                       orDash(shardField(s, "started")),
+                       duration != s.end() && duration->is_number()
+                           ? html::formatSeconds(duration->get<double>())
+                           : "-");
+    }
+    out += "</tbody></table>\n";
 }
 
 void appendEnvironment(std::string& out, const Environment& e) {
@@ -174,23 +214,38 @@ void appendEnvironment(std::string& out, const Environment& e) {
                    extensions.size());
     for (const std::string& ext : extensions)
         fmt::format_to(std::back_inserter(out), "<li><code>{}</code></li>", escapeHtml(ext));
-    out += "</ul></details>\n</section>\n";
+    out += "</ul></details>\n";
+    appendShards(out, e.shards);
+    out += "</section>\n";
 }
 
 }  // namespace
 
+namespace html {
+
+std::string makeNonce() {
+    std::random_device random;
+    std::string bytes;
+    for (int i = 0; i < 16; ++i) bytes += static_cast<char>(random() & 0xFF);
+    return OIIO::Strutil::base64_encode(bytes);
+}
+
+}  // namespace html
+
 std::string renderHtml(const RunResults& r, const std::filesystem::path& dir) {
-    const std::string nonce = makeNonce();
+    const std::string nonce = html::makeNonce();
     const std::vector<const CaseResult*> ordered = html::casesInReportOrder(r);
+    const std::vector<Status> statuses = html::shownStatuses(r);
     std::string out;
     appendHead(out, r, nonce);
     out += "<body>\n";
     appendBanner(out, r);
     out += "<main>\n";
-    appendSummary(out, r, ordered);
-    appendMatrix(out, r);
+    html::appendGate(out, r, ordered);
+    appendSummary(out, r, ordered, statuses);
+    appendMatrix(out, r, statuses);
     appendEnvironment(out, r.environment);
-    html::appendCases(out, ordered, dir);
+    html::appendCases(out, ordered, dir, statuses);
     fmt::format_to(std::back_inserter(out),
                    "</main>\n<footer>glassay {} &middot; <a href=\"results.json\">results.json</a> "
                    "&middot; <a href=\"junit.xml\">junit.xml</a></footer>\n"

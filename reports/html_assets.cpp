@@ -1,6 +1,8 @@
 // The style sheet and script of index.html, inlined so the report opens offline as one file.
 // The script reads everything from the DOM: no data is embedded in it, so nothing from a driver
 // or a results file can ever reach script context.
+#include <string>
+
 #include "reports/html_parts.hpp"
 
 namespace glassay::reports::html {
@@ -13,6 +15,12 @@ std::string_view styleSheet() {
   --pass: #1a7f37; --pass-bg: #dcf5e3; --fail: #cf222e; --fail-bg: #ffe6e4;
   --crash: #7a1f7f; --crash-bg: #f5e4f6; --timeout: #c45500; --timeout-bg: #ffeedd;
   --warn: #9a6700; --warn-bg: #fff4c2; --skip: #6e7781; --skip-bg: #eceff2;
+  /* The gate's statuses: expected failures muted (known, not news), an unexpected pass bright
+     teal (it fails the gate, but is good news), flakes amber and striped so that they never
+     read as warn or timeout. */
+  --expected_fail: #8e6464; --expected_fail-bg: #f2eaea;
+  --unexpected_pass: #00838f; --unexpected_pass-bg: #d9f4f6;
+  --known_flake: #a47a1c; --known_flake-bg: #f8eed6; --flake: #e39400; --flake-bg: #fff1d6;
 }
 * { box-sizing: border-box; }
 [hidden] { display: none !important; }
@@ -120,8 +128,44 @@ img.artifact {
 .badge {
   display: inline-block; min-width: 58px; text-align: center; padding: 1px 8px;
   border-radius: 10px; font-size: 12px; font-weight: 600; text-transform: uppercase; color: #fff;
+  white-space: nowrap;
 }
 .empty { color: var(--muted); }
+.gate-verdict {
+  margin: 0 0 12px; padding: 8px 12px; border-radius: 6px; font-weight: 600;
+  background: var(--status-bg); color: var(--status); border-left: 5px solid var(--status);
+}
+.gate-group { margin-top: 16px; }
+.gate-group h3 { font-size: 14px; display: inline; }
+.gate-group .count { color: var(--muted); font-weight: 400; }
+.gate-note { color: var(--muted); margin: 2px 0 8px; }
+.gate-flakes {
+  border: 2px solid var(--flake); border-radius: 8px; padding: 10px 14px;
+  background: var(--flake-bg);
+}
+.gate-list { list-style: none; padding: 0; margin: 0; }
+.gate-item {
+  padding: 6px 10px; margin-bottom: 6px; border-left: 4px solid var(--status);
+  border-radius: 4px; background: var(--status-bg); overflow-wrap: anywhere;
+}
+.gate-flakes .gate-item { background: var(--panel); }
+.gate-list.compact .gate-item { background: none; padding: 2px 8px; margin-bottom: 2px; }
+.gate-id { font-family: ui-monospace, "DejaVu Sans Mono", monospace; font-weight: 600; }
+.gate-why { margin-top: 2px; }
+.gate-baseline, .gate-message { color: var(--muted); font-size: 12.5px; }
+.gate-rest > summary { margin-bottom: 6px; }
+.gate-box {
+  margin: 0 0 12px; padding: 8px 10px; border: 1px solid var(--border); border-radius: 6px;
+  border-left: 4px solid var(--status, var(--border));
+}
+.gate-box p { margin: 0 0 4px; overflow-wrap: anywhere; }
+.attempts { margin-top: 6px; }
+.attempts caption { text-align: left; font-weight: 600; color: var(--muted); font-size: 12px;
+  text-transform: uppercase; padding-bottom: 2px; }
+.attempts td:last-child { overflow-wrap: anywhere; }
+.gate-setup { margin-bottom: 8px; }
+ul.plain { list-style: none; padding: 0; margin: 0; }
+.shards td { overflow-wrap: anywhere; }
 footer { text-align: center; color: var(--muted); padding: 0 0 30px; }
 .status-pass { --status: var(--pass); --status-bg: var(--pass-bg); }
 .status-fail { --status: var(--fail); --status-bg: var(--fail-bg); }
@@ -129,14 +173,27 @@ footer { text-align: center; color: var(--muted); padding: 0 0 30px; }
 .status-timeout { --status: var(--timeout); --status-bg: var(--timeout-bg); }
 .status-warn { --status: var(--warn); --status-bg: var(--warn-bg); }
 .status-skip { --status: var(--skip); --status-bg: var(--skip-bg); }
+.status-expected_fail { --status: var(--expected_fail); --status-bg: var(--expected_fail-bg); }
+.status-unexpected_pass {
+  --status: var(--unexpected_pass); --status-bg: var(--unexpected_pass-bg); }
+.status-known_flake { --status: var(--known_flake); --status-bg: var(--known_flake-bg); }
+.status-flake { --status: var(--flake); --status-bg: var(--flake-bg); }
 .badge, .verdict { background: var(--status, var(--skip)); }
+.badge.status-flake, .badge.status-known_flake, .verdict.status-flake {
+  background: repeating-linear-gradient(135deg, var(--status) 0 6px, #00000026 6px 9px),
+  var(--status);
+}
+.badge.status-flake, .verdict.status-flake { color: #2b1a00; }
+.case.status-flake, .case.status-known_flake { border-left-style: dashed; }
 .tile, .case { border-left-color: var(--status, var(--border)); }
 .matrix td.count { background: var(--status-bg); color: var(--status); font-weight: 600; }
 )css";
 }
 
-std::string_view script() {
-    return R"js(
+namespace {
+
+// First, so that an error anywhere later is recorded on <body> for the browser test to see.
+constexpr std::string_view kOnError = R"js(
 window.onerror = function (message, source, line, column) {
   var body = document.body;
   var entry = String(message) + (line ? ' (line ' + line + ':' + column + ')' : '');
@@ -144,11 +201,11 @@ window.onerror = function (message, source, line, column) {
       ? body.dataset.scriptErrors + ' | ' + entry : entry;
   return false;
 };
-(function () {
-  'use strict';
-  var ZOOMS = [1, 2, 4, 8];
-  var cases = Array.prototype.slice.call(document.querySelectorAll('details.case'));
+)js";
 
+// Per image group: the zoom buttons pick a level, a click on an image steps to the next one.
+constexpr std::string_view kZoom = R"js(
+  var ZOOMS = [1, 2, 4, 8];
   function setZoom(images, zoom) {
     images.dataset.zoom = String(zoom);
     images.querySelectorAll('img.artifact').forEach(function (img) {
@@ -159,8 +216,6 @@ window.onerror = function (message, source, line, column) {
       button.setAttribute('aria-pressed', String(Number(button.dataset.zoom) === zoom));
     });
   }
-
-  // Per case: the zoom buttons pick a level, a click on an image steps to the next one.
   document.querySelectorAll('.images').forEach(function (images) {
     images.dataset.initialZoom = images.dataset.zoom || '1';
     setZoom(images, Number(images.dataset.initialZoom));
@@ -174,7 +229,10 @@ window.onerror = function (message, source, line, column) {
       }
     });
   });
+)js";
 
+constexpr std::string_view kIndex = R"js(
+  var cases = Array.prototype.slice.call(document.querySelectorAll('details.case'));
   var toolbar = document.getElementById('toolbar');
   var text = document.getElementById('filter-text');
   var statusBoxes = Array.prototype.slice.call(toolbar.querySelectorAll('input[data-status]'));
@@ -209,11 +267,38 @@ window.onerror = function (message, source, line, column) {
     cases.forEach(function (item) { item.open = false; });
   });
 
+  // A link from the gate's view opens the case it points at, even when collapsed or filtered.
+  function openTarget() {
+    var target = location.hash ? document.getElementById(location.hash.slice(1)) : null;
+    if (target && target.matches('details.case')) {
+      target.hidden = false;
+      target.open = true;
+    }
+  }
+  window.addEventListener('hashchange', openTarget);
+
   applyFilter();
+  openTarget();
   toolbar.hidden = false;
+)js";
+
+constexpr std::string_view kReady = R"js(
   document.body.dataset.ready = '1';
 })();
 )js";
+
+}  // namespace
+
+std::string_view script() {
+    static const std::string text = std::string(kOnError) + "(function () {\n  'use strict';" +
+                                    std::string(kZoom) + std::string(kIndex) + std::string(kReady);
+    return text;
+}
+
+std::string_view compareScript() {
+    static const std::string text = std::string(kOnError) + "(function () {\n  'use strict';" +
+                                    std::string(kZoom) + std::string(kReady);
+    return text;
 }
 
 }  // namespace glassay::reports::html

@@ -1,7 +1,8 @@
 #pragma once
-// Pieces of index.html shared by html.cpp (run-level sections) and html_cases.cpp (the cases).
-// Internal to glassay_reports.
+// Pieces of index.html shared by html.cpp (run-level sections), html_gate.cpp (the gate's view),
+// html_cases.cpp (the cases) and the compare page (compare_html.cpp). Internal to glassay_reports.
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -10,20 +11,64 @@
 
 namespace glassay::reports::html {
 
-std::string_view styleSheet();  // html_assets.cpp
-std::string_view script();      // html_assets.cpp
+std::string_view styleSheet();     // html_assets.cpp
+std::string_view script();         // html_assets.cpp, index.html's
+std::string_view compareScript();  // html_assets.cpp, the compare page's (zoom only)
 
-// Failures (fail, crash, timeout) first, then warn, then the rest; stable within each group.
+// A fresh value for the Content-Security-Policy nonce of one page.
+std::string makeNonce();
+
+// The gate's view first: unexpected results (isFailure), then flakes, then expected failures,
+// then warn, then the rest; stable within each group.
 std::vector<const CaseResult*> casesInReportOrder(const RunResults& r);
 // The anchor of the i-th case in report order.
 std::string caseAnchor(std::size_t indexInReportOrder);
 
+// Statuses for the matrix columns, tiles and filter chips: the gate's own four only when some
+// case has one, so that a run without a gate reads as before.
+std::vector<Status> shownStatuses(const RunResults& r);
+
 std::string formatSeconds(double s);  // "12.3 ms", "4.56 s", "2 min 03 s"
 std::string formatNumber(double v);   // metric values; "NaN" and "inf" for non-finite values
+
+void appendStatusBadge(std::string& out, Status s);
+// The gate's sentence and baseline entry of a case, and its attempts as a table when it ran
+// more than once; nothing for a case the gate said nothing about.
+void appendGateDetails(std::string& out, const CaseResult& c);
+
+// <section id="gate">: the cases grouped as the gate sees them, each linking to its block.
+void appendGate(std::string& out, const RunResults& r,
+                const std::vector<const CaseResult*>& ordered);
 
 // <section id="cases">: toolbar and one <details class="case"> per case, images embedded from
 // `dir` (the report directory the artifact paths are relative to).
 void appendCases(std::string& out, const std::vector<const CaseResult*>& ordered,
-                 const std::filesystem::path& dir);
+                 const std::filesystem::path& dir, const std::vector<Status>& statuses);
+
+// ---- images (html_images.cpp) ----------------------------------------------------------------
+
+struct Png {
+    std::string bytes;
+    int width = 0, height = 0;
+};
+// The file's bytes and size when it is a real PNG of a size worth embedding; nullopt otherwise.
+std::optional<Png> loadPng(const std::filesystem::path& file);
+// Case-insensitive: "actual.PNG" is a PNG too. `suffix` is lower case.
+bool endsWith(std::string_view s, std::string_view suffix);
+// Position of an artifact name in the order a reader compares images (actual, expected, ...).
+int imageRank(std::string_view name);
+// Small renders are hard to see at 1x: the largest zoom that keeps them within 256 px.
+int initialZoom(int largestSide);
+
+// A PNG artifact to show: loaded, or a placeholder naming the file (linked when `link`, i.e.
+// when `relative` resolves from the page).
+struct Figure {
+    std::string name, relative;
+    std::optional<Png> png;
+    bool link = true;
+};
+void appendFigure(std::string& out, const Figure& f, int zoom);
+// <div class="images">, its zoom buttons and the figures, all at the same initial zoom.
+void appendFigures(std::string& out, const std::vector<Figure>& figures);
 
 }  // namespace glassay::reports::html

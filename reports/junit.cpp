@@ -1,11 +1,13 @@
 // junit.xml for CI dashboards: one <testsuite> named "glassay", one <testcase> per case.
-// fail, crash and timeout are all <failure>s (type tells them apart); warn passes and carries its
-// message in <system-out>; skip is <skipped>.
+// What fails the gate is a <failure> (type tells fail, crash, timeout and unexpected_pass apart);
+// warn, expected_fail, known_flake and flake pass and carry their message and the gate's reason
+// in <system-out>; skip is <skipped>.
 #include <cmath>
 
 #include <fmt/format.h>
 
 #include "reports/escape.hpp"
+#include "reports/gate_text.hpp"
 #include "reports/writers.hpp"
 
 namespace glassay::reports {
@@ -34,25 +36,58 @@ void appendProperties(std::string& out, const Environment& e) {
     out += "    </properties>\n";
 }
 
+// Every attempt, one per line, for a case that ran more than once: a CI dashboard shows only
+// this file, and a flake is explained by its attempts.
+std::string attemptLines(const CaseResult& c) {
+    if (c.attempts.size() <= 1) return "";
+    std::string out = "\nattempts:";
+    for (std::size_t i = 0; i < c.attempts.size(); ++i) {
+        const Attempt& a = c.attempts[i];
+        fmt::format_to(std::back_inserter(out), "\n  {}: {} ({} s){}{}", i + 1, toString(a.status),
+                       seconds(a.duration_s), a.message.empty() ? "" : ": ", firstLine(a.message));
+    }
+    return out;
+}
+
+// What a reader of the dashboard must do about an unexpected pass: the baseline is kept true,
+// so the line that lists the case has to go.
+std::string unexpectedPassMessage(const CaseResult& c) {
+    return fmt::format("{} passed, but the baseline lists it{}: remove that line from the baseline",
+                       c.id, c.baseline.empty() ? "" : " as " + c.baseline);
+}
+
 void appendTestcase(std::string& out, const CaseResult& c) {
     fmt::format_to(std::back_inserter(out),
                    "    <testcase classname=\"glassay.{}\" name=\"{}\" time=\"{}\"",
                    escapeXmlAttribute(c.feature), escapeXmlAttribute(c.id), seconds(c.duration_s));
     // An empty message would leave a dashboard with nothing to show; the status is the next best.
     const std::string message = c.message.empty() ? std::string(toString(c.status)) : c.message;
-    if (isFailure(c.status)) {
+    // The gate's sentence says why this testcase passes or fails; absent for a plain run.
+    const std::string gate = c.gate.empty() ? "" : "\ngate: " + c.gate;
+    if (c.status == Status::UnexpectedPass) {
+        const std::string headline = unexpectedPassMessage(c);
+        fmt::format_to(std::back_inserter(out),
+                       ">\n      <failure type=\"{}\" message=\"{}\">{}</failure>\n"
+                       "    </testcase>\n",
+                       toString(c.status), escapeXmlAttribute(headline),
+                       escapeXmlText(headline + gate + "\n" + message + attemptLines(c)));
+    } else if (isFailure(c.status)) {
+        const std::string details = gate + attemptLines(c);
         fmt::format_to(
             std::back_inserter(out),
             ">\n      <failure type=\"{}\" message=\"{}\">{}</failure>\n    </testcase>\n",
-            toString(c.status), escapeXmlAttribute(message), escapeXmlText(message));
+            toString(c.status), escapeXmlAttribute(message), escapeXmlText(message + details));
     } else if (c.status == Status::Skip) {
         fmt::format_to(std::back_inserter(out),
                        ">\n      <skipped message=\"{}\"/>\n    </testcase>\n",
                        escapeXmlAttribute(message));
-    } else if (c.status == Status::Warn) {
-        fmt::format_to(std::back_inserter(out),
-                       ">\n      <system-out>warn: {}</system-out>\n    </testcase>\n",
-                       escapeXmlText(message));
+    } else if (c.status == Status::Warn || isGateStatus(c.status)) {
+        // expected_fail, known_flake and flake pass: the gate accepted them, and says why.
+        const std::string why = isGateStatus(c.status) ? "\ngate: " + gateSentence(c) : gate;
+        const std::string baseline = c.baseline.empty() ? "" : "\nbaseline: " + c.baseline;
+        fmt::format_to(
+            std::back_inserter(out), ">\n      <system-out>{}: {}</system-out>\n    </testcase>\n",
+            toString(c.status), escapeXmlText(message + why + baseline + attemptLines(c)));
     } else {
         out += "/>\n";
     }
@@ -62,8 +97,9 @@ void appendTestcase(std::string& out, const CaseResult& c) {
 
 std::string renderJunit(const RunResults& r) {
     const std::map<Status, int> counts = r.summary();
-    const int failures =
-        counts.at(Status::Fail) + counts.at(Status::Crash) + counts.at(Status::Timeout);
+    int failures = 0;  // the gate's failures: unexpected_pass is one too
+    for (const auto& [status, count] : counts)
+        if (isFailure(status)) failures += count;
     const auto tests = r.cases.size();
     const int skipped = counts.at(Status::Skip);
     const std::string time = seconds(r.environment.duration_s);

@@ -28,6 +28,14 @@ std::string_view toString(Status s) {
             return "crash";
         case Status::Timeout:
             return "timeout";
+        case Status::ExpectedFail:
+            return "expected_fail";
+        case Status::UnexpectedPass:
+            return "unexpected_pass";
+        case Status::KnownFlake:
+            return "known_flake";
+        case Status::Flake:
+            return "flake";
     }
     return "unknown";
 }
@@ -40,7 +48,12 @@ std::optional<Status> statusFromString(std::string_view s) {
 }
 
 bool isFailure(Status s) {
-    return s == Status::Fail || s == Status::Crash || s == Status::Timeout;
+    return s == Status::Fail || s == Status::Crash || s == Status::Timeout ||
+           s == Status::UnexpectedPass;
+}
+
+bool isTimeMetric(std::string_view name) {
+    return name.ends_with("_s") || name.ends_with("_ms");
 }
 
 std::map<Status, int> RunResults::summary() const {
@@ -71,6 +84,11 @@ json stringMapToJson(const std::map<std::string, std::string>& m) {
 json toJson(const CaseResult& c) {
     json metrics = json::object();
     for (const auto& [name, value] : c.metrics) metrics[toValidUtf8(name)] = finiteOrNull(value);
+    json attempts = json::array();
+    for (const Attempt& a : c.attempts)
+        attempts.push_back({{"status", toString(a.status)},
+                            {"message", toValidUtf8(a.message)},
+                            {"duration_s", finiteOrNull(a.duration_s)}});
     return {
         {"id", toValidUtf8(c.id)},
         {"feature", toValidUtf8(c.feature)},
@@ -87,6 +105,9 @@ json toJson(const CaseResult& c) {
         {"metrics", std::move(metrics)},
         {"info", stringMapToJson(c.info)},
         {"artifacts", stringMapToJson(c.artifacts)},
+        {"baseline", toValidUtf8(c.baseline)},
+        {"attempts", std::move(attempts)},
+        {"gate", toValidUtf8(c.gate)},
     };
 }
 
@@ -105,6 +126,7 @@ json toJson(const Environment& e) {
         {"glassay_version", toValidUtf8(e.glassay_version)},
         {"started", toValidUtf8(e.started)},
         {"duration_s", finiteOrNull(e.duration_s)},
+        {"shards", e.shards.is_array() ? e.shards : json::array()},
     };
 }
 
@@ -114,9 +136,8 @@ json toJson(const RunResults& r) {
     json cases = json::array();
     for (const CaseResult& c : r.cases) cases.push_back(toJson(c));
     return {
-        {"schema", kResultsSchema},
-        {"environment", toJson(r.environment)},
-        {"summary", std::move(summary)},
+        {"schema", kResultsSchema},      {"environment", toJson(r.environment)},
+        {"summary", std::move(summary)}, {"gate", r.gate.is_object() ? r.gate : json::object()},
         {"cases", std::move(cases)},
     };
 }
@@ -179,17 +200,21 @@ std::map<std::string, std::string> stringMapField(const json& object, std::strin
     return out;
 }
 
+Status parseStatus(const json& object, const std::string& path) {
+    const std::string status = stringField(object, "status", path);
+    const std::optional<Status> parsed = statusFromString(status);
+    if (!parsed)
+        fail(join(path, "status"), fmt::format("unknown status '{}'", quoteForMessage(status)));
+    return *parsed;
+}
+
 CaseResult parseCase(const json& j, const std::string& path) {
     expectObject(j, path);
     CaseResult c;
     c.id = stringField(j, "id", path);
     c.feature = stringField(j, "feature", path);
     c.description = stringField(j, "description", path);
-    const std::string status = stringField(j, "status", path);
-    const std::optional<Status> parsed = statusFromString(status);
-    if (!parsed)
-        fail(join(path, "status"), fmt::format("unknown status '{}'", quoteForMessage(status)));
-    c.status = *parsed;
+    c.status = parseStatus(j, path);
     c.message = stringField(j, "message", path);
     c.duration_s = numberField(j, "duration_s", path);
 
@@ -206,6 +231,24 @@ CaseResult parseCase(const json& j, const std::string& path) {
         c.metrics[name] = readNumber(value, join(metricsPath, quoteForMessage(name)));
     c.info = stringMapField(j, "info", path);
     c.artifacts = stringMapField(j, "artifacts", path);
+    // The gate's fields arrived after the first files were written: absent means "no gate".
+    if (j.contains("baseline")) c.baseline = stringField(j, "baseline", path);
+    if (j.contains("gate")) c.gate = stringField(j, "gate", path);
+    if (j.contains("attempts")) {
+        const json& attempts = member(j, "attempts", path);
+        const std::string attemptsPath = join(path, "attempts");
+        if (!attempts.is_array())
+            fail(attemptsPath, fmt::format("expected an array, got {}", attempts.type_name()));
+        for (std::size_t i = 0; i < attempts.size(); ++i) {
+            const std::string p = fmt::format("{}[{}]", attemptsPath, i);
+            expectObject(attempts[i], p);
+            Attempt a;
+            a.status = parseStatus(attempts[i], p);
+            a.message = stringField(attempts[i], "message", p);
+            a.duration_s = numberField(attempts[i], "duration_s", p);
+            c.attempts.push_back(std::move(a));
+        }
+    }
     return c;
 }
 
@@ -230,6 +273,10 @@ Environment parseEnvironment(const json& j, const std::string& path) {
     e.glassay_version = stringField(j, "glassay_version", path);
     e.started = stringField(j, "started", path);
     e.duration_s = numberField(j, "duration_s", path);
+    if (j.contains("shards")) {
+        e.shards = member(j, "shards", path);
+        if (!e.shards.is_array()) fail(join(path, "shards"), "expected an array");
+    }
     return e;
 }
 
@@ -254,6 +301,7 @@ RunResults resultsFromJson(const json& j) {
     r.environment = parseEnvironment(member(j, "environment", ""), "environment");
     // The summary is derived from the cases, so its stored counts are not read back.
     objectField(j, "summary", "");
+    if (j.contains("gate")) r.gate = objectField(j, "gate", "");
     const json& cases = member(j, "cases", "");
     if (!cases.is_array())
         fail("cases", fmt::format("expected an array, got {}", cases.type_name()));

@@ -3,8 +3,6 @@
 # prints where the report is. Extra arguments go to `glassay run` (e.g. --out DIR).
 set -euo pipefail
 GLASSAY_ROOT=$(cd "$(dirname "$0")/.." && pwd)
-. "$GLASSAY_ROOT/scripts/deps.sh"
-glassay_install_missing $GLASSAY_BUILD_PACKAGES
-glassay_build "$GLASSAY_ROOT/build" -DGLASSAY_BUILD_TESTS=OFF
+"$GLASSAY_ROOT/scripts/build.sh"
 export GALLIUM_DRIVER=${GALLIUM_DRIVER:-llvmpipe}
 exec "$GLASSAY_ROOT/build/glassay" run --backend osmesa "$@"

@@ -1,2 +1,3 @@
 # cubemap metrics and comparisons: pure C++, no GL headers.
-target_sources(glassay_analysis PRIVATE)
+target_sources(glassay_analysis PRIVATE
+  cube_samples.cpp)

@@ -1,2 +1,4 @@
 # stencil metrics and comparisons: pure C++, no GL headers.
-target_sources(glassay_analysis PRIVATE)
+target_sources(glassay_analysis PRIVATE
+  stencil_compare.cpp
+  blend_compare.cpp)

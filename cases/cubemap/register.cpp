@@ -2,8 +2,16 @@
 
 namespace glassay::cases {
 
+// Groups other than limits are declared here: cases/all_cases.hpp belongs to the harness.
+void addCubemapExplicit(Registry& r);
+void addCubemapTexgen(Registry& r);
+void addCubemapCompleteness(Registry& r);
+
 void addCubemap(Registry& r) {
     addCubemapLimits(r);
+    addCubemapExplicit(r);
+    addCubemapTexgen(r);
+    addCubemapCompleteness(r);
 }
 
 }  // namespace glassay::cases

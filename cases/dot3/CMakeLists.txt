@@ -1,3 +1,10 @@
 target_sources(glassay_cases PRIVATE
   register.cpp
-  limits.cpp)
+  limits.cpp
+  combine_gl.cpp
+  judge.cpp
+  lattice_textures.cpp
+  token_sets.cpp
+  pipeline.cpp
+  lattice.cpp
+  state.cpp)

@@ -1,3 +1,7 @@
 target_sources(glassay_cases PRIVATE
   register.cpp
-  limits.cpp)
+  limits.cpp
+  volume_draw.cpp
+  shadow_case.cpp
+  volume_cases.cpp
+  shade_cases.cpp)

@@ -1,9 +1,12 @@
 #include "cases/all_cases.hpp"
+#include "cases/stencil/volume_cases.hpp"
 
 namespace glassay::cases {
 
 void addStencil(Registry& r) {
     addStencilLimits(r);
+    addStencilVolumes(r);
+    addStencilShading(r);
 }
 
 }  // namespace glassay::cases

@@ -11,7 +11,11 @@
 #include <CLI/CLI.hpp>
 
 #include "cases/all_cases.hpp"
+#include "harness/cli/compare_command.hpp"
 #include "harness/cli/info_text.hpp"
+#include "harness/gate/lists.hpp"
+#include "harness/gate/merge.hpp"
+#include "harness/gate/shard.hpp"
 #include "harness/runner/runner.hpp"
 #include "harness/runner/worker_main.hpp"
 #include "harness/version.hpp"
@@ -94,10 +98,41 @@ int main(int argc, char** argv) {
         ->check(CLI::PositiveNumber)
         ->capture_default_str();
     run->add_option("--size", size, "Framebuffer size, WIDTHxHEIGHT")->capture_default_str();
+    std::string baselineFile, skipsFile, flakesFile, shard;
+    run->add_option("--baseline", baselineFile,
+                    "Known failures: lines case-id,Fail|Crash|Timeout|Warn");
+    run->add_option("--skips", skipsFile, "Cases not to run: one regular expression per line");
+    run->add_option("--flakes", flakesFile, "Known flaky cases: one regular expression per line");
+    run->add_option("--retries", runOpt.gate.retries,
+                    "Extra attempts, each in a fresh process, for an unexpected failure")
+        ->check(CLI::Range(0, 20))
+        ->capture_default_str();
+    run->add_option("--shard", shard,
+                    "Run the K-th of N interleaved parts (default: "
+                    "CI_NODE_INDEX/CI_NODE_TOTAL when set)");
 
     std::string reportDir;
     auto* report = app.add_subcommand("report", "Rebuild index.html and junit.xml of a report");
     report->add_option("DIR", reportDir, "Report directory holding results.json")->required();
+
+    std::string compareOld, compareNew, compareOut;
+    double threshold = 5;
+    auto* compare = app.add_subcommand("compare", "Compare two runs: regressions, fixes, drifts");
+    compare->add_option("OLD", compareOld, "results.json or its directory")->required();
+    compare->add_option("NEW", compareNew, "results.json or its directory")->required();
+    compare->add_option("--out", compareOut, "Write an HTML comparison into this directory");
+    compare->add_option("--threshold", threshold, "Metric drift worth reporting, in percent")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
+
+    gate::MergeOptions mergeOpt;
+    std::vector<std::string> mergeInputs;
+    std::string mergeOut;
+    auto* merge = app.add_subcommand("merge", "Combine shard reports into one");
+    merge->add_option("DIR", mergeInputs, "Shard report directories")->required();
+    merge->add_option("--out", mergeOut, "Merged report directory")->required();
+    merge->add_flag("--allow-mixed", mergeOpt.allowMixed,
+                    "Accept shards from different renderers, versions or glassay builds");
 
     runner::WorkerArgs workerArgs;
     auto* worker = app.add_subcommand("worker", "");  // internal: started by `run`
@@ -106,10 +141,11 @@ int main(int argc, char** argv) {
     worker->add_option("--out", outDir);
     worker->add_option("--size", size);
 
-    const std::set<std::string> commands = {"list", "info", "run", "report", "worker"};
+    const std::set<std::string> commands = {"list",    "info",  "run",   "report",
+                                            "compare", "merge", "worker"};
     if (argc > 1 && argv[1][0] != '-' && !commands.count(argv[1]))
-        return usageError(
-            fmt::format("unknown command '{}' (known: list, info, run, report)", argv[1]));
+        return usageError(fmt::format(
+            "unknown command '{}' (known: list, info, run, report, compare, merge)", argv[1]));
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -138,6 +174,17 @@ int main(int argc, char** argv) {
             std::printf("glassay: report: %s\n", (dir / "index.html").c_str());
             return 0;
         }
+        if (*compare) {
+            return compareCommand(
+                compareOld, compareNew,
+                compareOut.empty() ? std::nullopt : std::optional<std::string>(compareOut),
+                threshold);
+        }
+        if (*merge) {
+            for (const std::string& in : mergeInputs) mergeOpt.inputs.push_back(in);
+            mergeOpt.out = mergeOut;
+            return gate::mergeRuns(mergeOpt, registry);
+        }
         if (*worker) {
             workerArgs.backend = backendFlags.options();
             workerArgs.settings.outDir = outDir;
@@ -145,6 +192,20 @@ int main(int argc, char** argv) {
             return runner::workerMain(workerArgs, registry);
         }
         runOpt.backend = backendFlags.options();
+        // Every list is read before anything starts: a bad line stops the run here.
+        if (!baselineFile.empty()) {
+            runOpt.gate.baseline = gate::Baseline::read(baselineFile);
+            runOpt.gate.baselinePath = baselineFile;
+        }
+        if (!skipsFile.empty()) {
+            runOpt.gate.skips = gate::PatternList::read(skipsFile);
+            runOpt.gate.skipsPath = skipsFile;
+        }
+        if (!flakesFile.empty()) {
+            runOpt.gate.flakes = gate::PatternList::read(flakesFile);
+            runOpt.gate.flakesPath = flakesFile;
+        }
+        runOpt.shard = gate::chooseShard(shard);
         runOpt.settings.outDir = std::filesystem::absolute(outDir);
         parseSize(size, runOpt.settings);
         return runner::runSuite(runOpt, registry);
@@ -153,6 +214,8 @@ int main(int argc, char** argv) {
     } catch (const backend::BackendOptionError& e) {
         return usageError(e.what());
     } catch (const reports::ResultsError& e) {
+        return usageError(e.what());
+    } catch (const gate::InputError& e) {
         return usageError(e.what());
     } catch (const runner::NoContextError& e) {
         std::fprintf(stderr, "glassay: %s\n", e.what());

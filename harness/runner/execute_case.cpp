@@ -47,7 +47,8 @@ std::string unmetRequirement(const CaseInfo& info, const gl::Info& gl) {
                        gl.version.minor);
 }
 
-reports::CaseResult executeCase(const Case& c, backend::Backend& backend, const CaseSettings& s) {
+reports::CaseResult executeCase(const Case& c, backend::Backend& backend, const CaseSettings& s,
+                                int attempt) {
     const auto start = std::chrono::steady_clock::now();
     reports::CaseResult r;
     r.id = c.info.id;
@@ -59,9 +60,11 @@ reports::CaseResult executeCase(const Case& c, backend::Backend& backend, const 
         return r;
     };
 
+    const std::string prefix =
+        "cases/" + c.info.id + (attempt > 1 ? "/attempt-" + std::to_string(attempt) : "");
     // Artifacts of an earlier run into the same directory must not pass for this run's.
     std::error_code ec;
-    std::filesystem::remove_all(s.outDir / "cases" / c.info.id, ec);
+    std::filesystem::remove_all(s.outDir / prefix, ec);
 
     LoadedContext l;
     try {
@@ -77,7 +80,6 @@ reports::CaseResult executeCase(const Case& c, backend::Backend& backend, const 
         return finish();
     }
 
-    const std::string prefix = "cases/" + c.info.id;
     CaseContext ctx(l.api, l.info, s.width, s.height, (s.outDir / prefix).string(), prefix);
     std::optional<gl::CaseFramebuffer> fbo;
     {

@@ -14,7 +14,10 @@ struct CaseSettings {
     int width = 256, height = 256;
 };
 
-reports::CaseResult executeCase(const Case& c, backend::Backend& backend, const CaseSettings& s);
+// `attempt` 1 is the case's own run; a retry (2, 3, ...) keeps its artifacts apart, in
+// cases/<id>/attempt-<n>/, so that the first attempt's images survive it.
+reports::CaseResult executeCase(const Case& c, backend::Backend& backend, const CaseSettings& s,
+                                int attempt = 1);
 
 // Why the context cannot run the case ("needs GL 1.3 or GL_ARB_texture_cube_map; ..."), or
 // empty when one of its requirements holds.

@@ -11,7 +11,9 @@ std::string counts(const std::map<reports::Status, int>& c, bool all) {
     for (reports::Status st : reports::kAllStatuses) {
         auto it = c.find(st);
         const int n = it == c.end() ? 0 : it->second;
-        if (n == 0 && !all) continue;
+        // The gate's statuses appear only in runs that have them (a baseline, flakes, retries).
+        const bool gateStatus = st >= reports::Status::ExpectedFail;
+        if (n == 0 && (!all || gateStatus)) continue;
         s += fmt::format("{}{} {}", s.empty() ? "" : ", ", n, reports::toString(st));
     }
     return s;

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <csignal>
 #include <ctime>
+#include <deque>
 #include <fstream>
 #include <memory>
 #include <optional>
@@ -123,19 +124,39 @@ reports::Environment environmentFrom(const nlohmann::json& info) {
     return e;
 }
 
+reports::CaseResult blankResult(const Case& c) {
+    reports::CaseResult r;
+    r.id = c.info.id;
+    r.feature = c.feature();
+    r.description = c.info.description;
+    return r;
+}
+
 class SuiteRun {
   public:
     SuiteRun(const RunOptions& o, std::vector<const Case*> cases)
         : opt_(o),
           cases_(std::move(cases)),
+          attempts_(cases_.size()),
           results_(cases_.size()),
-          slots_(static_cast<std::size_t>(std::max(1, std::min<int>(o.jobs, cases_.size())))),
+          slots_(static_cast<std::size_t>(
+              std::max(1, std::min<int>(o.jobs, static_cast<int>(cases_.size()))))),
           progress_(stdout, isatty(STDOUT_FILENO), cases_.size()),
           command_(workerCommand(o.backend, o.settings)) {}
 
-    int run(std::unique_ptr<WorkerProcess> firstWorker, const nlohmann::json& info) {
+    int run(std::unique_ptr<WorkerProcess> firstWorker, const nlohmann::json& info,
+            nlohmann::json gate) {
         run_.environment = environmentFrom(info);
+        run_.gate = std::move(gate);
         slots_[0].proc = std::move(firstWorker);
+        for (std::size_t i = 0; i < cases_.size(); ++i) {
+            const auto* skip =
+                opt_.gate.skips ? opt_.gate.skips->match(cases_[i]->info.id) : nullptr;
+            if (skip)
+                record(i, gate::skippedByList(*skip, blankResult(*cases_[i])));
+            else
+                pending_.push_back({i, 1});
+        }
         writeResults();
         while (finished_ < cases_.size() && !gInterrupted) {
             dispatch();
@@ -144,6 +165,8 @@ class SuiteRun {
         for (Slot& s : slots_) s.proc.reset();
         const bool interrupted = finished_ < cases_.size();
         writeResults();
+        reports::writeFileAtomically(opt_.settings.outDir / "failures.txt",
+                                     gate::failuresTxt(run_));
         reports::writeHtml(opt_.settings.outDir, run_);
         reports::writeJunit(opt_.settings.outDir, run_);
         progress_.summary(run_, (opt_.settings.outDir / "index.html").string(), interrupted);
@@ -154,24 +177,36 @@ class SuiteRun {
     }
 
   private:
+    struct Work {
+        std::size_t index;  // into cases_
+        int attempt;        // 1 for the case's own run
+    };
     struct Slot {
         std::unique_ptr<WorkerProcess> proc;
-        std::optional<std::size_t> running;  // index into cases_
+        std::optional<Work> running;
+        bool used = false;  // has run a case: a retry needs a process that has not
         Clock::time_point deadline;
     };
 
     void dispatch() {
         for (Slot& s : slots_) {
-            if (s.running || next_ >= cases_.size()) continue;
-            if (!s.proc) s.proc = std::make_unique<WorkerProcess>(command_);
-            const std::size_t i = next_++;
-            s.running = i;
+            if (s.running || pending_.empty()) continue;
+            const Work w = pending_.front();
+            pending_.pop_front();
+            if (w.attempt > 1 && s.used) s.proc.reset();  // retries run in a fresh process
+            if (!s.proc) {
+                s.proc = std::make_unique<WorkerProcess>(command_);
+                s.used = false;
+            }
+            s.running = w;
+            s.used = true;
             s.deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                             std::chrono::duration<double>(opt_.timeoutS));
             s.proc->clearOutputTail();
-            progress_.started(cases_[i]->info.id);
+            const std::string& id = cases_[w.index]->info.id;
+            progress_.started(id);
             // A failed send means the worker is already gone; the pipe's EOF charges the case.
-            s.proc->send("run " + cases_[i]->info.id);
+            s.proc->send(fmt::format("run {} {}", id, w.attempt));
         }
     }
 
@@ -199,63 +234,73 @@ class SuiteRun {
             if (!s.running) continue;
             auto j = nlohmann::json::parse(line, nullptr, false);
             if (j.is_discarded() || !j.contains("result")) {
-                finish(s, died(s, reports::Status::Crash,
-                               "the worker answered with something that is not a result: " +
-                                   line.substr(0, 200)));
+                attemptDone(s, died(s, reports::Status::Crash,
+                                    "the worker answered with something that is not a result: " +
+                                        line.substr(0, 200)));
                 continue;
             }
             try {
-                finish(s, reports::caseFromJson(j["result"]));
+                attemptDone(s, reports::caseFromJson(j["result"]));
             } catch (const reports::ResultsError& e) {
-                finish(s, died(s, reports::Status::Crash, e.what()));
+                attemptDone(s, died(s, reports::Status::Crash, e.what()));
             }
         }
         if (s.proc->resultEof()) {
             const std::string how = s.proc->kill();
             if (s.running)
-                finish(s, died(s, reports::Status::Crash,
-                               fmt::format("the case's process {} while running it; {}", how,
-                                           tailForMessage(s.proc->outputTail()))));
+                attemptDone(s, died(s, reports::Status::Crash,
+                                    fmt::format("the case's process {} while running it; {}", how,
+                                                tailForMessage(s.proc->outputTail()))));
             s.proc.reset();
         } else if (s.running && Clock::now() >= s.deadline) {
             s.proc->kill();
-            finish(s, died(s, reports::Status::Timeout,
-                           fmt::format("no result after {} s (--timeout); the case's process "
-                                       "group was killed; {}",
-                                       opt_.timeoutS, tailForMessage(s.proc->outputTail()))));
+            attemptDone(s, died(s, reports::Status::Timeout,
+                                fmt::format("no result after {} s (--timeout); the case's "
+                                            "process group was killed; {}",
+                                            opt_.timeoutS, tailForMessage(s.proc->outputTail()))));
             s.proc.reset();
         }
     }
 
     // A result for the running case that the worker could not report itself.
     reports::CaseResult died(Slot& s, reports::Status status, std::string message) {
-        const Case& c = *cases_[*s.running];
-        reports::CaseResult r;
-        r.id = c.info.id;
-        r.feature = c.feature();
-        r.description = c.info.description;
+        const Work w = *s.running;
+        reports::CaseResult r = blankResult(*cases_[w.index]);
         r.status = status;
         r.message = std::move(message);
         r.duration_s =
             opt_.timeoutS - std::chrono::duration<double>(s.deadline - Clock::now()).count();
         const std::string& tail = s.proc->outputTail();
         if (!tail.empty()) {
-            const std::string rel = "cases/" + c.info.id + "/output.txt";
-            std::filesystem::create_directories(opt_.settings.outDir / "cases" / c.info.id);
-            reports::writeFileAtomically(opt_.settings.outDir / rel, tail);
-            r.artifacts["output"] = rel;
+            const std::string dir =
+                "cases/" + r.id + (w.attempt > 1 ? "/attempt-" + std::to_string(w.attempt) : "");
+            std::filesystem::create_directories(opt_.settings.outDir / dir);
+            reports::writeFileAtomically(opt_.settings.outDir / dir / "output.txt", tail);
+            r.artifacts["output"] = dir + "/output.txt";
         }
         return r;
     }
 
-    void finish(Slot& s, reports::CaseResult r) {
-        const std::size_t i = *s.running;
+    void attemptDone(Slot& s, reports::CaseResult r) {
+        const Work w = *s.running;
         s.running.reset();
-        if (r.id != cases_[i]->info.id) {
+        if (r.id != cases_[w.index]->info.id) {
+            s.running = w;
             r = died(s, reports::Status::Crash,
                      "the worker reported case '" + r.id + "' while running '" +
-                         cases_[i]->info.id + "'");
+                         cases_[w.index]->info.id + "'");
+            s.running.reset();
         }
+        std::vector<reports::CaseResult>& attempts = attempts_[w.index];
+        attempts.push_back(std::move(r));
+        if (gate::wantsRetry(opt_.gate, attempts)) {
+            pending_.push_front({w.index, w.attempt + 1});
+            return;
+        }
+        record(w.index, gate::judge(opt_.gate, attempts));
+    }
+
+    void record(std::size_t i, reports::CaseResult r) {
         progress_.finished(r);
         results_[i] = std::move(r);
         ++finished_;
@@ -273,14 +318,29 @@ class SuiteRun {
 
     const RunOptions& opt_;
     std::vector<const Case*> cases_;
-    std::vector<std::optional<reports::CaseResult>> results_;  // in registry order
+    std::vector<std::vector<reports::CaseResult>> attempts_;   // per case, in attempt order
+    std::vector<std::optional<reports::CaseResult>> results_;  // final, in registry order
+    std::deque<Work> pending_;                                 // retries go to the front
     std::vector<Slot> slots_;
     Progress progress_;
     std::vector<std::string> command_;
     reports::RunResults run_;
-    std::size_t next_ = 0, finished_ = 0;
+    std::size_t finished_ = 0;
     Clock::time_point started_ = Clock::now();
 };
+
+nlohmann::json describeGate(const RunOptions& o, const Registry& registry) {
+    nlohmann::json g = nlohmann::json::object();
+    if (o.gate.baseline) g["baseline"] = o.gate.baselinePath;
+    if (o.gate.skips) g["skips"] = o.gate.skipsPath;
+    if (o.gate.flakes) g["flakes"] = o.gate.flakesPath;
+    g["retries"] = o.gate.retries;
+    if (o.shard) g["shard"] = o.shard->text();
+    std::vector<std::string> ids;
+    for (const Case& c : registry.all()) ids.push_back(c.info.id);
+    g["stale"] = gate::staleEntries(o.gate, ids);
+    return g;
+}
 
 std::unique_ptr<WorkerProcess> startProbe(const backend::Options& b, const CaseSettings& s,
                                           double timeoutS, nlohmann::json& info) {
@@ -335,10 +395,15 @@ int runSuite(const RunOptions& o, const Registry& registry) {
     if (ec || !std::filesystem::is_directory(o.settings.outDir))
         throw UsageError("--out " + o.settings.outDir.string() + ": cannot create directory" +
                          (ec ? ": " + ec.message() : ""));
+    if (o.shard) cases = o.shard->pick(cases);
+    nlohmann::json gate = describeGate(o, registry);
+    for (const auto& stale : gate["stale"])
+        std::printf("glassay: stale baseline line, no such case: %s\n",
+                    stale.get<std::string>().c_str());
     InterruptGuard guard;
     nlohmann::json info;
     auto first = startProbe(o.backend, o.settings, o.timeoutS, info);
-    return SuiteRun(o, std::move(cases)).run(std::move(first), info);
+    return SuiteRun(o, std::move(cases)).run(std::move(first), info, std::move(gate));
 }
 
 }  // namespace glassay::runner

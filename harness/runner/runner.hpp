@@ -7,6 +7,8 @@
 #include <vector>
 
 #include "harness/backend/backend.hpp"
+#include "harness/gate/judge.hpp"
+#include "harness/gate/shard.hpp"
 #include "harness/registry.hpp"
 #include "harness/runner/execute_case.hpp"
 
@@ -27,11 +29,13 @@ struct RunOptions {
     std::vector<std::string> filters;
     int jobs = 1;
     double timeoutS = 60;
+    gate::GateSetup gate;
+    std::optional<gate::Shard> shard;
 };
 
-// Runs the selected cases and writes DIR/results.json (after every case), index.html and
-// junit.xml. Returns the exit code: 0 nothing failed, 1 something failed, crashed or timed out,
-// 130 interrupted. Throws UsageError, NoContextError.
+// Runs the selected cases and writes DIR/results.json (after every case), index.html,
+// junit.xml and failures.txt. Returns the exit code: 0 nothing failed, 1 something failed, crashed
+// or timed out, 130 interrupted. Throws UsageError, NoContextError.
 int runSuite(const RunOptions& options, const Registry& registry);
 
 // Describes a fresh context, created in a worker process so that a driver that crashes while

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <iostream>
+#include <sstream>
 #include <string>
 
 namespace glassay::runner {
@@ -45,14 +46,18 @@ int workerMain(const WorkerArgs& args, const Registry& registry) {
                 reply(args.resultFd, {{"error", e.what()}});
             }
         } else if (line.rfind("run ", 0) == 0) {
-            const Case* c = registry.find(line.substr(4));
+            std::istringstream words(line.substr(4));
+            std::string id;
+            int attempt = 1;
+            words >> id >> attempt;
+            const Case* c = registry.find(id);
             if (!c) {
-                reply(args.resultFd, {{"error", "unknown case " + line.substr(4)}});
+                reply(args.resultFd, {{"error", "unknown case " + id}});
                 continue;
             }
             reports::CaseResult r;
             if (backend) {
-                r = executeCase(*c, *backend, args.settings);
+                r = executeCase(*c, *backend, args.settings, attempt);
             } else {
                 r.id = c->info.id;
                 r.feature = c->feature();

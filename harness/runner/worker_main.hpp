@@ -1,7 +1,7 @@
 #pragma once
 // The worker side of the runner. A worker reads commands on stdin, one per line:
 //   info        -> {"info": {...describeContext...}} or {"error": "..."}
-//   run <id>    -> {"result": {...case result...}}
+//   run <id> [attempt] -> {"result": {...case result...}}
 // and answers each with one JSON line on its result descriptor. Its stdout and stderr belong to
 // the driver (the runner keeps their tail for crash reports). It exits at end of input.
 #include "harness/backend/backend.hpp"

@@ -1,2 +1,8 @@
 # stencil expectations: pure C++ with GLM, no GL headers.
-target_sources(glassay_reference PRIVATE)
+target_sources(glassay_reference PRIVATE
+  meshes.cpp
+  homogeneous_triangle.cpp
+  shadow_scene.cpp
+  crossings.cpp
+  techniques.cpp
+  scenes.cpp)

@@ -17,6 +17,12 @@ add_test(NAME browser.sample_report_renders
 set_tests_properties(browser.sample_report_renders PROPERTIES
   FIXTURES_REQUIRED browser_sample_report TIMEOUT 180)
 
+# The compare page make_sample_report writes beside it (before/after images, markup everywhere).
+add_test(NAME browser.sample_compare_renders
+         COMMAND bash ${GLASSAY_CHECK_REPORT_SCRIPT} ${sample_report}/compare)
+set_tests_properties(browser.sample_compare_renders PROPERTIES
+  FIXTURES_REQUIRED browser_sample_report TIMEOUT 180)
+
 # The checker itself must reject broken pages, or the test above would prove nothing.
 foreach(broken IN ITEMS "pwned|injected markup ran" "live-markup|became live elements"
                         "script-error|script errors" "unfinished|did not finish")

@@ -1,10 +1,13 @@
-// Writes a small report directory for the browser test: markup as GL_RENDERER and in messages,
-// and cases with PNG (embedded) and EXR (linked) artifacts.
+// Writes a small report directory for the browser test: markup as GL_RENDERER, in messages and in
+// what the gate says; cases with PNG (embedded) and EXR (linked) artifacts; every status the
+// gate gives, retries, and the environments of two shards.
+// Also REPORT_DIR/compare/index.html, the compare page against an older run in REPORT_DIR/old.
 //   make_sample_report REPORT_DIR
 #include <cstdio>
 #include <exception>
 #include <filesystem>
 
+#include "reports/compare.hpp"
 #include "reports/writers.hpp"
 
 namespace {
@@ -40,6 +43,46 @@ void addImages(const std::filesystem::path& dir, CaseResult& c,
         writePng(dir / relative, img);
         c.artifacts[name] = relative.generic_string();
     }
+}
+
+// One case per status the gate gives, with baseline entries, retries and markup in what the
+// gate says, so that the gate's section and the attempts tables are rendered and checked too.
+void addGateCases(const std::filesystem::path& dir, RunResults& r) {
+    CaseResult expected;
+    expected.id = "dot3.combine";
+    expected.feature = "dot3";
+    expected.status = Status::ExpectedFail;
+    expected.message = "combiner output off by 3/255";
+    expected.baseline = std::string("Fail (ci/fails.txt:3 ") + kMarkup + ")";
+    expected.gate = "expected: ci/fails.txt:3 lists it as Fail and it ended fail";
+    addImages(dir, expected, {{"actual", checkerboard(8, 120, 120, 120)}});
+    r.cases.push_back(expected);
+
+    CaseResult unexpectedPass;
+    unexpectedPass.id = "stencil.wrap";
+    unexpectedPass.feature = "stencil";
+    unexpectedPass.status = Status::UnexpectedPass;
+    unexpectedPass.baseline = "Crash (ci/fails.txt:7)";
+    unexpectedPass.gate = "fails the gate: ci/fails.txt:7 lists it as Crash but it ended pass";
+    r.cases.push_back(unexpectedPass);
+
+    CaseResult flake;
+    flake.id = "cubemap.lod";
+    flake.feature = "cubemap";
+    flake.status = Status::Flake;
+    flake.message = std::string("lod 3 != 2\n") + kMarkup;
+    flake.attempts = {{Status::Fail, flake.message, 0.5}, {Status::Pass, "", 0.4}};
+    flake.gate = "flaky: ended fail, then pass on attempt 2 of 2 in a fresh process";
+    addImages(dir, flake, {{"actual", checkerboard(8, 250, 180, 0)}});
+    r.cases.push_back(flake);
+
+    CaseResult known;
+    known.id = "aniso.ratio";
+    known.feature = "aniso";
+    known.status = Status::KnownFlake;
+    known.message = "timeout after 60 s";
+    known.gate = std::string("ended timeout, but ci/flakes.txt:1 lists /") + kMarkup + "/";
+    r.cases.push_back(known);
 }
 
 RunResults sampleRun(const std::filesystem::path& dir) {
@@ -88,8 +131,51 @@ RunResults sampleRun(const std::filesystem::path& dir) {
     crash.feature = "aniso";
     crash.status = Status::Crash;
     crash.message = "SIGSEGV \x01\x1b[0m in glTexParameterf";
+    crash.attempts = {{Status::Crash, crash.message, 0.2}, {Status::Crash, kMarkup, 0.3}};
+    crash.gate = std::string("fails the gate: unexpected crash on all 2 attempts ") + kMarkup;
     r.cases.push_back(crash);
+
+    addGateCases(dir, r);
+    // A merged report: the shards' environments, one with markup from its driver.
+    for (const char* shard : {"1/2", "2/2"}) {
+        nlohmann::json s = toJson(e);
+        s.erase("extensions");
+        s["shard"] = shard;
+        r.environment.shards.push_back(s);
+    }
+    r.environment.shards[1]["gl_renderer"] = kMarkup;
+    r.gate = {{"baseline", "ci/fails.txt"},
+              {"flakes", "ci/flakes.txt"},
+              {"retries", 2},
+              {"stale", {std::string("ci/fails.txt:9 ") + kMarkup}}};
     return r;
+}
+
+// The run before: some cases better, some worse, one gone, other images, another driver; so
+// that the compare page has every kind of section, with before/after images.
+RunResults sampleOldRun(const std::filesystem::path& oldDir) {
+    RunResults old = sampleRun(oldDir);
+    old.environment.gl_renderer = std::string("older ") + kMarkup;
+    old.environment.extensions.push_back("GL_ARB_dropped");
+    old.environment.limits["GL_MAX_TEXTURE_SIZE"] = 2048;
+    old.environment.shards = nlohmann::json::array();
+    for (CaseResult& c : old.cases) {
+        if (c.id == "cubemap.seams") {
+            c.status = Status::Pass;
+            c.message.clear();
+            c.metrics["max_error"] = 0.05;
+            addImages(oldDir, c, {{"actual", checkerboard(16, 40, 200, 40)}});
+        } else if (c.id == "stencil.ops") {
+            c.status = Status::Fail;
+            c.message = std::string("stencil value 3 != 2 ") + kMarkup;
+        } else if (c.id == "aniso.max") {
+            c.status = Status::Skip;
+            c.message = "needs GL_EXT_texture_filter_anisotropic";
+        } else if (c.id == "dot3.combine") {
+            c.id = std::string("dot3.removed") + kMarkup;
+        }
+    }
+    return old;
 }
 
 }  // namespace
@@ -106,6 +192,14 @@ int main(int argc, char** argv) {
         writeResultsJson(dir, r);
         writeJunit(dir, r);
         writeHtml(dir, r);
+
+        // DIR/compare/index.html: the compare page between DIR/old and DIR.
+        const std::filesystem::path oldDir = dir / "old";
+        std::filesystem::create_directories(oldDir);
+        const RunResults old = sampleOldRun(oldDir);
+        writeResultsJson(oldDir, old);
+        std::filesystem::create_directories(dir / "compare");
+        writeCompareHtml(dir / "compare", compareRuns(old, r, 0.05), oldDir, dir);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "make_sample_report: %s\n", e.what());
         return 1;

@@ -1,2 +1,19 @@
 // Entry points that only the dot3 faults wrap or call (same form as entry_points.inc). An entry
 // point is listed once across entry_points*.inc: check the others first.
+GLASSAY_ENTRY_POINT(glDrawArrays, void, (GLenum mode, GLint first, GLsizei count),
+                    (mode, first, count))
+GLASSAY_ENTRY_POINT(glDrawElements, void,
+                    (GLenum mode, GLsizei count, GLenum type, const void* indices),
+                    (mode, count, type, indices))
+GLASSAY_ENTRY_POINT(glActiveTexture, void, (GLenum texture), (texture))
+GLASSAY_ENTRY_POINT(glGetTexEnviv, void, (GLenum target, GLenum pname, GLint* params),
+                    (target, pname, params))
+GLASSAY_ENTRY_POINT(glGetTexEnvfv, void, (GLenum target, GLenum pname, GLfloat* params),
+                    (target, pname, params))
+GLASSAY_ENTRY_POINT(glTexEnvi, void, (GLenum target, GLenum pname, GLint param),
+                    (target, pname, param))
+GLASSAY_ENTRY_POINT(glTexEnvf, void, (GLenum target, GLenum pname, GLfloat param),
+                    (target, pname, param))
+GLASSAY_ENTRY_POINT(glTexEnvfv, void, (GLenum target, GLenum pname, const GLfloat* params),
+                    (target, pname, params))
+GLASSAY_ENTRY_POINT(glShadeModel, void, (GLenum mode), (mode))

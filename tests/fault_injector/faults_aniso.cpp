@@ -1,12 +1,199 @@
 // Faults that imitate aniso driver bugs: each must fail at least one aniso case and no case of
-// another feature.
+// another feature. Each is written the way the bug would sit in a driver: in the state a
+// TexParameter/SamplerParameter call stores, in the reported limit, or in the level and filter
+// state the sampler derives once anisotropy is on.
+#include <cmath>
+
 #include "fault_effects.hpp"
 #include "fault_registry.hpp"
 
 namespace glassay::fault_injector {
 
+namespace {
+
+constexpr GLenum kAniso = GL_TEXTURE_MAX_ANISOTROPY_EXT;
+
+// The bound texture's anisotropy, read from the driver itself (as its sampler code would).
+template <class E>
+bool anisotropic(const Next<E>& next, GLenum target) {
+    GLfloat v = 1;
+    if (auto get = next.template real<ep::glGetTexParameterfv>()) get(target, kAniso, &v);
+    return v > 1.0f;
+}
+
+// ---- the reported maximum ------------------------------------------------------------------
+
+void max_reported_as_one(Next<ep::glGetFloatv> next, GLenum pname, GLfloat* data) {
+    next(pname, data);
+    if (pname == GL_MAX_TEXTURE_MAX_ANISOTROPY_EXT && data) *data = 1.0f;
+}
+
+// ---- the stored degree -----------------------------------------------------------------------
+
+// The degree kept in an integer field: 1.75 is stored as 1.
+template <class E, class Object>
+void truncate_scalar(Next<E> next, Object object, GLenum pname, GLfloat v) {
+    next(object, pname, pname == kAniso && v >= 1.0f ? std::floor(v) : v);
+}
+template <class E, class Object>
+void truncate_vector(Next<E> next, Object object, GLenum pname, const GLfloat* v) {
+    if (pname != kAniso || !v || *v < 1.0f) return next(object, pname, v);
+    const GLfloat t = std::floor(*v);
+    next(object, pname, &t);
+}
+
+// Sampler objects accept TEXTURE_MAX_ANISOTROPY without error and drop it.
+template <class E, class Value>
+void sampler_drops(Next<E> next, GLuint sampler, GLenum pname, Value v) {
+    if (pname != kAniso) next(sampler, pname, v);
+}
+
+// Values below 1.0 silently clamped to 1.0 instead of INVALID_VALUE.
+template <class E, class Object, class T>
+void accept_below_one_scalar(Next<E> next, Object object, GLenum pname, T v) {
+    next(object, pname, pname == kAniso && v < T(1) ? T(1) : v);
+}
+template <class E, class Object, class T>
+void accept_below_one_vector(Next<E> next, Object object, GLenum pname, const T* v) {
+    if (pname != kAniso || !v || !(*v < T(1))) return next(object, pname, v);
+    const T one = T(1);
+    next(object, pname, &one);
+}
+
+// Any explicit setting of the parameter turns the anisotropic path on, even at 1.0: the driver
+// tests "was set" where it should test "is above 1".
+template <class E, class Object>
+void one_enables_scalar(Next<E> next, Object object, GLenum pname, GLfloat v) {
+    next(object, pname, pname == kAniso && v == 1.0f ? 16.0f : v);
+}
+template <class E, class Object>
+void one_enables_vector(Next<E> next, Object object, GLenum pname, const GLfloat* v) {
+    if (pname != kAniso || !v || *v != 1.0f) return next(object, pname, v);
+    const GLfloat sixteen = 16.0f;
+    next(object, pname, &sixteen);
+}
+
+// ---- levels and filters once anisotropy is on ------------------------------------------------
+
+// The anisotropic sampler starts one level below TEXTURE_BASE_LEVEL.
+void base_level_minus_one(Next<ep::glTexParameteri> next, GLenum target, GLenum pname, GLint v) {
+    if (pname == GL_TEXTURE_BASE_LEVEL && v > 0 && anisotropic(next, target)) --v;
+    next(target, pname, v);
+}
+
+// The anisotropic sampler's level clamp is one past TEXTURE_MAX_LEVEL.
+void max_level_plus_one(Next<ep::glTexParameteri> next, GLenum target, GLenum pname, GLint v) {
+    if (pname == GL_TEXTURE_MAX_LEVEL && v < 1000 && anisotropic(next, target)) ++v;
+    next(target, pname, v);
+}
+
+// The anisotropic path always walks the mip chain, even under LINEAR or NEAREST.
+void mipmaps_without_mipmap_filter(Next<ep::glTexParameteri> next, GLenum target, GLenum pname,
+                                   GLint v) {
+    if (pname == GL_TEXTURE_MIN_FILTER && (v == GL_LINEAR || v == GL_NEAREST) &&
+        anisotropic(next, target))
+        v = GL_LINEAR_MIPMAP_LINEAR;
+    next(target, pname, v);
+}
+
+// ---- the isotropic baselines -------------------------------------------------------------------
+
+// LINEAR_MIPMAP_LINEAR on 2D textures samples only the nearer level (no blend between levels).
+void trilinear_as_nearest_level(Next<ep::glTexParameteri> next, GLenum target, GLenum pname,
+                                GLint v) {
+    if (target == GL_TEXTURE_2D && pname == GL_TEXTURE_MIN_FILTER && v == GL_LINEAR_MIPMAP_LINEAR)
+        v = GL_LINEAR_MIPMAP_NEAREST;
+    next(target, pname, v);
+}
+
+// The level of detail of mipmapped 2D textures comes out one level too coarse (as a driver
+// that takes the size of level 1 for the base level's): imitated by a LOD bias of 1.
+void lod_one_level_coarse(Next<ep::glTexParameteri> next, GLenum target, GLenum pname, GLint v) {
+    next(target, pname, v);
+    if (target != GL_TEXTURE_2D || pname != GL_TEXTURE_MIN_FILTER) return;
+    const bool mip = v == GL_LINEAR_MIPMAP_LINEAR || v == GL_LINEAR_MIPMAP_NEAREST ||
+                     v == GL_NEAREST_MIPMAP_LINEAR || v == GL_NEAREST_MIPMAP_NEAREST;
+    if (auto setf = next.real<ep::glTexParameterf>())
+        setf(target, GL_TEXTURE_LOD_BIAS, mip ? 1.0f : 0.0f);
+}
+
+}  // namespace
+
 std::span<const Fault> aniso_faults() {
-    return {};
+    static const Hook max_hooks[] = {hook<ep::glGetFloatv>(&max_reported_as_one)};
+    static const Hook truncate_hooks[] = {
+        hook<ep::glTexParameterf>(&truncate_scalar<ep::glTexParameterf, GLenum>),
+        hook<ep::glTexParameterfv>(&truncate_vector<ep::glTexParameterfv, GLenum>),
+        hook<ep::glSamplerParameterf>(&truncate_scalar<ep::glSamplerParameterf, GLuint>),
+        hook<ep::glSamplerParameterfv>(&truncate_vector<ep::glSamplerParameterfv, GLuint>),
+    };
+    static const Hook sampler_hooks[] = {
+        hook<ep::glSamplerParameterf>(&sampler_drops<ep::glSamplerParameterf, GLfloat>),
+        hook<ep::glSamplerParameteri>(&sampler_drops<ep::glSamplerParameteri, GLint>),
+        hook<ep::glSamplerParameterfv>(&sampler_drops<ep::glSamplerParameterfv, const GLfloat*>),
+        hook<ep::glSamplerParameteriv>(&sampler_drops<ep::glSamplerParameteriv, const GLint*>),
+    };
+    static const Hook below_one_hooks[] = {
+        hook<ep::glTexParameterf>(&accept_below_one_scalar<ep::glTexParameterf, GLenum, GLfloat>),
+        hook<ep::glTexParameteri>(&accept_below_one_scalar<ep::glTexParameteri, GLenum, GLint>),
+        hook<ep::glTexParameterfv>(&accept_below_one_vector<ep::glTexParameterfv, GLenum, GLfloat>),
+        hook<ep::glTexParameteriv>(&accept_below_one_vector<ep::glTexParameteriv, GLenum, GLint>),
+        hook<ep::glSamplerParameterf>(
+            &accept_below_one_scalar<ep::glSamplerParameterf, GLuint, GLfloat>),
+        hook<ep::glSamplerParameteri>(
+            &accept_below_one_scalar<ep::glSamplerParameteri, GLuint, GLint>),
+        hook<ep::glSamplerParameterfv>(
+            &accept_below_one_vector<ep::glSamplerParameterfv, GLuint, GLfloat>),
+        hook<ep::glSamplerParameteriv>(
+            &accept_below_one_vector<ep::glSamplerParameteriv, GLuint, GLint>),
+    };
+    static const Hook one_hooks[] = {
+        hook<ep::glTexParameterf>(&one_enables_scalar<ep::glTexParameterf, GLenum>),
+        hook<ep::glTexParameterfv>(&one_enables_vector<ep::glTexParameterfv, GLenum>),
+        hook<ep::glSamplerParameterf>(&one_enables_scalar<ep::glSamplerParameterf, GLuint>),
+        hook<ep::glSamplerParameterfv>(&one_enables_vector<ep::glSamplerParameterfv, GLuint>),
+    };
+    static const Hook base_hooks[] = {hook<ep::glTexParameteri>(&base_level_minus_one)};
+    static const Hook max_level_hooks[] = {hook<ep::glTexParameteri>(&max_level_plus_one)};
+    static const Hook mip_hooks[] = {hook<ep::glTexParameteri>(&mipmaps_without_mipmap_filter)};
+    static const Hook trilinear_hooks[] = {hook<ep::glTexParameteri>(&trilinear_as_nearest_level)};
+    static const Hook lod_hooks[] = {hook<ep::glTexParameteri>(&lod_one_level_coarse)};
+
+    static const Fault faults[] = {
+        {"aniso-max-reported-as-one",
+         "glGetFloatv(GL_MAX_TEXTURE_MAX_ANISOTROPY) returns 1.0 though the extension is exposed",
+         max_hooks},
+        {"aniso-degree-truncated",
+         "TEXTURE_MAX_ANISOTROPY set through the float forms is stored truncated to an integer "
+         "(1.75 reads back as 1)",
+         truncate_hooks},
+        {"aniso-sampler-ignores-degree",
+         "glSamplerParameter*(TEXTURE_MAX_ANISOTROPY) is accepted without error and dropped",
+         sampler_hooks},
+        {"aniso-below-one-accepted",
+         "TEXTURE_MAX_ANISOTROPY below 1.0 is clamped to 1.0 silently instead of INVALID_VALUE",
+         below_one_hooks},
+        {"aniso-one-enables-anisotropic",
+         "setting TEXTURE_MAX_ANISOTROPY to 1.0 explicitly turns the anisotropic path on (at 16)",
+         one_hooks},
+        {"aniso-base-level-minus-one",
+         "with anisotropy above 1, the sampler starts one level below TEXTURE_BASE_LEVEL",
+         base_hooks},
+        {"aniso-max-level-plus-one",
+         "with anisotropy above 1, the sampler clamps one level past TEXTURE_MAX_LEVEL",
+         max_level_hooks},
+        {"aniso-mipmaps-without-mipmap-filter",
+         "with anisotropy above 1, LINEAR and NEAREST minification walk the mip chain "
+         "(LINEAR_MIPMAP_LINEAR)",
+         mip_hooks},
+        {"aniso-trilinear-as-nearest-level",
+         "LINEAR_MIPMAP_LINEAR on 2D textures samples one level (LINEAR_MIPMAP_NEAREST), no blend",
+         trilinear_hooks},
+        {"aniso-lod-one-level-coarse",
+         "the level of detail of mipmapped 2D textures is one level too coarse (LOD bias 1)",
+         lod_hooks},
+    };
+    return faults;
 }
 
 }  // namespace glassay::fault_injector

@@ -1,12 +1,263 @@
 // Faults that imitate cubemap driver bugs: each must fail at least one cubemap case and no case of
-// another feature.
+// another feature. Each hook touches only cube-map face targets or cube texture coordinates, so a
+// 2D texture (every other feature's) passes through untouched.
+#include <atomic>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <vector>
+
 #include "fault_effects.hpp"
 #include "fault_registry.hpp"
 
 namespace glassay::fault_injector {
 
+namespace {
+
+bool is_cube_face(GLenum target) {
+    return target >= GL_TEXTURE_CUBE_MAP_POSITIVE_X && target <= GL_TEXTURE_CUBE_MAP_NEGATIVE_Z;
+}
+
+GLenum opposite_face(GLenum face) {  // +X <-> -X, +Y <-> -Y, +Z <-> -Z
+    return GL_TEXTURE_CUBE_MAP_POSITIVE_X + ((face - GL_TEXTURE_CUBE_MAP_POSITIVE_X) ^ 1);
+}
+
+// A driver whose face enum -> slot table has +X and -X exchanged.
+void swap_x_faces(Next<ep::glTexImage2D> next, GLenum target, GLint level, GLint internalformat,
+                  GLsizei width, GLsizei height, GLint border, GLenum format, GLenum type,
+                  const void* pixels) {
+    if (target == GL_TEXTURE_CUBE_MAP_POSITIVE_X || target == GL_TEXTURE_CUBE_MAP_NEGATIVE_X)
+        target = opposite_face(target);
+    next(target, level, internalformat, width, height, border, format, type, pixels);
+}
+
+// A driver that computes the slot of a face's mip level with the face's low bit dropped for
+// levels above the base: every level >= 1 lands on the opposite face.
+void swap_faces_of_mip_levels(Next<ep::glTexImage2D> next, GLenum target, GLint level,
+                              GLint internalformat, GLsizei width, GLsizei height, GLint border,
+                              GLenum format, GLenum type, const void* pixels) {
+    if (is_cube_face(target) && level >= 1) target = opposite_face(target);
+    next(target, level, internalformat, width, height, border, format, type, pixels);
+}
+
+// Rewrites an RGBA / UNSIGNED_BYTE face image before it reaches the driver: texel (i, j) of the
+// stored image comes from source texel map(i, j). Other formats pass unchanged.
+template <class Map>
+void upload_remapped(Next<ep::glTexImage2D>& next, GLenum target, GLint level, GLint internalformat,
+                     GLsizei width, GLsizei height, GLint border, GLenum format, GLenum type,
+                     const void* pixels, Map map) {
+    if (!pixels || format != GL_RGBA || type != GL_UNSIGNED_BYTE || width != height) {
+        next(target, level, internalformat, width, height, border, format, type, pixels);
+        return;
+    }
+    GLint alignment = 4;
+    if (auto get = next.real<ep::glGetIntegerv>()) get(GL_UNPACK_ALIGNMENT, &alignment);
+    const std::size_t row = static_cast<std::size_t>(width) * 4;
+    const std::size_t stride = (row + alignment - 1) / alignment * alignment;
+    const auto* src = static_cast<const unsigned char*>(pixels);
+    std::vector<unsigned char> out(stride * height);
+    for (int j = 0; j < height; ++j)
+        for (int i = 0; i < width; ++i) {
+            int si = i, sj = j;
+            map(width, si, sj);
+            std::memcpy(&out[j * stride + i * 4], &src[sj * stride + si * 4], 4);
+        }
+    next(target, level, internalformat, width, height, border, format, type, out.data());
+}
+
+// The -rz row of table 3.19 implemented as sc = +rx: every -Z lookup lands at s mirrored, which
+// is the same as storing the -Z image mirrored in s.
+void neg_z_sc_sign(Next<ep::glTexImage2D> next, GLenum target, GLint level, GLint internalformat,
+                   GLsizei width, GLsizei height, GLint border, GLenum format, GLenum type,
+                   const void* pixels) {
+    if (target != GL_TEXTURE_CUBE_MAP_NEGATIVE_Z) {
+        next(target, level, internalformat, width, height, border, format, type, pixels);
+        return;
+    }
+    upload_remapped(next, target, level, internalformat, width, height, border, format, type,
+                    pixels, [](int n, int& i, int&) { i = n - 1 - i; });
+}
+
+// The +ry row of table 3.19 with sc and tc exchanged (sc = rz, tc = rx): the same as storing the
+// +Y image transposed.
+void pos_y_transposed(Next<ep::glTexImage2D> next, GLenum target, GLint level, GLint internalformat,
+                      GLsizei width, GLsizei height, GLint border, GLenum format, GLenum type,
+                      const void* pixels) {
+    if (target != GL_TEXTURE_CUBE_MAP_POSITIVE_Y) {
+        next(target, level, internalformat, width, height, border, format, type, pixels);
+        return;
+    }
+    upload_remapped(next, target, level, internalformat, width, height, border, format, type,
+                    pixels, [](int, int& i, int& j) { std::swap(i, j); });
+}
+
+// Ties resolved per vertex rather than as a function of the direction: where two magnitudes of a
+// vertex's (s t r) are equal and largest, the driver nudges one of them, toward alternating axes
+// from vertex to vertex, so fragments of one tied direction land on different faces.
+std::atomic<unsigned> tie_vertex_count{0};
+
+void inconsistent_ties(Next<ep::glTexCoord3f> next, GLfloat s, GLfloat t, GLfloat r) {
+    GLfloat c[3] = {s, t, r};
+    const float m = std::fmax(std::fabs(s), std::fmax(std::fabs(t), std::fabs(r)));
+    int tied[3], n = 0;
+    for (int a = 0; a < 3; ++a)
+        if (m > 0 && std::fabs(c[a]) == m) tied[n++] = a;
+    if (n >= 2) {
+        const int a = tied[tie_vertex_count.fetch_add(1, std::memory_order_relaxed) % n];
+        c[a] *= 1.0f + 1.0f / 4096;
+    }
+    next(c[0], c[1], c[2]);
+}
+
+// REFLECTION_MAP computed as r = u - nf (nf . u), without the factor 2. With NORMALIZE off the
+// driver uses nf as given, so shrinking each normal of a primitive drawn under REFLECTION_MAP
+// texgen by 1/sqrt(2) produces exactly that bug. glBegin decides, outside Begin/End where
+// queries are allowed, whether the primitive's normals are affected; the state belongs to the
+// current context, so nothing carries over to the next case.
+std::atomic<bool> reflection_primitive{false};
+
+void note_reflection_primitive(Next<ep::glBegin> next, GLenum mode) {
+    auto get = next.real<ep::glGetTexGeniv>();
+    auto enabled = next.real<ep::glIsEnabled>();
+    GLint gen = 0;
+    if (get) get(GL_S, GL_TEXTURE_GEN_MODE, &gen);
+    reflection_primitive.store(enabled && enabled(GL_TEXTURE_GEN_S) && gen == GL_REFLECTION_MAP,
+                               std::memory_order_relaxed);
+    next(mode);
+}
+
+void end_reflection_primitive(Next<ep::glEnd> next) {
+    next();
+    reflection_primitive.store(false, std::memory_order_relaxed);
+}
+
+void reflection_without_factor_2(Next<ep::glNormal3f> next, GLfloat x, GLfloat y, GLfloat z) {
+    if (reflection_primitive.load(std::memory_order_relaxed)) {
+        const float k = 0.70710678f;
+        x *= k, y *= k, z *= k;
+    }
+    next(x, y, z);
+}
+
+// NORMAL_MAP returning the eye-space vertex position instead of the normal: as if the mode were
+// EYE_LINEAR with planes that pick xe, ye, ze. EYE_PLANE is multiplied by the inverse modelview
+// when it is set (glspec21 2.11.4), so the plane for coordinate c is row c of the modelview.
+void normal_map_eye_position(Next<ep::glTexGeni> next, GLenum coord, GLenum pname, GLint param) {
+    auto getf = next.real<ep::glGetFloatv>();
+    auto planes = next.real<ep::glTexGenfv>();
+    if (pname != GL_TEXTURE_GEN_MODE || param != GL_NORMAL_MAP || coord < GL_S || coord > GL_R ||
+        !getf || !planes) {
+        next(coord, pname, param);
+        return;
+    }
+    GLfloat m[16];
+    getf(GL_MODELVIEW_MATRIX, m);
+    const int c = static_cast<int>(coord - GL_S);
+    const GLfloat plane[4] = {m[c], m[4 + c], m[8 + c], m[12 + c]};
+    next(coord, pname, GL_EYE_LINEAR);
+    planes(coord, GL_EYE_PLANE, plane);
+}
+
+// SPHERE_MAP with m = 2 sqrt(rx^2 + ry^2 + rz^2), the +1 dropped: for the unit r of unit normals
+// that is s = rx/2 + 1/2, t = ry/2 + 1/2, which REFLECTION_MAP followed by a texture matrix
+// scaling by 1/2 and translating by 1/2 computes exactly.
+void sphere_map_without_plus_one(Next<ep::glTexGeni> next, GLenum coord, GLenum pname,
+                                 GLint param) {
+    if (pname != GL_TEXTURE_GEN_MODE || param != GL_SPHERE_MAP ||
+        (coord != GL_S && coord != GL_T)) {
+        next(coord, pname, param);
+        return;
+    }
+    next(coord, pname, GL_REFLECTION_MAP);
+    auto get = next.real<ep::glGetIntegerv>();
+    auto matrixMode = next.real<ep::glMatrixMode>();
+    auto load = next.real<ep::glLoadMatrixf>();
+    if (!get || !matrixMode || !load) return;
+    GLint previous = GL_MODELVIEW;
+    get(GL_MATRIX_MODE, &previous);
+    static const GLfloat half[16] = {0.5f, 0, 0, 0, 0, 0.5f, 0, 0, 0, 0, 1, 0, 0.5f, 0.5f, 0, 1};
+    matrixMode(GL_TEXTURE);
+    load(half);
+    matrixMode(static_cast<GLenum>(previous));
+}
+
+// Cube completeness judged by +X alone: a face specified with another size or internal format
+// than +X at that level is silently stored with +X's (contents undefined), so the texture is
+// complete and samples where the spec demands texturing act as disabled. +X's last
+// specification per level is remembered (constant-initialized atomics: no constructor needed).
+constexpr int kTrackedLevels = 16;
+std::atomic<int> pos_x_size[kTrackedLevels] = {};
+std::atomic<int> pos_x_format[kTrackedLevels] = {};
+
+void completeness_by_pos_x(Next<ep::glTexImage2D> next, GLenum target, GLint level,
+                           GLint internalformat, GLsizei width, GLsizei height, GLint border,
+                           GLenum format, GLenum type, const void* pixels) {
+    if (!is_cube_face(target) || level < 0 || level >= kTrackedLevels || width != height) {
+        next(target, level, internalformat, width, height, border, format, type, pixels);
+        return;
+    }
+    if (target == GL_TEXTURE_CUBE_MAP_POSITIVE_X) {
+        pos_x_size[level].store(width, std::memory_order_relaxed);
+        pos_x_format[level].store(internalformat, std::memory_order_relaxed);
+        next(target, level, internalformat, width, height, border, format, type, pixels);
+        return;
+    }
+    const int size = pos_x_size[level].load(std::memory_order_relaxed);
+    const int ifmt = pos_x_format[level].load(std::memory_order_relaxed);
+    if (size > 0 && (size != width || ifmt != internalformat)) {
+        next(target, level, ifmt, size, size, border, format, type, nullptr);
+        return;
+    }
+    next(target, level, internalformat, width, height, border, format, type, pixels);
+}
+
+}  // namespace
+
 std::span<const Fault> cubemap_faults() {
-    return {};
+    // Function-local statics: built on first use, which may come before constructors run.
+    static const Hook swap_x_hooks[] = {hook<ep::glTexImage2D>(&swap_x_faces)};
+    static const Hook mip_hooks[] = {hook<ep::glTexImage2D>(&swap_faces_of_mip_levels)};
+    static const Hook sign_hooks[] = {hook<ep::glTexImage2D>(&neg_z_sc_sign)};
+    static const Hook transpose_hooks[] = {hook<ep::glTexImage2D>(&pos_y_transposed)};
+    static const Hook tie_hooks[] = {hook<ep::glTexCoord3f>(&inconsistent_ties)};
+    static const Hook factor_hooks[] = {hook<ep::glBegin>(&note_reflection_primitive),
+                                        hook<ep::glEnd>(&end_reflection_primitive),
+                                        hook<ep::glNormal3f>(&reflection_without_factor_2)};
+    static const Hook normal_map_hooks[] = {hook<ep::glTexGeni>(&normal_map_eye_position)};
+    static const Hook sphere_hooks[] = {hook<ep::glTexGeni>(&sphere_map_without_plus_one)};
+    static const Hook completeness_hooks[] = {hook<ep::glTexImage2D>(&completeness_by_pos_x)};
+    static const Fault faults[] = {
+        {"cube-faces-swapped-x",
+         "glTexImage2D stores TEXTURE_CUBE_MAP_POSITIVE_X into -X and -X into +X", swap_x_hooks},
+        {"cube-mip-levels-opposite-face",
+         "glTexImage2D of a cube face at mip level >= 1 stores it into the opposite face",
+         mip_hooks},
+        {"cube-neg-z-sc-sign",
+         "table 3.19 row -rz uses sc = +rx instead of -rx (the -Z face is read mirrored in s)",
+         sign_hooks},
+        {"cube-pos-y-transposed",
+         "table 3.19 row +ry exchanges sc and tc (the +Y face is read transposed)",
+         transpose_hooks},
+        {"cube-ties-inconsistent",
+         "equal largest magnitudes in (s,t,r) are broken per vertex toward alternating axes, so "
+         "one tied direction samples different faces",
+         tie_hooks},
+        {"texgen-reflection-no-factor-2",
+         "REFLECTION_MAP texgen computes r = u - nf (nf . u), without the factor 2 (seen where "
+         "NORMALIZE is off)",
+         factor_hooks},
+        {"texgen-normal-map-eye-position",
+         "NORMAL_MAP texgen yields the eye-space vertex position instead of the eye-space normal",
+         normal_map_hooks},
+        {"texgen-sphere-map-without-plus-one",
+         "SPHERE_MAP texgen uses m = 2 sqrt(rx^2 + ry^2 + rz^2), without the +1 on rz",
+         sphere_hooks},
+        {"cube-completeness-by-pos-x",
+         "cube completeness is judged by +X alone: a face of another size or internal format is "
+         "stored with +X's, so an incomplete cube map samples",
+         completeness_hooks},
+    };
+    return faults;
 }
 
 }  // namespace glassay::fault_injector

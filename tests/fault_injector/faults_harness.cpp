@@ -1,6 +1,13 @@
 // Faults that attack the harness itself rather than a rendering check: a driver that crashes or
 // hangs inside a call, strings that try to inject markup into the report, and harmless changes
 // that every check must survive.
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+
 #include "fault_effects.hpp"
 #include "fault_registry.hpp"
 
@@ -48,6 +55,37 @@ void finish_before_read_pixels(Next<ep::glReadPixels> next, GLint x, GLint y, GL
     next(x, y, width, height, format, type, pixels);
 }
 
+// Whether this process is an odd-numbered one among those sharing $GLASSAY_FAULT_STATE: a file
+// holding a counter that each process bumps once, on its first use. Alternate processes
+// misbehave, as a driver bug that strikes one run in two does. Without the variable, every one.
+bool odd_process() {
+    static const bool odd = [] {
+        const char* path = getenv("GLASSAY_FAULT_STATE");
+        if (path == nullptr || *path == '\0') return true;
+        const int fd = open(path, O_RDWR | O_CREAT, 0644);
+        if (fd < 0) return true;
+        flock(fd, LOCK_EX);
+        char buf[32] = {};
+        const ssize_t n = pread(fd, buf, sizeof buf - 1, 0);
+        const long count = (n > 0 ? strtol(buf, nullptr, 10) : 0) + 1;
+        const int len = snprintf(buf, sizeof buf, "%ld\n", count);
+        if (ftruncate(fd, 0) == 0 && pwrite(fd, buf, len, 0) == len) {
+        }
+        flock(fd, LOCK_UN);
+        close(fd);
+        return count % 2 == 1;
+    }();
+    return odd;
+}
+
+void crash_on_cube_face_upload_in_odd_processes(Next<ep::glTexImage2D> next, GLenum target,
+                                                GLint level, GLint internalformat, GLsizei width,
+                                                GLsizei height, GLint border, GLenum format,
+                                                GLenum type, const void* pixels) {
+    if (is_cube_map_face(target) && odd_process()) crash_with_segfault();
+    next(target, level, internalformat, width, height, border, format, type, pixels);
+}
+
 // One unit in the last place, in both directions (v ^ 1 is v + 1 or v - 1, never out of range):
 // checks with precision bounds must absorb it. Only 8-bit color reads: stencil and depth values
 // are exact, and a harmless fault must not touch them.
@@ -70,6 +108,9 @@ std::span<const Fault> harness_faults() {
     // Function-local statics: built on first use, which may come before constructors run.
     static const Hook crash_hooks[] = {
         hook<ep::glTexImage2D>(&crash_on_cube_face_upload),
+    };
+    static const Hook flaky_crash_hooks[] = {
+        hook<ep::glTexImage2D>(&crash_on_cube_face_upload_in_odd_processes),
     };
     static const Hook hang_hooks[] = {
         hook<ep::glTexParameterf>(&hang_on_anisotropy<ep::glTexParameterf>),
@@ -104,6 +145,10 @@ std::span<const Fault> harness_faults() {
          "glReadPixels of 8-bit RGBA moves every value by one unit in the last place (v ^ 1); "
          "every check with a precision bound must pass",
          ulp_hooks},
+        {"flaky-cube-face-upload",
+         "like crash-cube-face-upload, in every other process sharing the counter file "
+         "$GLASSAY_FAULT_STATE (in every process without it)",
+         flaky_crash_hooks},
     };
     return faults;
 }

@@ -10,17 +10,22 @@ add_dependencies(glassay_it_support glassay glassay_fault_injector)
 add_executable(glassay_integration_tests
   test_run.cpp
   test_faults.cpp
-  test_exit_codes.cpp)
+  test_exit_codes.cpp
+  test_gate.cpp)
 target_link_libraries(glassay_integration_tests PRIVATE glassay_it_support GTest::gtest_main)
+target_compile_definitions(glassay_integration_tests PRIVATE
+  GLASSAY_BASELINES="${CMAKE_CURRENT_SOURCE_DIR}/baselines")
 gtest_discover_tests(glassay_integration_tests TEST_PREFIX "integration."
-  PROPERTIES TIMEOUT 120)
+  PROPERTIES TIMEOUT 300)
 
 # A real run with markup as GL_RENDERER, then its index.html in headless Chromium.
 set(markup_report ${CMAKE_CURRENT_BINARY_DIR}/markup-report)
 add_test(NAME integration.markup_report_run
   COMMAND ${CMAKE_COMMAND} -E env
     LD_PRELOAD=$<TARGET_FILE:glassay_fault_injector> GLASSAY_FAULT=markup-renderer
-    $<TARGET_FILE:glassay> run --out ${markup_report})
+    GALLIUM_DRIVER=llvmpipe
+    $<TARGET_FILE:glassay> run --out ${markup_report}
+      --baseline ${CMAKE_CURRENT_SOURCE_DIR}/baselines/llvmpipe-fails.txt)
 set_tests_properties(integration.markup_report_run PROPERTIES FIXTURES_SETUP markup_report)
 add_test(NAME browser.real_run_with_markup_renderer
   COMMAND ${GLASSAY_CHECK_REPORT_SCRIPT} ${markup_report})

@@ -54,7 +54,7 @@ TEST(ExitCodes, NoContextExits3) {
 
 TEST(ExitCodes, AnInterruptedRunLeavesValidResultsHoldingWhatFinished) {
     const auto dir = freshDir("interrupt");
-    GlassayProcess p({"run", "--out", dir.string(), "--filter", "aniso.*", "--jobs", "1"},
+    GlassayProcess p({"run", "--out", dir.string(), "--filter", "aniso.limits.*", "--jobs", "1"},
                      withFaults("hang-aniso-parameter"));
     // With one worker the third case finishes before the fourth hangs.
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);

@@ -8,11 +8,23 @@
 namespace glassay::testing {
 namespace {
 
+// A whole-suite run on llvmpipe, against its baseline of genuine deviations (docs/findings.md).
+std::vector<std::string> wholeSuiteOnLlvmpipe(const std::filesystem::path& out) {
+    return {"run", "--out", out.string(), "--baseline",
+            std::string(GLASSAY_BASELINES) + "/llvmpipe-fails.txt"};
+}
+
+Env llvmpipeWith(const std::string& faults) {
+    Env env = withFaults(faults);
+    env.push_back({"GALLIUM_DRIVER", "llvmpipe"});
+    return env;
+}
+
 TEST(Faults, ACrashInsideAGlCallIsChargedToItsCaseAndTheRestStillRun) {
     const auto dir = freshDir("crash");
     // One worker: the cases after the crash must be run again in a fresh process.
     const Finished f =
-        runGlassay({"run", "--out", dir.string(), "--filter", "cubemap.*", "--jobs", "1"},
+        runGlassay({"run", "--out", dir.string(), "--filter", "cubemap.limits.*", "--jobs", "1"},
                    withFaults("crash-cube-face-upload"));
     EXPECT_EQ(f.exitCode, 1) << f.out << f.err;
     const auto results = reports::readResultsJson(dir / "results.json");
@@ -32,9 +44,9 @@ TEST(Faults, ACrashInsideAGlCallIsChargedToItsCaseAndTheRestStillRun) {
 
 TEST(Faults, AHangBecomesATimeoutAndItsProcessGroupIsKilled) {
     const auto dir = freshDir("hang");
-    const Finished f = runGlassay(
-        {"run", "--out", dir.string(), "--filter", "aniso.*", "--timeout", "2", "--jobs", "2"},
-        withFaults("hang-aniso-parameter"));
+    const Finished f = runGlassay({"run", "--out", dir.string(), "--filter", "aniso.limits.*",
+                                   "--timeout", "2", "--jobs", "2"},
+                                  withFaults("hang-aniso-parameter"));
     EXPECT_EQ(f.exitCode, 1) << f.out << f.err;
     const auto j = readJson(dir / "results.json");
     for (const char* id :
@@ -47,7 +59,7 @@ TEST(Faults, AHangBecomesATimeoutAndItsProcessGroupIsKilled) {
 
 TEST(Faults, MarkupInTheRendererStringIsDataNotCode) {
     const auto dir = freshDir("markup");
-    const Finished f = runGlassay({"run", "--out", dir.string()}, withFaults("markup-renderer"));
+    const Finished f = runGlassay(wholeSuiteOnLlvmpipe(dir), llvmpipeWith("markup-renderer"));
     EXPECT_EQ(f.exitCode, 0) << f.out << f.err;
     const auto j = readJson(dir / "results.json");
     const std::string renderer = j["environment"]["gl_renderer"];
@@ -61,8 +73,8 @@ TEST(Faults, MarkupInTheRendererStringIsDataNotCode) {
 TEST(Faults, HarmlessChangesKeepEveryCasePassing) {
     const auto dir = freshDir("harmless");
     const Finished f = runGlassay(
-        {"run", "--out", dir.string()},
-        withFaults("harmless-renderer-suffix,harmless-extra-finish,harmless-readback-ulp"));
+        wholeSuiteOnLlvmpipe(dir),
+        llvmpipeWith("harmless-renderer-suffix,harmless-extra-finish,harmless-readback-ulp"));
     EXPECT_EQ(f.exitCode, 0) << f.out << f.err;
     const auto j = readJson(dir / "results.json");
     EXPECT_EQ(j["summary"]["fail"], 0);

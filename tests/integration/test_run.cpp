@@ -14,30 +14,61 @@ nlohmann::json withoutTimes(nlohmann::json j) {
     for (auto& c : j["cases"]) {
         c.erase("duration_s");
         c.erase("timing");
+        for (auto& a : c["attempts"]) a.erase("duration_s");
+        for (auto it = c["metrics"].begin(); it != c["metrics"].end();)
+            it = reports::isTimeMetric(it.key()) ? c["metrics"].erase(it) : std::next(it);
     }
     return j;
 }
 
-TEST(Run, TheWholeSuitePassesOnLlvmpipeAndWritesEveryOutput) {
+// Every case passes or skips on Mesa's software drivers, but for the genuine deviations listed
+// in the driver's baseline (docs/findings.md), which must still fail as listed.
+void expectTheSuiteMeetsItsBaseline(const std::string& driver, const std::string& backend) {
+    const auto dir = freshDir("suite-" + driver + "-" + backend);
+    const std::string baseline = std::string(GLASSAY_BASELINES) + "/" + driver + "-fails.txt";
+    const Finished f =
+        runGlassay({"run", "--backend", backend, "--out", dir.string(), "--baseline", baseline},
+                   {{"GALLIUM_DRIVER", driver}});
+    EXPECT_EQ(f.exitCode, 0) << f.out << f.err;
+    const auto results = reports::readResultsJson(dir / "results.json");  // validates the schema
+    EXPECT_NE(results.environment.gl_renderer.find(driver), std::string::npos);
+    for (const auto& c : results.cases) {
+        // warn is allowed by the spec: below a quality bar, never a violation.
+        EXPECT_TRUE(c.status == reports::Status::Pass || c.status == reports::Status::Skip ||
+                    c.status == reports::Status::Warn || c.status == reports::Status::ExpectedFail)
+            << c.id << ": " << reports::toString(c.status) << ": " << c.message;
+    }
+}
+
+TEST(Run, TheWholeSuiteMeetsItsBaselineOnLlvmpipe) {
+    expectTheSuiteMeetsItsBaseline("llvmpipe", "osmesa");
+}
+TEST(Run, TheWholeSuiteMeetsItsBaselineOnSoftpipe) {
+    expectTheSuiteMeetsItsBaseline("softpipe", "osmesa");
+}
+TEST(Run, TheWholeSuiteMeetsItsBaselineOnLlvmpipeThroughEgl) {
+    expectTheSuiteMeetsItsBaseline("llvmpipe", "egl");
+}
+
+TEST(Run, TheWholeSuiteMeetsItsBaselineOnSoftpipeThroughEgl) {
+    expectTheSuiteMeetsItsBaseline("softpipe", "egl");
+}
+
+TEST(Run, ARunWritesEveryOutput) {
     const auto dir = freshDir("clean");
-    const Finished f = runGlassay({"run", "--out", dir.string()}, {{"GALLIUM_DRIVER", "llvmpipe"}});
+    const Finished f = runGlassay({"run", "--out", dir.string(), "--filter", "*.limits.*"});
     ASSERT_EQ(f.exitCode, 0) << f.out << f.err;
     EXPECT_NE(f.out.find("report: " + (dir / "index.html").string()), std::string::npos) << f.out;
-
-    const auto results = reports::readResultsJson(dir / "results.json");  // validates the schema
+    const auto results = reports::readResultsJson(dir / "results.json");
     EXPECT_EQ(results.environment.backend, "osmesa");
-    EXPECT_NE(results.environment.gl_renderer.find("llvmpipe"), std::string::npos);
     EXPECT_FALSE(results.environment.extensions.empty());
     EXPECT_TRUE(results.environment.limits.contains("MAX_CUBE_MAP_TEXTURE_SIZE"));
-    const Finished list = runGlassay({"list"});
+    const Finished list = runGlassay({"list", "--filter", "*.limits.*"});
     EXPECT_EQ(std::count(list.out.begin(), list.out.end(), '\n'),
               static_cast<long>(results.cases.size()));
-    for (const auto& c : results.cases) {
-        EXPECT_TRUE(c.status == reports::Status::Pass || c.status == reports::Status::Skip)
-            << c.id << ": " << c.message;
-    }
     EXPECT_TRUE(std::filesystem::exists(dir / "index.html"));
     EXPECT_TRUE(std::filesystem::exists(dir / "junit.xml"));
+    EXPECT_TRUE(std::filesystem::exists(dir / "failures.txt"));
     EXPECT_TRUE(std::filesystem::exists(dir / "cases/stencil.limits.clear_readback/actual.png"));
     EXPECT_TRUE(
         std::filesystem::exists(dir / "cases/stencil.limits.clear_readback/difference.exr"));
@@ -45,26 +76,25 @@ TEST(Run, TheWholeSuitePassesOnLlvmpipeAndWritesEveryOutput) {
 
 TEST(Run, WorkersInheritTheEnvironmentThatPicksTheDriver) {
     const auto dir = freshDir("softpipe");
-    const Finished f = runGlassay({"run", "--out", dir.string(), "--filter", "stencil.*"},
+    const Finished f = runGlassay({"run", "--out", dir.string(), "--filter", "stencil.limits.*"},
                                   {{"GALLIUM_DRIVER", "softpipe"}});
     ASSERT_EQ(f.exitCode, 0) << f.out << f.err;
     const auto j = readJson(dir / "results.json");
     EXPECT_EQ(j["environment"]["gl_renderer"], "softpipe");
 }
 
-TEST(Run, EglBackendRunsTheSameCases) {
-    const auto dir = freshDir("egl");
-    const Finished f = runGlassay({"run", "--backend", "egl", "--out", dir.string()});
-    ASSERT_EQ(f.exitCode, 0) << f.out << f.err;
-    const auto j = readJson(dir / "results.json");
-    EXPECT_EQ(j["environment"]["backend"], "egl");
-    EXPECT_EQ(j["summary"]["fail"], 0);
-}
-
 TEST(Run, TheSameDriverGivesTheSameResultsApartFromTimes) {
     const auto a = freshDir("det-a"), b = freshDir("det-b");
-    ASSERT_EQ(runGlassay({"run", "--out", a.string(), "--jobs", "2"}).exitCode, 0);
-    ASSERT_EQ(runGlassay({"run", "--out", b.string(), "--jobs", "1"}).exitCode, 0);
+    const std::string baseline = std::string(GLASSAY_BASELINES) + "/llvmpipe-fails.txt";
+    const Env llvmpipe = {{"GALLIUM_DRIVER", "llvmpipe"}};
+    ASSERT_EQ(
+        runGlassay({"run", "--out", a.string(), "--jobs", "2", "--baseline", baseline}, llvmpipe)
+            .exitCode,
+        0);
+    ASSERT_EQ(
+        runGlassay({"run", "--out", b.string(), "--jobs", "1", "--baseline", baseline}, llvmpipe)
+            .exitCode,
+        0);
     EXPECT_EQ(withoutTimes(readJson(a / "results.json")).dump(2),
               withoutTimes(readJson(b / "results.json")).dump(2));
 }
@@ -87,7 +117,7 @@ TEST(Run, FiltersSelectCasesAndNoMatchIsAUsageError) {
 
 TEST(Report, RebuildsHtmlAndJunitFromResults) {
     const auto dir = freshDir("report");
-    ASSERT_EQ(runGlassay({"run", "--out", dir.string(), "--filter", "dot3.*"}).exitCode, 0);
+    ASSERT_EQ(runGlassay({"run", "--out", dir.string(), "--filter", "dot3.limits.*"}).exitCode, 0);
     std::filesystem::remove(dir / "index.html");
     std::filesystem::remove(dir / "junit.xml");
     const Finished f = runGlassay({"report", dir.string()});

@@ -1,8 +1,12 @@
-# Unit tests of the report writers: schema, escaping, atomic writes, JUnit, HTML and images.
+# Unit tests of the report writers: schema, escaping, atomic writes, JUnit, HTML and images; and
+# of compare.
 add_executable(glassay_reports_tests
   test_atomic_file.cpp
+  test_compare.cpp
+  test_compare_html.cpp
   test_escape.cpp
   test_html.cpp
+  test_html_gate.cpp
   test_images.cpp
   test_junit.cpp
   test_results_file.cpp

@@ -52,4 +52,44 @@ inline RunResults makeSampleResults() {
     return r;
 }
 
+// A gated run: one case per gate status beside an unexpected failure and a pass, with baseline
+// entries, retries and the environments of two shards.
+inline RunResults makeGateResults() {
+    RunResults r = makeSampleResults();
+    r.cases.clear();
+    r.cases.push_back(makeCase("cubemap.faces", "cubemap", Status::Pass));
+    CaseResult expected = makeCase("aniso.ratio", "aniso", Status::ExpectedFail, "ratio 2 != 16");
+    expected.baseline = "Fail (ci/fails.txt:3)";
+    expected.gate = "expected: ci/fails.txt:3 lists it as Fail and it ended fail";
+    r.cases.push_back(expected);
+    CaseResult flake = makeCase("dot3.basic", "dot3", Status::Flake, "first try: off by 3");
+    flake.attempts = {{Status::Fail, "first try: off by 3\nsecond line", 0.5},
+                      {Status::Pass, "", 0.25}};
+    flake.gate = "flaky: ended fail, then pass on attempt 2 of 2 in a fresh process";
+    r.cases.push_back(flake);
+    CaseResult known = makeCase("stencil.ops", "stencil", Status::KnownFlake, "SIGSEGV");
+    known.gate = "ended crash, but ci/flakes.txt:1 lists /stencil\\.ops/ as flaky";
+    r.cases.push_back(known);
+    CaseResult unexpectedPass = makeCase("stencil.wrap", "stencil", Status::UnexpectedPass);
+    unexpectedPass.baseline = "Crash (ci/fails.txt:7)";
+    unexpectedPass.gate = "fails the gate: ci/fails.txt:7 lists it as Crash but it ended pass";
+    r.cases.push_back(unexpectedPass);
+    CaseResult fail = makeCase("cubemap.lod", "cubemap", Status::Fail, "lod off\nmore detail");
+    fail.attempts = {{Status::Fail, "lod off", 1.5},
+                     {Status::Fail, "lod off", 1.25},
+                     {Status::Fail, "lod off", 1.0}};
+    fail.gate = "fails the gate: unexpected fail on all 3 attempts";
+    r.cases.push_back(fail);
+    for (const char* shard : {"1/2", "2/2"}) {
+        nlohmann::json e = toJson(r.environment);
+        e.erase("extensions");
+        e["shard"] = shard;
+        e["host"] = std::string("runner-") + shard[0];
+        r.environment.shards.push_back(e);
+    }
+    r.gate = {
+        {"baseline", "ci/fails.txt"}, {"retries", 2}, {"stale", {"ci/fails.txt:9 gone.case"}}};
+    return r;
+}
+
 }  // namespace glassay::reports::testing

@@ -100,6 +100,52 @@ TEST(Junit, MarkupAndControlCharactersAreEscaped) {
     EXPECT_STREQ(renderer.attribute("value").value(), testing::kMarkupRenderer);
 }
 
+TEST(Junit, GateStatusesCountAsTheGateDoes) {
+    ParsedJunit junit;
+    parse(renderJunit(testing::makeGateResults()), junit);
+    EXPECT_EQ(junit.suite.attribute("tests").as_int(), 6);
+    EXPECT_EQ(junit.suite.attribute("failures").as_int(), 2);  // fail and unexpected_pass
+    EXPECT_EQ(junit.suite.attribute("skipped").as_int(), 0);
+
+    const pugi::xml_node unexpected = junit.testcase("stencil.wrap").child("failure");
+    ASSERT_TRUE(unexpected);
+    EXPECT_STREQ(unexpected.attribute("type").value(), "unexpected_pass");
+    const std::string message = unexpected.attribute("message").value();
+    EXPECT_NE(message.find("Crash (ci/fails.txt:7)"), std::string::npos) << message;
+    EXPECT_NE(message.find("remove that line from the baseline"), std::string::npos) << message;
+
+    // Retried failures list every attempt.
+    const std::string retried = junit.testcase("cubemap.lod").child("failure").text().get();
+    EXPECT_NE(retried.find("unexpected fail on all 3 attempts"), std::string::npos) << retried;
+    EXPECT_NE(retried.find("\n  3: fail (1.000 s): lod off"), std::string::npos) << retried;
+
+    for (const char* id : {"aniso.ratio", "dot3.basic", "stencil.ops"}) {
+        const pugi::xml_node c = junit.testcase(id);
+        EXPECT_FALSE(c.child("failure")) << id;
+        EXPECT_FALSE(c.child("skipped")) << id;
+        EXPECT_NE(std::string(c.child("system-out").text().get()).find("gate: "), std::string::npos)
+            << id;
+    }
+    const std::string expected = junit.testcase("aniso.ratio").child("system-out").text().get();
+    EXPECT_TRUE(expected.starts_with("expected_fail: ratio 2 != 16")) << expected;
+    EXPECT_NE(expected.find("baseline: Fail (ci/fails.txt:3)"), std::string::npos) << expected;
+    const std::string flake = junit.testcase("dot3.basic").child("system-out").text().get();
+    EXPECT_NE(flake.find("\n  2: pass (0.250 s)"), std::string::npos) << flake;
+}
+
+TEST(Junit, GateTextIsEscaped) {
+    RunResults r = testing::makeGateResults();
+    for (CaseResult& c : r.cases) {
+        c.gate = c.baseline = "</failure><evil/> \x01";
+        for (Attempt& a : c.attempts) a.message = "]]></system-out><evil/>";
+    }
+    const std::string xml = renderJunit(r);
+    EXPECT_EQ(xml.find("<evil/>"), std::string::npos);
+    EXPECT_EQ(xml.find('\x01'), std::string::npos);
+    ParsedJunit junit;
+    parse(xml, junit);
+}
+
 TEST(Junit, WriteJunitCreatesTheFile) {
     testing::TempDir dir;
     writeJunit(dir.path(), testing::makeSampleResults());

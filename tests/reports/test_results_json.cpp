@@ -29,13 +29,55 @@ TEST(ResultsJson, StatusNamesRoundTrip) {
     EXPECT_FALSE(statusFromString("").has_value());
 }
 
-TEST(ResultsJson, FailureStatusesAreFailCrashAndTimeout) {
+TEST(ResultsJson, FailureStatusesAreFailCrashTimeoutAndUnexpectedPass) {
     EXPECT_TRUE(isFailure(Status::Fail));
     EXPECT_TRUE(isFailure(Status::Crash));
     EXPECT_TRUE(isFailure(Status::Timeout));
+    EXPECT_TRUE(isFailure(Status::UnexpectedPass));  // keeps the baseline true
     EXPECT_FALSE(isFailure(Status::Pass));
     EXPECT_FALSE(isFailure(Status::Warn));
     EXPECT_FALSE(isFailure(Status::Skip));
+    EXPECT_FALSE(isFailure(Status::ExpectedFail));
+    EXPECT_FALSE(isFailure(Status::KnownFlake));
+    EXPECT_FALSE(isFailure(Status::Flake));
+}
+
+TEST(ResultsJson, GateStatusNames) {
+    EXPECT_EQ(toString(Status::ExpectedFail), "expected_fail");
+    EXPECT_EQ(toString(Status::UnexpectedPass), "unexpected_pass");
+    EXPECT_EQ(toString(Status::KnownFlake), "known_flake");
+    EXPECT_EQ(toString(Status::Flake), "flake");
+}
+
+TEST(ResultsJson, GateFieldsRoundTrip) {
+    const RunResults r = testing::makeGateResults();
+    const RunResults back = resultsFromJson(nlohmann::json::parse(toJson(r).dump()));
+    ASSERT_EQ(back.cases.size(), r.cases.size());
+    for (std::size_t i = 0; i < r.cases.size(); ++i) {
+        EXPECT_EQ(back.cases[i].status, r.cases[i].status);
+        EXPECT_EQ(back.cases[i].baseline, r.cases[i].baseline);
+        EXPECT_EQ(back.cases[i].gate, r.cases[i].gate);
+        ASSERT_EQ(back.cases[i].attempts.size(), r.cases[i].attempts.size());
+        for (std::size_t a = 0; a < r.cases[i].attempts.size(); ++a) {
+            EXPECT_EQ(back.cases[i].attempts[a].status, r.cases[i].attempts[a].status);
+            EXPECT_EQ(back.cases[i].attempts[a].message, r.cases[i].attempts[a].message);
+        }
+    }
+    EXPECT_EQ(back.environment.shards, r.environment.shards);
+}
+
+TEST(ResultsJson, FilesWithoutTheGateFieldsStillRead) {
+    nlohmann::json j = toJson(testing::makeSampleResults());
+    j["environment"].erase("shards");
+    for (auto& c : j["cases"]) {
+        c.erase("baseline");
+        c.erase("attempts");
+        c.erase("gate");
+    }
+    const RunResults back = resultsFromJson(j);
+    EXPECT_TRUE(back.environment.shards.empty());
+    EXPECT_TRUE(back.cases[0].attempts.empty());
+    EXPECT_EQ(back.cases[0].gate, "");
 }
 
 TEST(ResultsJson, SummaryCountsEveryStatusIncludingZero) {

@@ -3,7 +3,8 @@ add_executable(glassay_unit_tests
   test_requirements.cpp
   test_compare.cpp
   test_stencil_reference.cpp
-  test_worker_process.cpp)
+  test_worker_process.cpp
+  test_gate.cpp)
 target_link_libraries(glassay_unit_tests PRIVATE glassay_cli GTest::gtest_main)
 gtest_discover_tests(glassay_unit_tests TEST_PREFIX "unit.")
 

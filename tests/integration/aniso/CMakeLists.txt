@@ -1,1 +1,5 @@
 # aniso cases end to end: each injected aniso fault fails a aniso case and nothing else.
+add_executable(glassay_aniso_integration_tests test_aniso_faults.cpp)
+target_link_libraries(glassay_aniso_integration_tests PRIVATE glassay_it_support GTest::gtest_main)
+gtest_discover_tests(glassay_aniso_integration_tests TEST_PREFIX "integration.aniso."
+  PROPERTIES TIMEOUT 120)

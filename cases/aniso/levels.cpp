@@ -1,0 +1,231 @@
+// Which mip levels anisotropic filtering may read, and what TEXTURE_MAX_ANISOTROPY 1.0 means:
+// "the anisotropic texture filtering scheme may only access mipmap levels if the minification
+// filter is one that requires mipmaps ... only levels between TEXTURE_BASE_LEVEL and
+// TEXTURE_MAX_LEVEL, inclusive", and at 1.0 "the GL uses an isotropic texture filtering approach"
+// (EXT_texture_filter_anisotropic 3.8.5). Each level is one colour; the levels the filter may not
+// read carry blue, so any weight given to one shows as blue in that pixel.
+#include <algorithm>
+#include <set>
+
+#include <fmt/format.h>
+
+#include "analysis/compare.hpp"
+#include "cases/aniso/groups.hpp"
+#include "cases/aniso/requirements.hpp"
+#include "cases/aniso/textured_bands.hpp"
+
+namespace glassay::cases {
+
+namespace {
+
+using namespace aniso;
+
+constexpr const char* kLevelSource = "EXT_texture_filter_anisotropic 3.8.5 (levels it may access)";
+constexpr int kTextureSize = 64;
+
+// Footprints in base-level texels: magnified (lambda below 0, where a shifted base shows), up to
+// 16:1 tilts, and isotropic minification far past the last allowed level (where reading past
+// MAX_LEVEL shows).
+const std::vector<Footprint> kFootprints = {
+    {0.5, 0.5, 0},  {1.0, 8.0, 0},   {16.0, 1.0, 20}, {2.0, 24.0, -30},
+    {6.0, 6.0, 10}, {40.0, 40.0, 0}, {3.0, 40.0, 0},  {90.0, 90.0, 30},
+};
+
+float anisotropyToUse(const gl::Api& gl) {
+    GLfloat max = 1;
+    gl.GetFloatv(GL_MAX_TEXTURE_MAX_ANISOTROPY, &max);
+    return std::min(16.0f, max);
+}
+
+// Blue above what the harmless one-unit readback change can make of 0.
+constexpr int kBlueTolerance = 1;
+
+struct LevelRun {
+    ref::MinFilter filter;
+    int base, max;  // TEXTURE_BASE_LEVEL, TEXTURE_MAX_LEVEL
+};
+
+// What one rendering read: the pixels that carry a forbidden level's blue.
+struct LevelScan {
+    analysis::Image8 actual, forbidden;
+    std::size_t count = 0, judged = 0;
+    int fx = -1, fy = -1, fBlue = 0, worst = 0;
+    std::set<int> pureLevels;  // forbidden levels read alone (blue 255), decoded from red
+};
+
+LevelScan renderAndScan(CaseContext& ctx, const LevelRun& run, const ref::MipChain& chain,
+                        const std::vector<Band>& bands, float aniso) {
+    const auto& gl = ctx.gl;
+    const int w = ctx.width(), h = ctx.height();
+    const int baseSize = chain.levels[run.base].width;
+    {
+        auto t = ctx.phase(Phase::Render);
+        gl::Texture tex = uploadMipChain(gl, chain);
+        // Anisotropy first: a driver that changes its level handling once anisotropy is on sees
+        // the level parameters after it.
+        if (aniso > 1) gl.TexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY, aniso);
+        gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, run.base);
+        gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, run.max);
+        gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER,
+                         static_cast<GLint>(glMinFilter(run.filter)));
+        gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        gl.Clear(GL_COLOR_BUFFER_BIT);
+        drawBands(gl, bands, w, h, baseSize, baseSize);
+    }
+    LevelScan scan;
+    scan.actual = ctx.readColor();
+    scan.forbidden = analysis::Image8(w, h, 1, 0);
+    auto t = ctx.phase(Phase::Analysis);
+    for (int y = 0; y < h; ++y) {
+        if (!judgedBand(bands, y)) continue;
+        for (int x = 0; x < w; ++x) {
+            ++scan.judged;
+            const int blue = scan.actual.at(x, y, 2);
+            if (blue <= kBlueTolerance) continue;
+            scan.forbidden.at(x, y) = 255;
+            scan.worst = std::max(scan.worst, blue);
+            if (blue >= ref::kForbiddenBlue - 1)
+                scan.pureLevels.insert(ref::levelOfRed(scan.actual.at(x, y, 0)));
+            if (scan.count++ == 0) scan.fx = x, scan.fy = y, scan.fBlue = blue;
+        }
+    }
+    return scan;
+}
+
+Verdict levelRange(CaseContext& ctx, const LevelRun& run) {
+    const bool mip = ref::mipmaps(run.filter);
+    // Without a mipmapping filter only the base level may be read (3.8.8, NEAREST and LINEAR use
+    // levelbase), whatever the other levels hold.
+    const int first = run.base, last = mip ? run.max : run.base;
+    const ref::MipChain chain = ref::levelColouredMipChain(kTextureSize, first, last);
+    const auto bands = layoutBands(kFootprints, ctx.width(), ctx.height());
+    const float aniso = anisotropyToUse(ctx.gl);
+    // The same draws without anisotropy first: the control that tells an anisotropic bug from
+    // a general one.
+    const LevelScan control = renderAndScan(ctx, run, chain, bands, 1.0f);
+    const LevelScan scan = renderAndScan(ctx, run, chain, bands, aniso);
+    ctx.savePng("actual", scan.actual);
+    ctx.savePng("error", scan.forbidden);
+    ctx.savePng("isotropic", control.actual);
+
+    const std::string levels =
+        first == last ? fmt::format("level {}", first) : fmt::format("levels {}..{}", first, last);
+    const std::string controlText =
+        control.count == 0
+            ? "without anisotropy the same draws read only those levels"
+            : fmt::format("without anisotropy too, at {} pixels (not an anisotropic bug alone)",
+                          control.count);
+    Verdict v;
+    if (scan.count == 0) {
+        v = Verdict::pass(fmt::format(
+            "with TEXTURE_MAX_ANISOTROPY {} and {} (BASE_LEVEL {}, MAX_LEVEL {}) only {} were read "
+            "at all {} judged pixels",
+            aniso, ref::minFilterName(run.filter), run.base, run.max, levels, scan.judged));
+        if (control.count != 0)
+            v = Verdict::fail(fmt::format(
+                "{} (BASE_LEVEL {}, MAX_LEVEL {}) without anisotropy read a level outside {} at {} "
+                "of {} judged pixels (first at {},{}); glspec21 3.8.8",
+                ref::minFilterName(run.filter), run.base, run.max, levels, control.count,
+                control.judged, control.fx, control.fy));
+    } else {
+        const Band* b = judgedBand(bands, scan.fy);
+        std::string pure;
+        for (int l : scan.pureLevels) pure += (pure.empty() ? "" : ", ") + std::to_string(l);
+        v = Verdict::fail(fmt::format(
+            "with TEXTURE_MAX_ANISOTROPY {} and {} (BASE_LEVEL {}, MAX_LEVEL {}) the filter read a "
+            "level outside {} at {} of {} judged pixels (first at {},{}: blue {} where those "
+            "levels have 0, the weight of forbidden levels {:.0f}%; worst {:.0f}%; plane Px {} Py "
+            "{}; levels read alone, by their colour: {}); {}; {}",
+            aniso, ref::minFilterName(run.filter), run.base, run.max, levels, scan.count,
+            scan.judged, scan.fx, scan.fy, scan.fBlue, 100.0 * scan.fBlue / 255,
+            100.0 * scan.worst / 255, b->footprint.scaleX, b->footprint.scaleY,
+            pure.empty() ? "none" : pure, controlText, kLevelSource));
+    }
+    v.metrics["forbidden_pixels"] = static_cast<double>(scan.count);
+    v.metrics["forbidden_pixels_isotropic"] = static_cast<double>(control.count);
+    v.metrics["max_anisotropy_used"] = aniso;
+    return v;
+}
+
+// The same planes with the parameter never set and with it set to 4 and then back to 1.0
+// explicitly: both are the isotropic filter of 3.8.8, so the images are identical bit for bit.
+Verdict explicitOne(CaseContext& ctx, ref::MinFilter filter) {
+    const auto& gl = ctx.gl;
+    const int w = ctx.width(), h = ctx.height();
+    const ref::MipChain chain = ref::randomMipChain(kTextureSize, 0x0E1);
+    const auto bands = layoutBands(kFootprints, w, h);
+    auto render = [&](bool setExplicitly) {
+        auto t = ctx.phase(Phase::Render);
+        gl::Texture tex = uploadMipChain(gl, chain);
+        gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER,
+                         static_cast<GLint>(glMinFilter(filter)));
+        gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER,
+                         static_cast<GLint>(glMagFilter(filter)));
+        if (setExplicitly) {
+            gl.TexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY,
+                             std::min(4.0f, anisotropyToUse(gl)));
+            gl.TexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY, 1.0f);
+        }
+        gl.Clear(GL_COLOR_BUFFER_BIT);
+        drawBands(gl, bands, w, h, kTextureSize, kTextureSize);
+    };
+    render(false);
+    const analysis::Image8 plain = ctx.readColor();
+    render(true);
+    const analysis::Image8 one = ctx.readColor();
+    const analysis::ExactDiff diff = analysis::compareExact(one, plain);
+    ctx.savePng("actual", one);
+    ctx.savePng("expected", plain);
+    ctx.savePng("error", diff.errorMap);
+    Verdict v = diff.mismatches == 0
+                    ? Verdict::pass(fmt::format(
+                          "{} with TEXTURE_MAX_ANISOTROPY set to 1.0 is bit-identical to the "
+                          "parameter never set ({} pixels)",
+                          ref::minFilterName(filter), diff.compared))
+                    : Verdict::fail(fmt::format(
+                          "{} with TEXTURE_MAX_ANISOTROPY set back to 1.0 differs from the "
+                          "parameter never set at {}: at 1.0 the GL must use the isotropic filter; "
+                          "EXT_texture_filter_anisotropic 3.8.5",
+                          ref::minFilterName(filter), analysis::describe(diff)));
+    v.metrics["mismatched_pixels"] = static_cast<double>(diff.mismatches);
+    return v;
+}
+
+}  // namespace
+
+void addAnisoLevels(Registry& r) {
+    const struct {
+        const char* id;
+        const char* description;
+        LevelRun run;
+    } runs[] = {
+        {"aniso.levels.trilinear_base_to_max",
+         "Anisotropic LINEAR_MIPMAP_LINEAR reads only levels BASE_LEVEL 1 .. MAX_LEVEL 3",
+         {ref::MinFilter::LinearMipmapLinear, 1, 3}},
+        {"aniso.levels.nearest_level_base_to_max",
+         "Anisotropic LINEAR_MIPMAP_NEAREST reads only levels BASE_LEVEL 2 .. MAX_LEVEL 4",
+         {ref::MinFilter::LinearMipmapNearest, 2, 4}},
+        {"aniso.levels.linear_reads_base_only",
+         "Anisotropic LINEAR (no mipmapping) reads only level 0",
+         {ref::MinFilter::Linear, 0, 1000}},
+        {"aniso.levels.nearest_reads_base_only",
+         "Anisotropic NEAREST (no mipmapping) reads only BASE_LEVEL 1",
+         {ref::MinFilter::Nearest, 1, 1000}},
+    };
+    for (const auto& run : runs) {
+        const LevelRun lr = run.run;
+        r.add({run.id, run.description, kAnyAniso},
+              [lr](CaseContext& ctx) { return levelRange(ctx, lr); });
+    }
+    r.add({"aniso.levels.explicit_one_is_isotropic_trilinear",
+           "LINEAR_MIPMAP_LINEAR with TEXTURE_MAX_ANISOTROPY set to 1.0 is bit-identical to it "
+           "never set",
+           kAnyAniso},
+          [](CaseContext& ctx) { return explicitOne(ctx, ref::MinFilter::LinearMipmapLinear); });
+    r.add({"aniso.levels.explicit_one_is_isotropic_linear",
+           "LINEAR with TEXTURE_MAX_ANISOTROPY set to 1.0 is bit-identical to it never set",
+           kAnyAniso},
+          [](CaseContext& ctx) { return explicitOne(ctx, ref::MinFilter::Linear); });
+}
+
+}  // namespace glassay::cases

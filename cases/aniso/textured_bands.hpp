@@ -1,0 +1,54 @@
+#pragma once
+// What the aniso cases draw: horizontal bands across the framebuffer, each an orthographic view
+// of a textured plane at its own tilt and turn (an affine plane-to-texture mapping), so the
+// level of detail of every pixel is known exactly. Shared by the rule, baseline and quality
+// cases.
+#include <string>
+#include <vector>
+
+#include "analysis/image.hpp"
+#include "harness/gl/api.hpp"
+#include "harness/gl/objects.hpp"
+#include "reference/aniso/lod.hpp"
+#include "reference/aniso/mip_chain.hpp"
+#include "reference/aniso/texture_filter.hpp"
+
+namespace glassay::cases::aniso {
+
+namespace ref = reference::aniso;
+
+// One plane: Px = scaleX, Py = scaleY base-level texels per pixel, turned by angleDeg.
+struct Footprint {
+    double scaleX, scaleY, angleDeg;
+};
+
+struct Band {
+    Footprint footprint;
+    ref::AffineMap map;  // window (x, y) to base-level texels
+    int y0 = 0, y1 = 0;  // rows [y0, y1)
+};
+
+// Splits the framebuffer's rows evenly among the footprints. The map puts texture coordinate
+// near zero at each band's centre: small coordinates keep the float error of interpolation small.
+std::vector<Band> layoutBands(const std::vector<Footprint>& footprints, int width, int height);
+
+// The band holding row y, or null in the margin of two rows along each band's top and bottom
+// (rows whose 2x2 quad may reach into the neighbouring band are not judged).
+const Band* judgedBand(const std::vector<Band>& bands, int y);
+
+// Uploads every level of the chain to a new TEXTURE_2D, REPEAT in s and t.
+gl::Texture uploadMipChain(const gl::Api& gl, const ref::MipChain& chain);
+
+// Draws the bands with the bound TEXTURE_2D under REPLACE, an orthographic projection onto
+// window coordinates and texture coordinates s = u / baseWidth, t = v / baseHeight.
+void drawBands(const gl::Api& gl, const std::vector<Band>& bands, int width, int height,
+               int baseWidth, int baseHeight);
+
+GLenum glMinFilter(ref::MinFilter f);
+GLenum glMagFilter(ref::MinFilter f);  // NEAREST for NEAREST, LINEAR otherwise
+
+// The coordinate error the spec allows at texel coordinate (u, v): one part in 10^5 of the
+// magnitudes that enter the interpolation (glspec21 2.1.1).
+double coordinateError(double u, double v, int baseWidth);
+
+}  // namespace glassay::cases::aniso

@@ -1,0 +1,129 @@
+#include "cases/cubemap/coded_cube.hpp"
+
+#include <algorithm>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "analysis/cubemap/cube_samples.hpp"
+#include "reference/cubemap/face_selection.hpp"
+#include "reference/cubemap/texel_code.hpp"
+
+namespace glassay::cases::cubemap {
+
+namespace rc = reference::cubemap;
+
+void uploadCodedCube(const gl::Api& gl, int size, int levels) {
+    gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    std::vector<std::uint8_t> texels;
+    for (int face = 0; face < rc::kFaceCount; ++face) {
+        for (int level = 0; level < levels; ++level) {
+            const int n = std::max(1, size >> level);
+            texels.assign(static_cast<size_t>(n) * n * 4, 0);
+            // Row j of the image is t index j (glspec21 3.6.4, 3.8.1: the first row is t = 0).
+            for (int j = 0; j < n; ++j)
+                for (int i = 0; i < n; ++i) {
+                    const auto c = rc::encodeTexel({face, level, i, j});
+                    std::copy(c.begin(), c.end(), texels.begin() + (size_t(j) * n + i) * 4);
+                }
+            gl.TexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face, level, GL_RGBA8, n, n, 0, GL_RGBA,
+                          GL_UNSIGNED_BYTE, texels.data());
+        }
+    }
+    gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER,
+                     levels > 1 ? GL_NEAREST_MIPMAP_NEAREST : GL_NEAREST);
+    gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
+        gl.TexParameteri(GL_TEXTURE_CUBE_MAP, wrap, GL_CLAMP_TO_EDGE);
+    gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAX_LEVEL, levels - 1);
+}
+
+void uploadCoded2D(const gl::Api& gl, int size, int label) {
+    gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    std::vector<std::uint8_t> texels(static_cast<size_t>(size) * size * 4);
+    for (int j = 0; j < size; ++j)
+        for (int i = 0; i < size; ++i) {
+            const auto c = rc::encodeTexel({label, 0, i, j});
+            std::copy(c.begin(), c.end(), texels.begin() + (size_t(j) * size + i) * 4);
+        }
+    gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, size, size, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                  texels.data());
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+}
+
+void setUpCodedDrawing(const gl::Api& gl, int width, int height) {
+    gl.Disable(GL_DITHER);
+    gl.Color4ub(0, 0, 0, 0);
+    gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+    gl.MatrixMode(GL_PROJECTION);
+    gl.LoadIdentity();
+    gl.Ortho(0, width, 0, height, -1, 1);
+    gl.MatrixMode(GL_MODELVIEW);
+    gl.LoadIdentity();
+    gl.Viewport(0, 0, width, height);
+    gl.Enable(GL_TEXTURE_CUBE_MAP);
+}
+
+void drawExplicitTriangles(const gl::Api& gl, std::span<const rc::CubeTriangle> triangles) {
+    size_t k = 0;
+    while (k < triangles.size()) {
+        const int level = triangles[k].level;
+        gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_BASE_LEVEL, level);
+        gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAX_LEVEL, level);
+        gl.Begin(GL_TRIANGLES);
+        for (; k < triangles.size() && triangles[k].level == level; ++k)
+            for (const auto& v : triangles[k].v) {
+                gl.TexCoord3f(float(v.coord.x), float(v.coord.y), float(v.coord.z));
+                gl.Vertex2f(float(v.window.x), float(v.window.y));
+            }
+        gl.End();
+    }
+}
+
+rc::SamplePrecision queryPrecision(const gl::Api& gl) {
+    GLint bits = 0;
+    gl.GetIntegerv(GL_SUBPIXEL_BITS, &bits);
+    rc::SamplePrecision p;
+    p.positionQuantum = 1.0 / double(1 << std::clamp(bits, 0, 16));
+    return p;
+}
+
+Verdict judgeCubeDrawing(CaseContext& ctx, const rc::PixelExpectations& expected,
+                         const std::map<int, glm::dvec3>& tieGroups, const std::string& levelRule,
+                         const std::string& what) {
+    const analysis::Image8 actual = ctx.readColor();
+    analysis::cubemap::CubeSampleCheck check;
+    analysis::cubemap::TieRule ties;
+    {
+        auto t = ctx.phase(Phase::Analysis);
+        check = analysis::cubemap::checkCubeSamples(actual, expected, levelRule);
+        ties = analysis::cubemap::observeTieRule(check, tieGroups);
+    }
+    ctx.savePng("actual", actual);
+    ctx.savePng("decoded_faces", check.decodedFaces);
+    ctx.savePng("expected_faces", check.expectedFaces);
+    ctx.savePng("error", check.errorMap);
+
+    std::vector<std::string> problems = check.problems;
+    problems.insert(problems.end(), ties.problems.begin(), ties.problems.end());
+    Verdict v = problems.empty()
+                    ? Verdict::pass(fmt::format(
+                          "{}: all {} pixels sampled a face and texel that table 3.19 allows ({} "
+                          "within the tie bound)",
+                          what, check.checked, check.ties))
+                    : Verdict::fail(fmt::format("{}", fmt::join(problems, "\n")));
+    v.metrics["checked_pixels"] = double(check.checked);
+    v.metrics["error_pixels"] = double(check.errors);
+    v.metrics["tie_pixels"] = double(check.ties);
+    v.metrics["distinct_texels"] = double(check.distinctTexels);
+    if (!tieGroups.empty()) {
+        v.info["tie_rule"] = ties.summary;
+        for (const auto& [k, face] : ties.perDirection) v.info[k] = face;
+    }
+    return v;
+}
+
+}  // namespace glassay::cases::cubemap

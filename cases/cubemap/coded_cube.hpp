@@ -1,0 +1,44 @@
+#pragma once
+// What the cube sampling cases share: a cube texture whose texels encode themselves, drawing
+// triangles with per-vertex (s t r) in pixel coordinates, and the verdict from the decoded image.
+#include <map>
+#include <span>
+#include <string>
+
+#include <glm/vec3.hpp>
+
+#include "harness/case.hpp"
+#include "reference/cubemap/pixel_expectations.hpp"
+
+namespace glassay::cases::cubemap {
+
+// Uploads `levels` levels (level L is max(1, size >> L) square) of all six faces of the bound
+// TEXTURE_CUBE_MAP, every texel encoding its face, level and (i, j)
+// (reference/cubemap/texel_code.hpp). Sets NEAREST (NEAREST_MIPMAP_NEAREST with levels > 1) and
+// CLAMP_TO_EDGE.
+void uploadCodedCube(const gl::Api& gl, int size, int levels);
+
+// A 2D texture (bound to TEXTURE_2D) of the same code, every texel labelled with face `label`:
+// the sphere map, checked as if it were that face (reference/cubemap/texgen_sphere.hpp).
+void uploadCoded2D(const gl::Api& gl, int size, int label);
+
+// GL state in which a fragment's color is its NEAREST cube texel unchanged: REPLACE, no dither,
+// primary color (0,0,0,0) so an untextured fragment reads as background; window = eye
+// coordinates through an orthographic projection with pixel units, so w = 1 and (s t r)
+// interpolate linearly in window space.
+void setUpCodedDrawing(const gl::Api& gl, int width, int height);
+
+// Draws with glTexCoord3f / glVertex2f at window positions; triangles of one level in one
+// Begin/End after setting BASE_LEVEL = MAX_LEVEL to that level.
+void drawExplicitTriangles(const gl::Api& gl, std::span<const reference::cubemap::CubeTriangle> t);
+
+// 2^-SUBPIXEL_BITS and the spec's 1 part in 10^5.
+reference::cubemap::SamplePrecision queryPrecision(const gl::Api& gl);
+
+// Reads, decodes and judges the drawing; saves actual, decoded_faces, expected_faces, error.
+// tieGroups: group -> the exact direction of that tie tile, for the observed tie rule.
+Verdict judgeCubeDrawing(CaseContext& ctx, const reference::cubemap::PixelExpectations& expected,
+                         const std::map<int, glm::dvec3>& tieGroups, const std::string& levelRule,
+                         const std::string& what);
+
+}  // namespace glassay::cases::cubemap

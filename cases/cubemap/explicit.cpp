@@ -1,0 +1,98 @@
+// Cube face and texel selection with (s t r) given per vertex (glspec21 3.8.6, table 3.19;
+// ARB_texture_cube_map): every pixel must sample the face the table selects for its interpolated
+// direction, at the NEAREST texel of (sc/|ma| + 1)/2, (tc/|ma| + 1)/2, within the precision
+// bound; ties go to any tied face by a deterministic rule, reported as information.
+#include <fmt/format.h>
+
+#include "cases/all_cases.hpp"
+#include "cases/cubemap/coded_cube.hpp"
+#include "harness/gl/objects.hpp"
+#include "reference/cubemap/explicit_scene.hpp"
+
+namespace glassay::cases {
+
+namespace {
+
+namespace rc = reference::cubemap;
+
+const std::vector<Requirement> kCubeMaps = {{{1, 3}, {}}, {{1, 0}, {"GL_ARB_texture_cube_map"}}};
+const std::vector<Requirement> kNpotCubeMaps = {{{2, 0}, {}},
+                                                {{1, 3}, {"GL_ARB_texture_non_power_of_two"}}};
+
+int levelCount(int size) {
+    int n = 1;
+    while (size > 1) size /= 2, ++n;
+    return n;
+}
+
+// mipPanels: one panel per level in a 3-column grid, each with BASE_LEVEL = MAX_LEVEL = that
+// level; otherwise one panel of level 0 over the whole framebuffer.
+Verdict explicitCoordinates(CaseContext& ctx, int size, bool mipPanels) {
+    const auto& gl = ctx.gl;
+    const int w = ctx.width(), h = ctx.height();
+    const int levels = mipPanels ? levelCount(size) : 1;
+    gl::Texture tex(gl);
+    rc::ExplicitScene scene;
+    rc::SamplePrecision precision;
+    {
+        auto t = ctx.phase(Phase::Setup);
+        gl.BindTexture(GL_TEXTURE_CUBE_MAP, tex.id());
+        cubemap::uploadCodedCube(gl, size, levels);
+        cubemap::setUpCodedDrawing(gl, w, h);
+        precision = cubemap::queryPrecision(gl);
+        const int cols = levels == 1 ? 1 : 3, rows = (levels + cols - 1) / cols;
+        for (int level = 0; level < levels; ++level) {
+            const int c = level % cols, r = level / cols;
+            rc::addExplicitPanel(scene, w * c / cols, h * r / rows,
+                                 w * (c + 1) / cols - w * c / cols,
+                                 h * (r + 1) / rows - h * r / rows, level);
+        }
+    }
+    {
+        auto t = ctx.phase(Phase::Render);
+        cubemap::drawExplicitTriangles(gl, scene.triangles);
+    }
+    rc::PixelExpectations expected;
+    std::map<int, glm::dvec3> tieGroups;
+    {
+        auto t = ctx.phase(Phase::Reference);
+        expected = rc::expectPixels(w, h, scene.triangles, size, precision);
+        for (size_t k = 0; k < scene.tieDirections.size(); ++k)
+            tieGroups[rc::kTieGroupBase + int(k)] = scene.tieDirections[k];
+    }
+    Verdict v = cubemap::judgeCubeDrawing(
+        ctx, expected, tieGroups, "TEXTURE_BASE_LEVEL = TEXTURE_MAX_LEVEL",
+        mipPanels ? fmt::format("{}x{} faces, levels 0..{} each forced in its panel", size, size,
+                                levels - 1)
+                  : fmt::format("{}x{} faces", size, size));
+    v.metrics["face_size"] = size;
+    v.metrics["position_quantum"] = precision.positionQuantum;
+    return v;
+}
+
+}  // namespace
+
+void addCubemapExplicit(Registry& r) {
+    const char* kWhat =
+        "Explicit (s,t,r) over all six faces and their quadrants, edges and ties: every pixel "
+        "samples the face and NEAREST texel of table 3.19";
+    r.add({"cubemap.explicit.faces_16", fmt::format("{} (16x16 faces)", kWhat), kCubeMaps},
+          [](CaseContext& ctx) { return explicitCoordinates(ctx, 16, false); });
+    r.add({"cubemap.explicit.faces_64", fmt::format("{} (64x64 faces)", kWhat), kCubeMaps},
+          [](CaseContext& ctx) { return explicitCoordinates(ctx, 64, false); });
+    r.add({"cubemap.explicit.faces_npot_37",
+           fmt::format("{} (37x37 faces, non-power-of-two)", kWhat), kNpotCubeMaps},
+          [](CaseContext& ctx) { return explicitCoordinates(ctx, 37, false); });
+    r.add({"cubemap.explicit.mip_levels_32",
+           "Each level of a 32x32 cube mipmap, forced by BASE_LEVEL = MAX_LEVEL, samples its own "
+           "level at the face and texel of table 3.19",
+           kCubeMaps},
+          [](CaseContext& ctx) { return explicitCoordinates(ctx, 32, true); });
+    r.add({"cubemap.explicit.mip_levels_npot_48",
+           "Each level of a 48x48 (non-power-of-two) cube mipmap, forced by BASE_LEVEL = "
+           "MAX_LEVEL, samples its own level at the face and texel of table 3.19",
+           kNpotCubeMaps},
+          [](CaseContext& ctx) { return explicitCoordinates(ctx, 48, true); });
+}
+
+}  // namespace glassay::cases

@@ -1,0 +1,261 @@
+#include "cases/dot3/combine_gl.hpp"
+
+#include <fmt/format.h>
+
+#include "harness/gl/enum_names.hpp"
+
+namespace glassay::cases::dot3 {
+
+GLenum glFunction(ref::Function f, ref::TokenSet tokens) {
+    const bool ext = tokens == ref::TokenSet::Ext;
+    switch (f) {
+        case ref::Function::Replace:
+            return GL_REPLACE;
+        case ref::Function::Modulate:
+            return GL_MODULATE;
+        case ref::Function::Add:
+            return GL_ADD;
+        case ref::Function::AddSigned:
+            return GL_ADD_SIGNED;
+        case ref::Function::Interpolate:
+            return GL_INTERPOLATE;
+        case ref::Function::Subtract:
+            return GL_SUBTRACT;
+        case ref::Function::Dot3Rgb:
+            return ext ? GL_DOT3_RGB_EXT : GL_DOT3_RGB;
+        case ref::Function::Dot3Rgba:
+            return ext ? GL_DOT3_RGBA_EXT : GL_DOT3_RGBA;
+    }
+    return GL_NONE;
+}
+
+GLenum glOperand(ref::Operand o) {
+    switch (o) {
+        case ref::Operand::SrcColor:
+            return GL_SRC_COLOR;
+        case ref::Operand::OneMinusSrcColor:
+            return GL_ONE_MINUS_SRC_COLOR;
+        case ref::Operand::SrcAlpha:
+            return GL_SRC_ALPHA;
+        case ref::Operand::OneMinusSrcAlpha:
+            return GL_ONE_MINUS_SRC_ALPHA;
+    }
+    return GL_NONE;
+}
+
+GLenum glSource(const ref::Argument& a) {
+    switch (a.source) {
+        case ref::Source::Texture:
+            return GL_TEXTURE;
+        case ref::Source::TextureUnit:
+            return GL_TEXTURE0 + a.unit;
+        case ref::Source::Constant:
+            return GL_CONSTANT;
+        case ref::Source::PrimaryColor:
+            return GL_PRIMARY_COLOR;
+        case ref::Source::Previous:
+            return GL_PREVIOUS;
+    }
+    return GL_NONE;
+}
+
+std::string tokenName(GLenum e) {
+    switch (e) {
+        case GL_REPLACE:
+            return "REPLACE";
+        case GL_MODULATE:
+            return "MODULATE";
+        case GL_ADD:
+            return "ADD";
+        case GL_ADD_SIGNED:
+            return "ADD_SIGNED";
+        case GL_INTERPOLATE:
+            return "INTERPOLATE";
+        case GL_SUBTRACT:
+            return "SUBTRACT";
+        case GL_DOT3_RGB:
+            return "DOT3_RGB";
+        case GL_DOT3_RGBA:
+            return "DOT3_RGBA";
+        case GL_DOT3_RGB_EXT:
+            return "DOT3_RGB_EXT";
+        case GL_DOT3_RGBA_EXT:
+            return "DOT3_RGBA_EXT";
+        case GL_SRC_COLOR:
+            return "SRC_COLOR";
+        case GL_ONE_MINUS_SRC_COLOR:
+            return "ONE_MINUS_SRC_COLOR";
+        case GL_SRC_ALPHA:
+            return "SRC_ALPHA";
+        case GL_ONE_MINUS_SRC_ALPHA:
+            return "ONE_MINUS_SRC_ALPHA";
+        case GL_TEXTURE:
+            return "TEXTURE";
+        case GL_CONSTANT:
+            return "CONSTANT";
+        case GL_PRIMARY_COLOR:
+            return "PRIMARY_COLOR";
+        case GL_PREVIOUS:
+            return "PREVIOUS";
+        case GL_RGB_SCALE:
+            return "RGB_SCALE";
+        case GL_ALPHA_SCALE:
+            return "ALPHA_SCALE";
+        case GL_SRC0_RGB:
+            return "SRC0_RGB";
+        case GL_OPERAND0_ALPHA:
+            return "OPERAND0_ALPHA";
+        case GL_OPERAND1_ALPHA:
+            return "OPERAND1_ALPHA";
+        case GL_OPERAND2_ALPHA:
+            return "OPERAND2_ALPHA";
+        default:
+            break;
+    }
+    if (e >= GL_TEXTURE0 && e < GL_TEXTURE0 + 32) return fmt::format("TEXTURE{}", e - GL_TEXTURE0);
+    return gl::enumName(e);
+}
+
+namespace {
+
+std::string name(GLenum e) {
+    return tokenName(e);
+}
+
+int argCount(ref::Function f) {
+    switch (f) {
+        case ref::Function::Replace:
+            return 1;
+        case ref::Function::Interpolate:
+            return 3;
+        default:
+            return 2;
+    }
+}
+
+std::string args(const std::array<ref::Argument, 3>& a, int n) {
+    std::string out;
+    for (int i = 0; i < n; ++i)
+        out += fmt::format("{}{} {}", i ? ", " : "", name(glSource(a[i])),
+                           name(glOperand(a[i].operand)));
+    return out;
+}
+
+}  // namespace
+
+std::string describeStage(const ref::Stage& s) {
+    std::string out = fmt::format("{}({}) x{}", name(glFunction(s.rgb, s.tokens)),
+                                  args(s.rgbArgs, argCount(s.rgb)), s.rgbScale);
+    if (s.rgb != ref::Function::Dot3Rgba)
+        out += fmt::format(", alpha {}({}) x{}", name(glFunction(s.alpha, s.tokens)),
+                           args(s.alphaArgs, argCount(s.alpha)), s.alphaScale);
+    else
+        out += fmt::format(", ALPHA_SCALE {}", s.alphaScale);
+    if (s.constant[0].hi > 0 || s.constant[3].hi > 0)
+        out += fmt::format(", constant ({:.0f}, {:.0f}, {:.0f}, {:.0f})", s.constant[0].lo * 255,
+                           s.constant[1].lo * 255, s.constant[2].lo * 255, s.constant[3].lo * 255);
+    return out;
+}
+
+void applyStage(const gl::Api& gl, int unit, const ref::Stage& s) {
+    static constexpr GLenum kSrcRgb[] = {GL_SRC0_RGB, GL_SRC1_RGB, GL_SRC2_RGB};
+    static constexpr GLenum kSrcAlpha[] = {GL_SRC0_ALPHA, GL_SRC1_ALPHA, GL_SRC2_ALPHA};
+    static constexpr GLenum kOpRgb[] = {GL_OPERAND0_RGB, GL_OPERAND1_RGB, GL_OPERAND2_RGB};
+    static constexpr GLenum kOpAlpha[] = {GL_OPERAND0_ALPHA, GL_OPERAND1_ALPHA, GL_OPERAND2_ALPHA};
+    gl.ActiveTexture(GL_TEXTURE0 + unit);
+    gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_COMBINE);
+    gl.TexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB, static_cast<GLint>(glFunction(s.rgb, s.tokens)));
+    gl.TexEnvi(GL_TEXTURE_ENV, GL_COMBINE_ALPHA, static_cast<GLint>(glFunction(s.alpha, s.tokens)));
+    for (int i = 0; i < 3; ++i) {
+        gl.TexEnvi(GL_TEXTURE_ENV, kSrcRgb[i], static_cast<GLint>(glSource(s.rgbArgs[i])));
+        gl.TexEnvi(GL_TEXTURE_ENV, kOpRgb[i], static_cast<GLint>(glOperand(s.rgbArgs[i].operand)));
+        gl.TexEnvi(GL_TEXTURE_ENV, kSrcAlpha[i], static_cast<GLint>(glSource(s.alphaArgs[i])));
+        gl.TexEnvi(GL_TEXTURE_ENV, kOpAlpha[i],
+                   static_cast<GLint>(glOperand(s.alphaArgs[i].operand)));
+    }
+    gl.TexEnvf(GL_TEXTURE_ENV, GL_RGB_SCALE, static_cast<GLfloat>(s.rgbScale));
+    gl.TexEnvf(GL_TEXTURE_ENV, GL_ALPHA_SCALE, static_cast<GLfloat>(s.alphaScale));
+    // Bytes b/255 as floats: the GL converts them back to exactly b (2.14.9 representation).
+    const GLfloat constant[4] = {
+        static_cast<GLfloat>(s.constant[0].lo), static_cast<GLfloat>(s.constant[1].lo),
+        static_cast<GLfloat>(s.constant[2].lo), static_cast<GLfloat>(s.constant[3].lo)};
+    gl.TexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, constant);
+}
+
+gl::Texture bindTexture(const gl::Api& gl, int unit, const analysis::Image8& rgba) {
+    gl::Texture tex(gl);
+    gl.ActiveTexture(GL_TEXTURE0 + unit);
+    gl.BindTexture(GL_TEXTURE_2D, tex.id());
+    gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, rgba.width, rgba.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                  rgba.data.data());
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    gl.Enable(GL_TEXTURE_2D);
+    return tex;
+}
+
+void windowProjection(const gl::Api& gl, int w, int h) {
+    gl.Viewport(0, 0, w, h);
+    gl.MatrixMode(GL_PROJECTION);
+    gl.LoadIdentity();
+    gl.Ortho(0, w, 0, h, -1, 1);
+    gl.MatrixMode(GL_MODELVIEW);
+    gl.LoadIdentity();
+}
+
+void drawMesh(const gl::Api& gl, const ref::Mesh& mesh, int units, Span span) {
+    std::vector<GLfloat> pos, tc;
+    std::vector<GLubyte> col;
+    for (const auto& tri : mesh.triangles)
+        for (int v : tri) {
+            const auto p = mesh.positions[v];
+            pos.insert(pos.end(), {static_cast<GLfloat>(p.x), static_cast<GLfloat>(p.y)});
+            tc.insert(tc.end(), {static_cast<GLfloat>((p.x - span.x0) / span.w),
+                                 static_cast<GLfloat>((p.y - span.y0) / span.h)});
+            for (int c : mesh.colors[v]) col.push_back(static_cast<GLubyte>(c));
+        }
+    gl.EnableClientState(GL_VERTEX_ARRAY);
+    gl.VertexPointer(2, GL_FLOAT, 0, pos.data());
+    gl.EnableClientState(GL_COLOR_ARRAY);
+    gl.ColorPointer(4, GL_UNSIGNED_BYTE, 0, col.data());
+    for (int u = 0; u < units; ++u) {
+        gl.ClientActiveTexture(GL_TEXTURE0 + u);
+        gl.EnableClientState(GL_TEXTURE_COORD_ARRAY);
+        gl.TexCoordPointer(2, GL_FLOAT, 0, tc.data());
+    }
+    gl.DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(pos.size() / 2));
+    for (int u = 0; u < units; ++u) {
+        gl.ClientActiveTexture(GL_TEXTURE0 + u);
+        gl.DisableClientState(GL_TEXTURE_COORD_ARRAY);
+    }
+    gl.ClientActiveTexture(GL_TEXTURE0);
+    gl.DisableClientState(GL_COLOR_ARRAY);
+    gl.DisableClientState(GL_VERTEX_ARRAY);
+}
+
+ref::ColorInterval texelAt(const analysis::Image8& tex, int x, int y, Span span) {
+    ref::ColorInterval out{};
+    bool first = true;
+    for (int ty : ref::nearestTexels((y + 0.5 - span.y0) / span.h, tex.height))
+        for (int tx : ref::nearestTexels((x + 0.5 - span.x0) / span.w, tex.width))
+            for (int c = 0; c < 4; ++c) {
+                const auto v = ref::Interval::byte(tex.at(tx, ty, c));
+                out[c] = first ? v : ref::hull(out[c], v);
+                if (c == 3) first = false;
+            }
+    return out;
+}
+
+std::uint32_t hashBytes(std::uint32_t x) {
+    x ^= x >> 16;
+    x *= 0x7feb352dU;
+    x ^= x >> 15;
+    x *= 0x846ca68bU;
+    x ^= x >> 16;
+    return x;
+}
+
+}  // namespace glassay::cases::dot3

@@ -1,0 +1,49 @@
+#pragma once
+// Setting the reference's combiner stages, textures and meshes on the GL: the one place the dot3
+// cases translate reference/dot3 terms into GL tokens.
+#include <string>
+#include <vector>
+
+#include "harness/case.hpp"
+#include "harness/gl/objects.hpp"
+#include "reference/dot3/combiner.hpp"
+#include "reference/dot3/raster.hpp"
+
+namespace glassay::cases::dot3 {
+
+namespace ref = reference::dot3;
+
+GLenum glFunction(ref::Function f, ref::TokenSet tokens);
+GLenum glOperand(ref::Operand o);
+GLenum glSource(const ref::Argument& a);
+// Combiner token names without the GL_ prefix ("ONE_MINUS_SRC_COLOR", "TEXTURE1").
+std::string tokenName(GLenum e);
+// "DOT3_RGB(TEXTURE SRC_COLOR, PREVIOUS ONE_MINUS_SRC_COLOR) x2 / alpha MODULATE(...) x4".
+std::string describeStage(const ref::Stage& s);
+
+// TEXTURE_ENV_MODE COMBINE and every parameter of `s` on texture unit `unit`.
+void applyStage(const gl::Api& gl, int unit, const ref::Stage& s);
+
+// An RGBA8 texture with NEAREST filtering and CLAMP_TO_EDGE on `unit`, TEXTURE_2D enabled there.
+gl::Texture bindTexture(const gl::Api& gl, int unit, const analysis::Image8& rgba);
+
+// Orthographic projection onto the whole w x h framebuffer, window coordinates = object x, y.
+void windowProjection(const gl::Api& gl, int w, int h);
+
+// The window rectangle a texture spans: texture coordinates go from 0 to 1 across it.
+struct Span {
+    int x0, y0, w, h;
+};
+
+// Draws `mesh` as GL_TRIANGLES from client arrays: its Color4ub colors, and on each of the first
+// `units` texture units the coordinate ((x - x0) / w, (y - y0) / h).
+void drawMesh(const gl::Api& gl, const ref::Mesh& mesh, int units, Span span);
+
+// The texture source color (glspec21 table 3.20, RGBA) of the texels NEAREST may pick at pixel
+// (x, y) when the texture spans `span`: their hull when two are possible.
+ref::ColorInterval texelAt(const analysis::Image8& tex, int x, int y, Span span);
+
+// Deterministic bytes for lattice textures.
+std::uint32_t hashBytes(std::uint32_t x);
+
+}  // namespace glassay::cases::dot3

@@ -1,0 +1,10 @@
+#pragma once
+// The dot3 case groups beside dot3.limits (declared in cases/all_cases.hpp).
+#include "harness/registry.hpp"
+
+namespace glassay::cases {
+void addDot3TokenSets(Registry& r);
+void addDot3Pipeline(Registry& r);
+void addDot3Lattice(Registry& r);
+void addDot3State(Registry& r);
+}  // namespace glassay::cases

@@ -1,0 +1,23 @@
+#pragma once
+// Turning a per-pixel bounds check into a verdict with the report's images.
+#include <functional>
+#include <string>
+
+#include "analysis/dot3/bounds_check.hpp"
+#include "harness/case.hpp"
+
+namespace glassay::cases::dot3 {
+
+struct Judgement {
+    std::string rule;     // what must hold, e.g. "DOT3_RGB with RGB_SCALE 2 (ARB tokens)"
+    std::string section;  // where the spec says so
+    // Optional: what was drawn at a pixel, for the message (the lattice names its tile's stage).
+    std::function<std::string(int x, int y)> drawnAt;
+};
+
+// Compares, saves actual / expected / error (heat map) / difference, returns pass or fail with
+// the first failing pixel, its channel, exact value, interval and distance.
+Verdict judge(CaseContext& ctx, const analysis::Image8& actual,
+              const analysis::dot3::ByteBounds& bounds, const Judgement& j);
+
+}  // namespace glassay::cases::dot3

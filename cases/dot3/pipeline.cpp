@@ -1,0 +1,220 @@
+// The seed's DOT3 bump mapping end to end: a normal map made from a height map by the content
+// tool, the light vector rotated into tangent space per vertex and carried in the primary color,
+// stage 0 DOT3_RGB(primary color, normal map), stage 1 MODULATE(base texture, previous); four
+// positions of the circling light, one per quadrant. Also the light vectors alone (stage 0
+// REPLACE of the primary color), smooth and flat.
+#include <cmath>
+
+#include <fmt/format.h>
+#include <glm/geometric.hpp>
+
+#include "cases/dot3/combine_gl.hpp"
+#include "cases/dot3/groups.hpp"
+#include "cases/dot3/judge.hpp"
+#include "reference/dot3/expectation.hpp"
+#include "reference/dot3/normal_map.hpp"
+#include "reference/dot3/scene.hpp"
+
+namespace glassay::cases {
+
+namespace {
+
+using namespace dot3;
+
+const std::vector<Requirement> kArb = {
+    {{1, 3}, {}},
+    {{1, 0}, {"GL_ARB_multitexture", "GL_ARB_texture_env_combine", "GL_ARB_texture_env_dot3"}}};
+
+constexpr int kTextureSize = 64;
+constexpr double kBumpiness = 0.3;  // height units per texture width
+
+// The quadrant q (0..3) of the framebuffer, in whole pixels.
+Span quadrant(int q, int w, int h) {
+    const int x0 = (q % 2) * (w / 2), y0 = (q / 2) * (h / 2);
+    return {x0, y0, (q % 2) ? w - w / 2 : w / 2, (q / 2) ? h - h / 2 : h / 2};
+}
+
+struct Scene {
+    std::vector<ref::Mesh> meshes;  // one per quadrant
+    std::vector<Span> spans;
+};
+
+Scene buildScene(int w, int h, int cells) {
+    const ref::BumpScene s = ref::tiltedQuad();
+    Scene out;
+    for (int q = 0; q < 4; ++q) {
+        const Span sp = quadrant(q, w, h);
+        const glm::dvec3 light = ref::circlingLight(s, q * M_PI / 2 + 0.4);
+        out.meshes.push_back(ref::gridMesh(sp.x0, sp.y0, sp.w, sp.h, cells,
+                                           ref::vertexLightColors(s, light, cells)));
+        out.spans.push_back(sp);
+    }
+    return out;
+}
+
+struct Located {
+    int quadrant = -1;
+    ref::ColorInterval primary{};
+};
+
+Located locateIn(const Scene& scene, int x, int y, bool flat = false) {
+    for (int q = 0; q < 4; ++q)
+        if (auto c = ref::primaryColorAt(scene.meshes[q], x, y, flat)) return {q, *c};
+    return {};
+}
+
+Verdict bumpPipeline(CaseContext& ctx, int cells) {
+    const auto& gl = ctx.gl;
+    const int w = ctx.width(), h = ctx.height();
+    const analysis::Image8 normals =
+        ref::normalMapFromHeights(ref::bumpyHeights(kTextureSize, kTextureSize), kBumpiness);
+    const analysis::Image8 base = ref::checkerBase(kTextureSize, kTextureSize, 4);
+    const Scene scene = buildScene(w, h, cells);
+
+    ref::Stage bump;
+    bump.rgb = ref::Function::Dot3Rgb;
+    bump.rgbArgs[0] = {ref::Source::PrimaryColor, ref::Operand::SrcColor};
+    bump.rgbArgs[1] = {ref::Source::Texture, ref::Operand::SrcColor};
+    bump.alpha = ref::Function::Replace;
+    bump.alphaArgs[0] = {ref::Source::PrimaryColor, ref::Operand::SrcAlpha};
+    ref::Stage modulate;  // MODULATE(TEXTURE, PREVIOUS): the initial state
+    const std::vector<ref::Stage> stages = {bump, modulate};
+
+    analysis::Image8 actual;
+    {
+        auto t = ctx.phase(Phase::Render);
+        windowProjection(gl, w, h);
+        gl::Texture t0 = bindTexture(gl, 0, normals), t1 = bindTexture(gl, 1, base);
+        applyStage(gl, 0, bump);
+        applyStage(gl, 1, modulate);
+        for (int q = 0; q < 4; ++q) drawMesh(gl, scene.meshes[q], 2, scene.spans[q]);
+        gl.Finish();
+        actual = ctx.readColor();
+    }
+    analysis::dot3::ByteBounds bounds;
+    {
+        auto t = ctx.phase(Phase::Reference);
+        bounds = ref::expectChain(
+            w, h,
+            [&](int x, int y) {
+                ref::PixelSetup p;
+                const Located l = locateIn(scene, x, y);
+                if (l.quadrant < 0) return p;
+                p.stages = &stages;
+                p.fragment.primary = l.primary;
+                p.fragment.textures[0] = texelAt(normals, x, y, scene.spans[l.quadrant]);
+                p.fragment.textures[1] = texelAt(base, x, y, scene.spans[l.quadrant]);
+                return p;
+            },
+            {});
+    }
+    Judgement j;
+    j.rule = fmt::format(
+        "bump mapping of a {} quad (stage 0 DOT3_RGB(PRIMARY_COLOR light vector, TEXTURE normal "
+        "map), stage 1 MODULATE(TEXTURE base, PREVIOUS)) with the light at four positions",
+        cells == 1 ? "two-triangle" : fmt::format("{}x{}-cell", cells, cells));
+    j.section =
+        "glspec21 3.8.13 tables 3.23-3.24 (DOT3_RGB, MODULATE, PREVIOUS); 3.5.1 equation 3.8 "
+        "(the light vector interpolated at the pixel center)";
+    j.drawnAt = [&](int x, int y) {
+        const int q = locateIn(scene, x, y).quadrant;
+        return fmt::format("quadrant {} (light at {:.0f} degrees on its circle)", q,
+                           (q * M_PI / 2 + 0.4) * 180 / M_PI);
+    };
+    return judge(ctx, actual, bounds, j);
+}
+
+// The light vectors alone: REPLACE of the primary color, smooth or flat shaded. With FLAT each
+// triangle takes its third vertex's color (2.14.7, table 2.12 for independent triangles).
+Verdict lightVectors(CaseContext& ctx, bool flat) {
+    const auto& gl = ctx.gl;
+    const int w = ctx.width(), h = ctx.height();
+    constexpr int kCells = 8;
+    const Scene scene = buildScene(w, h, kCells);
+    ref::Stage show;
+    show.rgb = show.alpha = ref::Function::Replace;
+    show.rgbArgs[0] = {ref::Source::PrimaryColor, ref::Operand::SrcColor};
+    show.alphaArgs[0] = {ref::Source::PrimaryColor, ref::Operand::SrcAlpha};
+    const std::vector<ref::Stage> stages = {show};
+    const analysis::Image8 white(1, 1, 4, 255);
+
+    analysis::Image8 actual;
+    {
+        auto t = ctx.phase(Phase::Render);
+        windowProjection(gl, w, h);
+        gl::Texture t0 = bindTexture(gl, 0, white);
+        applyStage(gl, 0, show);
+        gl.ShadeModel(flat ? GL_FLAT : GL_SMOOTH);
+        for (int q = 0; q < 4; ++q) drawMesh(gl, scene.meshes[q], 1, scene.spans[q]);
+        gl.ShadeModel(GL_SMOOTH);
+        gl.Finish();
+        actual = ctx.readColor();
+    }
+    analysis::dot3::ByteBounds bounds;
+    {
+        auto t = ctx.phase(Phase::Reference);
+        bounds = ref::expectChain(w, h,
+                                  [&](int x, int y) {
+                                      ref::PixelSetup p;
+                                      const Located l = locateIn(scene, x, y, flat);
+                                      if (l.quadrant < 0) return p;
+                                      p.stages = &stages;
+                                      p.fragment.primary = l.primary;
+                                      p.fragment.textures[0] = ref::bytesColor(255, 255, 255, 255);
+                                      return p;
+                                  },
+                                  {});
+    }
+    Judgement j;
+    j.rule = flat ? "with ShadeModel(FLAT) every triangle carries its provoking (third) vertex's "
+                    "encoded light vector (on a shared edge either triangle's)"
+                  : "with ShadeModel(SMOOTH) the encoded light vectors interpolate barycentrically "
+                    "at pixel centers";
+    j.section = flat ? "glspec21 2.14.7 and table 2.12 (independent triangle i: vertex 3i)"
+                     : "glspec21 3.5.1 equation 3.8; 2.14.7 (SMOOTH)";
+    Verdict v = judge(ctx, actual, bounds, j);
+
+    // The known weakness of interpolated vectors (the talk's "keeping the vectors normalized"):
+    // between vertices they shorten. Measured on what the driver drew, reported, not judged.
+    double minLength = 1e9, sum = 0;
+    std::size_t n = 0;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            if (locateIn(scene, x, y).quadrant < 0) continue;
+            const double len = glm::length(
+                ref::decodeVector(actual.at(x, y, 0), actual.at(x, y, 1), actual.at(x, y, 2)));
+            minLength = std::min(minLength, len);
+            sum += len;
+            ++n;
+        }
+    if (n) {
+        v.metrics["light_vector_min_length"] = minLength;
+        v.metrics["light_vector_mean_length"] = sum / static_cast<double>(n);
+    }
+    return v;
+}
+
+}  // namespace
+
+void addDot3Pipeline(Registry& r) {
+    r.add({"dot3.pipeline.flat_quad",
+           "Two-stage DOT3 bump mapping of a two-triangle quad, light at four positions, per pixel",
+           kArb},
+          [](CaseContext& ctx) { return bumpPipeline(ctx, 1); });
+    r.add({"dot3.pipeline.tessellated_quad",
+           "Two-stage DOT3 bump mapping of an 8x8-cell quad, light at four positions, per pixel",
+           kArb},
+          [](CaseContext& ctx) { return bumpPipeline(ctx, 8); });
+    r.add({"dot3.pipeline.light_vectors",
+           "The encoded per-vertex light vectors alone (stage 0 REPLACE of the primary color), "
+           "smooth shaded, per pixel",
+           kArb},
+          [](CaseContext& ctx) { return lightVectors(ctx, false); });
+    r.add({"dot3.interpolation.flat_light_vectors",
+           "The light vectors with ShadeModel(FLAT): each triangle takes its provoking vertex's "
+           "color, per pixel",
+           kArb},
+          [](CaseContext& ctx) { return lightVectors(ctx, true); });
+}
+
+}  // namespace glassay::cases

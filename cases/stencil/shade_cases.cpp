@@ -1,0 +1,170 @@
+// The seed talk's three ways to shade the shadow once the stencil holds the INVERT mask, checked
+// per pixel against the reference composite (glspec21 4.1.5 stencil test, 4.1.8 blending).
+#include <array>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "analysis/stencil/blend_compare.hpp"
+#include "analysis/stencil/stencil_compare.hpp"
+#include "cases/stencil/volume_cases.hpp"
+#include "cases/stencil/volume_draw.hpp"
+#include "reference/stencil/scenes.hpp"
+#include "reference/stencil/techniques.hpp"
+
+namespace glassay::cases {
+
+namespace {
+
+namespace rs = reference::stencil;
+using reference::stencil::ClipTriangles;
+
+enum class Method {
+    Overlay,     // a full-screen quad blended where the stencil is set
+    VolumeAgain  // the volume drawn again into colour, blended once per pixel where it is set
+};
+
+void stencilInvertMask(const gl::Api& gl, const ClipTriangles& volumes) {
+    stencil::beginVolumes(gl);
+    gl.Enable(GL_CULL_FACE);
+    gl.StencilOp(GL_KEEP, GL_KEEP, GL_INVERT);
+    gl.CullFace(GL_FRONT);
+    stencil::drawTriangles(gl, volumes, false);
+    gl.CullFace(GL_BACK);
+    stencil::drawTriangles(gl, volumes, false);
+    stencil::endVolumes(gl);
+}
+
+void shade(const gl::Api& gl, Method m, const ClipTriangles& volumes, std::uint8_t alpha) {
+    gl.Enable(GL_STENCIL_TEST);
+    gl.StencilFunc(GL_NOTEQUAL, 0, 0xFF);
+    gl.Enable(GL_BLEND);
+    gl.BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    gl.Color4ub(0, 0, 0, alpha);
+    if (m == Method::Overlay) {
+        gl.StencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+        gl.Disable(GL_DEPTH_TEST);
+        gl.MatrixMode(GL_PROJECTION);
+        gl.LoadIdentity();
+        gl.MatrixMode(GL_MODELVIEW);
+        gl.LoadIdentity();
+        gl.Begin(GL_TRIANGLES);
+        gl.Vertex2f(-1, -1);
+        gl.Vertex2f(3, -1);
+        gl.Vertex2f(-1, 3);
+        gl.End();
+        gl.Enable(GL_DEPTH_TEST);
+    } else {
+        // The first volume fragment in front of the scene blends and clears the stencil, so
+        // every shadowed pixel is darkened exactly once.
+        gl.DepthMask(GL_FALSE);
+        gl.StencilOp(GL_KEEP, GL_KEEP, GL_ZERO);
+        gl.Disable(GL_CULL_FACE);
+        stencil::drawTriangles(gl, volumes, false);
+        gl.DepthMask(GL_TRUE);
+    }
+    gl.Disable(GL_BLEND);
+    gl.Disable(GL_STENCIL_TEST);
+}
+
+analysis::Image8 composite(const analysis::Image8& base, const analysis::Image8& shadow,
+                           const analysis::Image8& excluded, std::array<std::uint8_t, 4> color) {
+    analysis::Image8 out = base;
+    const double a = color[3] / 255.0;
+    for (std::size_t p = 0; p < shadow.pixelCount(); ++p) {
+        if (excluded.data[p]) {
+            for (int c = 0; c < 3; ++c) out.data[4 * p + c] = 128;
+            continue;
+        }
+        if (!shadow.data[p]) continue;
+        for (int c = 0; c < 4; ++c)
+            out.data[4 * p + c] = static_cast<std::uint8_t>(
+                std::lround(base.data[4 * p + c] * (1 - a) + color[c] * a));
+    }
+    return out;
+}
+
+Verdict runShade(CaseContext& ctx, Method m, std::vector<std::uint8_t> alphas) {
+    const auto& gl = ctx.gl;
+    const int w = ctx.width(), h = ctx.height();
+    GLint subpixelBits = 4;
+    gl.GetIntegerv(GL_SUBPIXEL_BITS, &subpixelBits);
+    const rs::RasterSettings raster{w, h, rs::edgeMarginFor(subpixelBits), false, true};
+    // The low light: the sphere's volume crosses the box, so parity and counts part ways.
+    const rs::SceneSpec spec = rs::groundSphereBoxScenes()[1];
+    rs::ShadowScene geometry;
+    rs::ExpectedStencil mask;
+    {
+        auto t = ctx.phase(Phase::Reference);
+        geometry = rs::buildShadowScene(spec, {}, w, h);
+        const rs::SceneDepth d = rs::sceneDepth(geometry.scene, raster);
+        mask = rs::expectedStencil(rs::countCrossings(geometry.volumes, d, raster),
+                                   rs::Technique::InvertDepthPass);
+    }
+    std::string failure;
+    std::size_t mismatches = 0;
+    Verdict v;
+    for (std::size_t i = 0; i < alphas.size(); ++i) {
+        const std::array<std::uint8_t, 4> color{0, 0, 0, alphas[i]};
+        {
+            auto t = ctx.phase(Phase::Render);
+            gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+            stencil::drawScene(gl, geometry.scene);
+            stencilInvertMask(gl, geometry.volumes);
+        }
+        const analysis::Image8 base = ctx.readColor();
+        {
+            auto t = ctx.phase(Phase::Render);
+            shade(gl, m, geometry.volumes, alphas[i]);
+        }
+        const analysis::Image8 actual = ctx.readColor();
+        analysis::stencil::BlendDiff diff;
+        {
+            auto t = ctx.phase(Phase::Analysis);
+            diff = analysis::stencil::compareComposite(actual, base, mask.stencil, mask.excluded,
+                                                       color);
+        }
+        const std::string suffix = fmt::format("_alpha{}", alphas[i]);
+        ctx.savePng("actual" + suffix, actual);
+        ctx.savePng("expected" + suffix, composite(base, mask.stencil, mask.excluded, color));
+        ctx.savePng("error" + suffix, diff.errorMap);
+        if (i == 0) {
+            ctx.savePng("scene", base);
+            ctx.savePng("stencil_expected",
+                        analysis::stencil::falseColor(mask.stencil, &mask.excluded));
+        }
+        v.metrics[fmt::format("max_error_alpha{}", alphas[i])] = diff.maxError;
+        mismatches += diff.mismatches;
+        if (diff.mismatches && failure.empty())
+            failure = fmt::format("alpha {}/255: {}", alphas[i], analysis::stencil::describe(diff));
+        if (!diff.mismatches && v.message.empty()) v.message = analysis::stencil::describe(diff);
+    }
+    v.metrics["mismatched_pixels"] = static_cast<double>(mismatches);
+    if (mismatches) {
+        v.status = Status::Fail;
+        v.message = fmt::format(
+            "shadowed image differs from base*(1-a) + shadow*a where the INVERT mask is set "
+            "(unchanged elsewhere): {}; glspec21 4.1.5 (StencilFunc NOTEQUAL), 4.1.8 (blending)",
+            failure);
+    } else {
+        v.message = fmt::format("{} opacities: {}", alphas.size(), v.message);
+    }
+    return v;
+}
+
+}  // namespace
+
+void addStencilShading(Registry& r) {
+    r.add({"stencil.shade.overlay",
+           "A full-screen black quad at 50% alpha blended where the INVERT mask is set",
+           {}},
+          [](CaseContext& ctx) { return runShade(ctx, Method::Overlay, {128}); });
+    r.add({"stencil.shade.volume_again",
+           "The volume drawn again into colour at 85%, 50% and 5% alpha where the mask is set",
+           {}},
+          [](CaseContext& ctx) {
+              return runShade(ctx, Method::VolumeAgain, {217, 128, 13});
+          });
+}
+
+}  // namespace glassay::cases

@@ -1,0 +1,45 @@
+#pragma once
+// The ideal image of a textured plane: for each pixel, the texture integrated over the pixel's
+// footprint through the exact plane-to-texture mapping. The texture is the continuous function
+// that bilinear reconstruction of level 0 defines (glspec21 eq. 3.26, REPEAT); the pixel filter
+// is a box over the pixel's square, integrated by stratified supersampling dense enough that
+// samples lie at most a quarter texel apart along both footprint axes (at least 8 x 8).
+// This is ground truth to score filters against, not a conformance expectation.
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <vector>
+
+#include "analysis/image.hpp"
+#include "reference/aniso/lod.hpp"
+#include "reference/aniso/mip_chain.hpp"
+
+namespace glassay::reference::aniso {
+
+struct IdealBand {
+    AffineMap map;       // window to level-0 texels
+    int y0 = 0, y1 = 0;  // rows [y0, y1)
+};
+
+// RGBA as floats in texel units (0..255). Rows outside every band stay 0. Threads split rows.
+analysis::ImageF idealImage(const MipLevel& level0, const std::vector<IdealBand>& bands, int width,
+                            int height);
+
+// Ideal images by their inputs, for the cases of one process that score against the same plane.
+class IdealCache {
+  public:
+    std::shared_ptr<const analysis::ImageF> get(const MipLevel& level0,
+                                                const std::vector<IdealBand>& bands, int width,
+                                                int height);
+
+  private:
+    struct Entry {
+        std::vector<double> key;
+        std::size_t textureHash;
+        std::shared_ptr<const analysis::ImageF> image;
+    };
+    std::mutex mutex_;
+    std::vector<Entry> entries_;
+};
+
+}  // namespace glassay::reference::aniso

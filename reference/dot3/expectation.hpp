@@ -1,0 +1,23 @@
+#pragma once
+// Per-pixel expectations of a texture-environment chain: for every pixel, the bytes a conforming
+// implementation may produce and the exact value (see precision.hpp for the bound's derivation).
+#include <functional>
+#include <vector>
+
+#include "analysis/dot3/bounds_check.hpp"
+#include "reference/dot3/combiner.hpp"
+
+namespace glassay::reference::dot3 {
+
+// What reaches the environments at one pixel: the stages in effect there (null: nothing is drawn
+// and the pixel keeps the clear color 0) and the fragment's inputs.
+struct PixelSetup {
+    const std::vector<Stage>* stages = nullptr;
+    Fragment fragment;
+};
+using PixelSetupFn = std::function<PixelSetup(int x, int y)>;
+
+analysis::dot3::ByteBounds expectChain(int width, int height, const PixelSetupFn& setup,
+                                       const Freedom& freedom);
+
+}  // namespace glassay::reference::dot3

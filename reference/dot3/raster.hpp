@@ -1,0 +1,56 @@
+#pragma once
+// Where each pixel center falls in a triangle mesh drawn with an orthographic projection, and the
+// values the GL interpolates there (glspec21 3.5.1, equation 3.8 with all w equal to 1), or the
+// provoking vertex's value with flat shading (2.14.7, table 2.12).
+#include <array>
+#include <optional>
+#include <vector>
+
+#include <glm/vec2.hpp>
+
+#include "reference/dot3/interval.hpp"
+
+namespace glassay::reference::dot3 {
+
+// Vertices in window coordinates, independent triangles (GL_TRIANGLES: vertex 3i provokes).
+struct Mesh {
+    std::vector<glm::dvec2> positions;
+    std::vector<std::array<int, 4>> colors;  // bytes per vertex (Color4ub)
+    std::vector<std::array<int, 3>> triangles;
+};
+
+struct Barycentric {
+    int triangle = -1;
+    double a = 0, b = 0, c = 0;
+};
+
+// The triangle holding the center of pixel (x, y) and its barycentric coordinates. On an edge two
+// triangles share, either may be returned: their interpolated values agree there.
+std::optional<Barycentric> locate(const Mesh& mesh, int x, int y);
+
+// Every triangle whose closure holds the center of pixel (x, y): two or more where the center
+// lies on a shared edge or vertex.
+std::vector<Barycentric> locateAll(const Mesh& mesh, int x, int y);
+
+// The primary color at the pixel: exact interpolation widened by kInterpolationSlack, or the
+// provoking vertex's bytes when `flat`.
+ColorInterval interpolatedColor(const Mesh& mesh, const Barycentric& at, bool flat);
+
+// The primary color a conforming rasterizer may give pixel (x, y), or nothing where no triangle
+// covers it. On a shared edge exactly one of the triangles produces the fragment and the GL does
+// not say which (3.5.1): with flat shading their provoking colors differ, so the result is the
+// hull over every candidate triangle.
+std::optional<ColorInterval> primaryColorAt(const Mesh& mesh, int x, int y, bool flat);
+
+// A w x h quad of window coordinates from (x0, y0) cut into n x n cells of two triangles each,
+// vertices rounded to whole pixels (so no subpixel snapping moves them);
+// colors per grid vertex (row-major, (n+1)^2 entries).
+Mesh gridMesh(int x0, int y0, int w, int h, int n,
+              const std::vector<std::array<int, 4>>& vertexColors);
+
+// Texels NEAREST may pick for normalized coordinate `s` on a texture of `size` texels with
+// CLAMP_TO_EDGE (3.8.8): one, or two when s lies within kTexelTolerance of a texel boundary.
+std::vector<int> nearestTexels(double s, int size);
+inline constexpr double kTexelTolerance = 1e-3;  // in texels
+
+}  // namespace glassay::reference::dot3

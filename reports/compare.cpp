@@ -1,0 +1,177 @@
+// Two runs side by side: which cases got worse, better, appeared, vanished or stopped being run,
+// what changed in the environment, and which metrics moved.
+#include "reports/compare.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <unordered_map>
+
+#include "reports/gate_text.hpp"
+
+namespace glassay::reports {
+namespace {
+
+using nlohmann::json;
+
+// The first case of each id: a repeated id (a bad merge) must not make a case count twice.
+std::unordered_map<std::string, const CaseResult*> indexById(const RunResults& r) {
+    std::unordered_map<std::string, const CaseResult*> byId;
+    for (const CaseResult& c : r.cases) byId.emplace(c.id, &c);
+    return byId;
+}
+
+CaseChange makeChange(const CaseResult* oldCase, const CaseResult* newCase) {
+    CaseChange change;
+    change.id = newCase ? newCase->id : oldCase->id;
+    if (oldCase) {
+        change.oldStatus = oldCase->status;
+        change.oldMessage = firstLine(oldCase->message);
+        change.oldArtifacts = oldCase->artifacts;
+    }
+    if (newCase) {
+        change.newStatus = newCase->status;
+        change.newMessage = firstLine(newCase->message);
+        change.newArtifacts = newCase->artifacts;
+    }
+    return change;
+}
+
+// Sorts a case seen in both runs into its list; returns false when nothing about it changed.
+bool classify(Comparison& out, const CaseResult& oldCase, const CaseResult& newCase) {
+    if (oldCase.status == newCase.status) return false;
+    const std::optional<int> before = severity(oldCase.status), after = severity(newCase.status);
+    std::vector<CaseChange>& list = !before || !after  ? out.coverage
+                                    : *after > *before ? out.regressions
+                                    : *after < *before ? out.fixes
+                                                       : out.reclassified;
+    list.push_back(makeChange(&oldCase, &newCase));
+    return true;
+}
+
+void compareMetrics(Comparison& out, const CaseResult& oldCase, const CaseResult& newCase) {
+    for (const auto& [metric, oldValue] : oldCase.metrics) {
+        // A metric only one run has is a change in the case, not a measurement that moved.
+        const auto it = newCase.metrics.find(metric);
+        if (it == newCase.metrics.end() || isTimeMetric(metric)) continue;
+        if (auto drift = metricDrift(newCase.id, metric, oldValue, it->second, out.threshold))
+            out.drifts.push_back(std::move(*drift));
+    }
+}
+
+void compareField(EnvironmentDiff& diff, std::string field, const std::string& oldValue,
+                  const std::string& newValue) {
+    if (oldValue != newValue) diff.fields.push_back({std::move(field), oldValue, newValue});
+}
+
+std::string limitText(const json& limits, const std::string& name) {
+    if (!limits.is_object() || !limits.contains(name)) return "absent";
+    return limits.at(name).dump(-1, ' ', false, json::error_handler_t::replace);
+}
+
+EnvironmentDiff compareEnvironments(const Environment& a, const Environment& b) {
+    EnvironmentDiff diff;
+    // host, started and duration differ between any two runs: they are not differences.
+    compareField(diff, "backend", a.backend, b.backend);
+    compareField(diff, "gl_vendor", a.gl_vendor, b.gl_vendor);
+    compareField(diff, "gl_renderer", a.gl_renderer, b.gl_renderer);
+    compareField(diff, "gl_version", a.gl_version, b.gl_version);
+    compareField(diff, "glsl_version", a.glsl_version, b.glsl_version);
+    compareField(diff, "glassay_version", a.glassay_version, b.glassay_version);
+
+    std::set<std::string> limitNames;
+    for (const json* limits : {&a.limits, &b.limits})
+        if (limits->is_object())
+            for (const auto& item : limits->items()) limitNames.insert(item.key());
+    for (const std::string& name : limitNames) {
+        const bool same = a.limits.is_object() && b.limits.is_object() && a.limits.contains(name) &&
+                          b.limits.contains(name) && a.limits.at(name) == b.limits.at(name);
+        if (!same)
+            diff.fields.push_back(
+                {"limits." + name, limitText(a.limits, name), limitText(b.limits, name)});
+    }
+
+    const std::set<std::string> before(a.extensions.begin(), a.extensions.end());
+    const std::set<std::string> after(b.extensions.begin(), b.extensions.end());
+    std::set_difference(after.begin(), after.end(), before.begin(), before.end(),
+                        std::back_inserter(diff.extensionsAdded));
+    std::set_difference(before.begin(), before.end(), after.begin(), after.end(),
+                        std::back_inserter(diff.extensionsRemoved));
+    return diff;
+}
+
+}  // namespace
+
+std::optional<int> severity(Status s) {
+    switch (s) {
+        case Status::Pass:
+        case Status::UnexpectedPass:
+            return 0;
+        case Status::Warn:
+        case Status::Flake:
+        case Status::KnownFlake:
+            return 1;
+        case Status::Fail:
+        case Status::ExpectedFail:
+            return 3;
+        case Status::Timeout:
+            return 4;
+        case Status::Crash:
+            return 5;
+        case Status::Skip:
+            return std::nullopt;
+    }
+    return std::nullopt;
+}
+
+std::optional<MetricDrift> metricDrift(const std::string& id, const std::string& metric,
+                                       double oldValue, double newValue, double threshold) {
+    MetricDrift d{id, metric, oldValue, newValue};
+    // Equal values (the same infinity included) and NaN on both sides did not move.
+    if (oldValue == newValue || (std::isnan(oldValue) && std::isnan(newValue))) return std::nullopt;
+    if (!std::isfinite(oldValue) || !std::isfinite(newValue)) {
+        d.change = std::nan("");
+        return d;
+    }
+    // A ratio to zero is meaningless: a metric that was exactly 0 drifts by its absolute change.
+    d.absolute = oldValue == 0;
+    d.change = d.absolute ? newValue - oldValue : (newValue - oldValue) / std::fabs(oldValue);
+    // A hair of tolerance: 1.0 -> 1.05 is 5 % to a reader, though 5.0000000000000044 % in binary.
+    if (!(std::fabs(d.change) > threshold * (1 + 1e-9))) return std::nullopt;
+    return d;
+}
+
+Comparison compareRuns(const RunResults& oldRun, const RunResults& newRun, double threshold) {
+    Comparison out;
+    out.threshold = threshold;
+    out.oldEnvironment = oldRun.environment;
+    out.newEnvironment = newRun.environment;
+    const auto oldById = indexById(oldRun), newById = indexById(newRun);
+    out.oldCases = oldById.size();
+    out.newCases = newById.size();
+
+    std::set<std::string> seen;
+    for (const CaseResult& newCase : newRun.cases) {
+        if (!seen.insert(newCase.id).second) continue;
+        const auto old = oldById.find(newCase.id);
+        if (old == oldById.end()) {
+            out.added.push_back(makeChange(nullptr, &newCase));
+            continue;
+        }
+        if (!classify(out, *old->second, newCase)) ++out.unchanged;
+        compareMetrics(out, *old->second, newCase);
+    }
+    seen.clear();
+    for (const CaseResult& oldCase : oldRun.cases)
+        if (seen.insert(oldCase.id).second && !newById.count(oldCase.id))
+            out.removed.push_back(makeChange(&oldCase, nullptr));
+
+    out.environment = compareEnvironments(oldRun.environment, newRun.environment);
+    return out;
+}
+
+bool hasRegressions(const Comparison& c) {
+    return !c.regressions.empty();
+}
+
+}  // namespace glassay::reports

@@ -1,0 +1,103 @@
+// Every cubemap fault fails at least one cubemap case, the one it targets among them, and no case
+// of another feature; the harmless one-unit readback change fails nothing.
+#include <gtest/gtest.h>
+
+#include <ostream>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "glassay_process.hpp"
+
+namespace glassay::testing {
+namespace {
+
+struct FaultCase {
+    const char* fault;
+    const char* failingCase;  // a case that must fail under it
+    const char* messagePart;  // what that case's message must say
+};
+
+void PrintTo(const FaultCase& fc, std::ostream* os) {
+    *os << fc.fault;
+}
+
+// One per rule the family checks.
+const FaultCase kFaults[] = {
+    {"cube-faces-swapped-x", "cubemap.explicit.faces_16",
+     "face +X sampled where the spec table selects -X"},
+    {"cube-mip-levels-opposite-face", "cubemap.explicit.mip_levels_32", "table 3.19"},
+    {"cube-neg-z-sc-sign", "cubemap.explicit.faces_16",
+     "face -Z sampled at the wrong texel (s "
+     "mirrored)"},
+    {"cube-pos-y-transposed", "cubemap.explicit.faces_16", "(s and t transposed)"},
+    {"cube-ties-inconsistent", "cubemap.explicit.faces_16", "tie rule must be deterministic"},
+    {"texgen-reflection-no-factor-2", "cubemap.texgen.reflection_front", "REFLECTION_MAP"},
+    {"texgen-normal-map-eye-position", "cubemap.texgen.normal_map_rotated",
+     "face -Z sampled where the spec table selects +Z"},
+    {"texgen-sphere-map-without-plus-one", "cubemap.spheremap.front",
+     "the sphere map sampled the wrong texel"},
+    {"cube-completeness-by-pos-x", "cubemap.completeness.face_size_mismatch",
+     "must act as if texture mapping were disabled"},
+};
+
+std::vector<std::string> run(const std::string& name, const std::vector<std::string>& filters,
+                             const Env& env, nlohmann::json* out = nullptr) {
+    const auto dir = freshDir(name);
+    std::vector<std::string> args = {"run", "--out", dir.string(), "--jobs", "2", "--retries", "0"};
+    for (const auto& f : filters) args.insert(args.end(), {"--filter", f});
+    const Finished f = runGlassay(args, env);
+    EXPECT_TRUE(f.exitCode == 0 || f.exitCode == 1) << f.out << f.err;
+    const auto j = readJson(dir / "results.json");
+    if (out) *out = j;
+    std::vector<std::string> notPassing;
+    for (const auto& c : j["cases"])
+        if (c["status"] != "pass" && c["status"] != "skip")
+            notPassing.push_back(c["id"].get<std::string>());
+    return notPassing;
+}
+
+class CubemapFault : public ::testing::TestWithParam<FaultCase> {};
+
+TEST_P(CubemapFault, FailsItsCubemapCase) {
+    const FaultCase& fc = GetParam();
+    nlohmann::json j;
+    const auto failing = run(fc.fault, {fc.failingCase}, withFaults(fc.fault), &j);
+    // Only the case it targets is run here (time); FailNoCaseOfAnotherFeature runs the rest.
+    EXPECT_FALSE(failing.empty()) << fc.fault << " failed no cubemap case";
+    const auto c = findCase(j, fc.failingCase);
+    ASSERT_FALSE(c.is_null()) << fc.failingCase;
+    EXPECT_EQ(c["status"], "fail") << fc.fault << ": " << c["message"];
+    EXPECT_NE(c["message"].get<std::string>().find(fc.messagePart), std::string::npos)
+        << c["message"];
+}
+
+INSTANTIATE_TEST_SUITE_P(Faults, CubemapFault, ::testing::ValuesIn(kFaults), [](const auto& info) {
+    std::string n = info.param.fault;
+    for (char& ch : n)
+        if (ch == '-') ch = '_';
+    return n;
+});
+
+// All cubemap faults at once leave every other feature's results as they are without them: a
+// case that does not pass under them must not pass without them either (only those are rerun).
+TEST(CubemapFaults, FailNoCaseOfAnotherFeature) {
+    std::string all;
+    for (const auto& fc : kFaults) all += std::string(all.empty() ? "" : ",") + fc.fault;
+    const auto faulted = run("others-faulted", {"aniso.*", "dot3.*", "stencil.*"}, withFaults(all));
+    if (faulted.empty()) return;
+    const auto baseline = run("others-baseline", faulted, {});
+    const std::set<std::string> before(baseline.begin(), baseline.end());
+    for (const auto& id : faulted)
+        EXPECT_TRUE(before.count(id)) << id << " fails only under the cubemap faults";
+}
+
+TEST(CubemapFaults, HarmlessReadbackUlpFailsNoCubemapCase) {
+    nlohmann::json j;
+    const auto failing = run("ulp", {"cubemap.*"}, withFaults("harmless-readback-ulp"), &j);
+    EXPECT_TRUE(failing.empty()) << failing.front();
+    EXPECT_GE(j["cases"].size(), 21u);
+}
+
+}  // namespace
+}  // namespace glassay::testing

@@ -1,0 +1,118 @@
+// Each dot3 fault (tests/fault_injector/faults_dot3.cpp) imitates a driver bug in the texture
+// environment; the dot3 case aimed at that rule must fail under it, with a message naming the
+// pixel, while the harmless one-unit readback change fails nothing and no other feature's case
+// notices the dot3 faults.
+#include <gtest/gtest.h>
+
+#include <set>
+#include <string>
+#include <vector>
+
+#include "glassay_process.hpp"
+
+namespace glassay::testing {
+namespace {
+
+struct FaultCase {
+    const char* fault;
+    std::vector<const char*> mustFail;  // dot3 cases that check the rule the fault breaks
+};
+
+const FaultCase kFaults[] = {
+    {"dot3-as-modulate", {"dot3.arb.dot3_rgb_scale1", "dot3.pipeline.flat_quad"}},
+    {"dot3-arb-unscaled", {"dot3.arb.dot3_rgb_scale2", "dot3.arb.dot3_rgba_scale4"}},
+    {"dot3-ext-scaled", {"dot3.ext.dot3_rgb_scale4", "dot3.ext.dot3_rgba_scale2"}},
+    {"dot3-rgba-keeps-combine-alpha", {"dot3.arb.dot3_rgba_scale1", "dot3.ext.dot3_rgba_scale1"}},
+    {"operand-one-minus-color-as-color", {"dot3.lattice.combine"}},
+    {"operand-src-alpha-as-color", {"dot3.lattice.combine"}},
+    {"operand-alpha-one-minus-ignored", {"dot3.lattice.combine"}},
+    {"crossbar-reads-current-unit", {"dot3.lattice.crossbar"}},
+    {"previous-is-primary-color", {"dot3.arb.dot3_rgb_scale1"}},
+    {"constant-color-lost", {"dot3.lattice.combine"}},
+    {"add-signed-unbiased", {"dot3.lattice.combine"}},
+    {"add-biased", {"dot3.lattice.combine"}},
+    {"subtract-reversed", {"dot3.lattice.combine"}},
+    {"interpolate-weight-inverted", {"dot3.lattice.combine"}},
+    {"replace-reads-arg1", {"dot3.lattice.combine"}},
+    {"modulate-ignores-arg1", {"dot3.pipeline.flat_quad"}},
+    {"rgb-scale-ignored", {"dot3.lattice.combine"}},
+    {"alpha-scale-ignored", {"dot3.arb.dot3_rgb_scale1"}},
+    {"combine-primary-color-flat", {"dot3.pipeline.light_vectors"}},
+};
+
+std::string allFaults() {
+    std::string s;
+    for (const auto& f : kFaults) {
+        if (!s.empty()) s += ',';
+        s += f.fault;
+    }
+    return s;
+}
+
+class Dot3Fault : public ::testing::TestWithParam<FaultCase> {};
+
+// The targeted cases only: the whole family under each of the 19 faults would cost minutes of
+// llvmpipe shader compiles; that no other case is disturbed is shown once for all faults below.
+TEST_P(Dot3Fault, FailsTheCaseThatChecksItsRule) {
+    const FaultCase& fc = GetParam();
+    const auto dir = freshDir(std::string("dot3-") + fc.fault);
+    std::vector<std::string> args = {"run", "--out", dir.string(), "--jobs", "2"};
+    for (const char* id : fc.mustFail) args.insert(args.end(), {"--filter", id});
+    const Finished f = runGlassay(args, withFaults(fc.fault));
+    EXPECT_EQ(f.exitCode, 1) << f.out << f.err;
+    const auto j = readJson(dir / "results.json");
+    for (const char* id : fc.mustFail) {
+        const auto c = findCase(j, id);
+        ASSERT_FALSE(c.is_null()) << id;
+        EXPECT_EQ(c["status"], "fail") << id << ": " << c["message"];
+        const std::string msg = c["message"];
+        EXPECT_NE(msg.find("pixels (first at"), std::string::npos) << msg;
+        EXPECT_NE(msg.find("ulp"), std::string::npos) << msg;
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Faults, Dot3Fault, ::testing::ValuesIn(kFaults),
+                         [](const ::testing::TestParamInfo<FaultCase>& info) {
+                             std::string n = info.param.fault;
+                             for (char& c : n)
+                                 if (c == '-') c = '_';
+                             return n;
+                         });
+
+TEST(Dot3Faults, HarmlessReadbackUlpFailsNoDot3Case) {
+    const auto dir = freshDir("dot3-harmless");
+    const Finished f =
+        runGlassay({"run", "--out", dir.string(), "--filter", "dot3.*", "--jobs", "2"},
+                   withFaults("harmless-readback-ulp"));
+    EXPECT_EQ(f.exitCode, 0) << f.out << f.err;
+    const auto j = readJson(dir / "results.json");
+    EXPECT_EQ(j["summary"]["fail"], 0);
+    EXPECT_GT(j["summary"]["pass"].get<int>(), 20);
+}
+
+// All dot3 faults at once change nothing for the other features: each of their cases ends as it
+// does without any fault (a genuine driver failure of theirs stays theirs).
+TEST(Dot3Faults, OtherFeaturesDoNotNotice) {
+    const auto base = freshDir("dot3-others-base"), faulty = freshDir("dot3-others-faulty");
+    const std::vector<std::string> filters = {"--filter", "cubemap.*", "--filter", "aniso.*",
+                                              "--filter", "stencil.*", "--jobs",   "2"};
+    auto args = [&](const std::filesystem::path& dir) {
+        std::vector<std::string> a = {"run", "--out", dir.string()};
+        a.insert(a.end(), filters.begin(), filters.end());
+        return a;
+    };
+    GlassayProcess withoutFaults(args(base));
+    GlassayProcess withAll(args(faulty), withFaults(allFaults()));
+    withoutFaults.wait();
+    const Finished f = withAll.wait();
+    const auto b = readJson(base / "results.json"), j = readJson(faulty / "results.json");
+    ASSERT_EQ(b["cases"].size(), j["cases"].size()) << f.err;
+    for (const auto& c : j["cases"]) {
+        const auto ref = findCase(b, c["id"]);
+        ASSERT_FALSE(ref.is_null()) << c["id"];
+        EXPECT_EQ(c["status"], ref["status"]) << c["id"] << ": " << c["message"];
+    }
+}
+
+}  // namespace
+}  // namespace glassay::testing

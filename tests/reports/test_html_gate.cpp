@@ -1,0 +1,130 @@
+// index.html for a gated run: the gate's view first, in the gate's order, with each case's reason,
+// baseline entry and attempts; the shards of a merged run; the gate's statuses only when present.
+#include <gtest/gtest.h>
+
+#include "reports/escape.hpp"
+#include "reports/writers.hpp"
+#include "sample_results.hpp"
+
+namespace glassay::reports {
+namespace {
+
+using testing::makeGateResults;
+using testing::makeSampleResults;
+
+std::size_t casePosition(const std::string& html, const std::string& id) {
+    return html.find("<h3 class=\"case-id\">" + id + "</h3>");
+}
+
+std::string gateSection(const std::string& html) {
+    const auto begin = html.find("<section class=\"panel\" id=\"gate\">");
+    const auto end = html.find("</section>", begin);
+    return begin == std::string::npos ? "" : html.substr(begin, end - begin);
+}
+
+TEST(HtmlGate, GateSectionComesFirstInTheGatesOrder) {
+    const std::string html = renderHtml(makeGateResults(), "/nonexistent");
+    const std::string gate = gateSection(html);
+    ASSERT_FALSE(gate.empty());
+    EXPECT_LT(html.find("id=\"gate\""), html.find("id=\"summary\""));
+    const auto at = [&](const char* id) { return gate.find(std::string("\">") + id + "</a>"); };
+    // unexpected (fail, unexpected_pass in run order), flakes, expected, the rest
+    for (const char* id : {"stencil.wrap", "cubemap.lod", "dot3.basic", "stencil.ops",
+                           "aniso.ratio", "cubemap.faces"})
+        ASSERT_NE(at(id), std::string::npos) << id;
+    EXPECT_LT(at("stencil.wrap"), at("cubemap.lod"));
+    EXPECT_LT(at("cubemap.lod"), at("dot3.basic"));
+    EXPECT_LT(at("dot3.basic"), at("stencil.ops"));
+    EXPECT_LT(at("stencil.ops"), at("aniso.ratio"));
+    EXPECT_LT(at("aniso.ratio"), at("cubemap.faces"));
+    EXPECT_NE(gate.find("The gate fails: 2 unexpected results."), std::string::npos);
+    EXPECT_NE(gate.find("<h3>Flakes <span class=\"count\">(2)</span></h3>"), std::string::npos);
+
+    // The case blocks follow the same order, and their anchors match the gate's links.
+    EXPECT_LT(casePosition(html, "cubemap.lod"), casePosition(html, "dot3.basic"));
+    EXPECT_LT(casePosition(html, "stencil.ops"), casePosition(html, "aniso.ratio"));
+    EXPECT_LT(casePosition(html, "aniso.ratio"), casePosition(html, "cubemap.faces"));
+    EXPECT_NE(gate.find("<a class=\"gate-id\" href=\"#case-0\">stencil.wrap</a>"),
+              std::string::npos);
+    EXPECT_NE(html.find("id=\"case-0\" data-status=\"unexpected_pass\""), std::string::npos);
+}
+
+TEST(HtmlGate, ReasonsBaselinesAndAttempts) {
+    const std::string html = renderHtml(makeGateResults(), "/nonexistent");
+    EXPECT_NE(html.find("fails the gate: ci/fails.txt:7 lists it as Crash but it ended pass"),
+              std::string::npos);
+    EXPECT_NE(html.find("baseline: <code>Crash (ci/fails.txt:7)</code>"), std::string::npos);
+    EXPECT_NE(html.find("<strong>Baseline:</strong> <code>Fail (ci/fails.txt:3)</code>"),
+              std::string::npos);
+    EXPECT_NE(html.find("<caption>Attempts (2)</caption>"), std::string::npos);
+    EXPECT_NE(html.find("<caption>Attempts (3)</caption>"), std::string::npos);
+    // First line of each attempt's message only.
+    EXPECT_NE(html.find("<td>first try: off by 3</td>"), std::string::npos);
+    EXPECT_EQ(html.find("second line"), std::string::npos);
+    // A stale baseline line from the gate's setup is shown.
+    EXPECT_NE(html.find("ci/fails.txt:9 gone.case"), std::string::npos);
+    // Flakes start open so that they are seen.
+    EXPECT_NE(html.find("data-status=\"flake\" open>"), std::string::npos);
+    EXPECT_NE(html.find("data-status=\"expected_fail\">"), std::string::npos);
+}
+
+TEST(HtmlGate, VerdictMatrixAndFiltersIncludeTheGateStatuses) {
+    const std::string html = renderHtml(makeGateResults(), "/nonexistent");
+    EXPECT_NE(html.find(">failed</div>"), std::string::npos);  // unexpected_pass fails the gate
+    for (const char* s : {"expected_fail", "unexpected_pass", "known_flake", "flake"}) {
+        EXPECT_NE(html.find(std::string("<th>") + s + "</th>"), std::string::npos) << s;
+        EXPECT_NE(html.find(std::string("data-status=\"") + s + "\" checked>"), std::string::npos)
+            << s;
+        EXPECT_NE(html.find(std::string(".status-") + s + " {"), std::string::npos) << s;
+    }
+    EXPECT_NE(html.find("<td class=\"count status-unexpected_pass\">1</td>"), std::string::npos);
+}
+
+TEST(HtmlGate, OnlyFlakesLeftPassesWithFlakes) {
+    RunResults r = makeGateResults();
+    std::erase_if(r.cases, [](const CaseResult& c) { return isFailure(c.status); });
+    const std::string html = renderHtml(r, "/nonexistent");
+    EXPECT_NE(html.find(">passed with flakes</div>"), std::string::npos);
+    EXPECT_NE(html.find("The gate passes, with 2 flaky cases to look at."), std::string::npos);
+}
+
+TEST(HtmlGate, ARunWithoutTheGateShowsOnlyTheClassicStatuses) {
+    const std::string html = renderHtml(makeSampleResults(), "/nonexistent");
+    for (const char* s : {"expected_fail", "unexpected_pass", "known_flake", "flake"}) {
+        EXPECT_EQ(html.find(std::string("<th>") + s + "</th>"), std::string::npos) << s;
+        EXPECT_EQ(html.find(std::string("data-status=\"") + s + "\""), std::string::npos) << s;
+    }
+    EXPECT_NE(html.find("<th>timeout</th>"), std::string::npos);
+    EXPECT_NE(html.find("The gate fails: 3 unexpected results."), std::string::npos);
+    EXPECT_EQ(html.find("Shards ("), std::string::npos);
+}
+
+TEST(HtmlGate, ShardsOfAMergedRun) {
+    const std::string html = renderHtml(makeGateResults(), "/nonexistent");
+    EXPECT_NE(html.find("<h3 class=\"sub\">Shards (2)</h3>"), std::string::npos);
+    EXPECT_NE(html.find("<tr><td>1/2</td><td>llvmpipe (LLVM 15.0.6, 256 bits)</td>"),
+              std::string::npos);
+    EXPECT_NE(html.find("<td>runner-2</td><td>2024-05-01T12:00:00Z</td><td>3.50 s</td>"),
+              std::string::npos);
+}
+
+TEST(HtmlGate, GateStringsAreEscaped) {
+    const std::string evil = "<b class='evil'>\"&";
+    RunResults r = makeGateResults();
+    for (CaseResult& c : r.cases) {
+        c.gate = c.baseline = evil;
+        for (Attempt& a : c.attempts) a.message = evil;
+    }
+    r.environment.shards[0]["gl_renderer"] = evil;
+    r.environment.shards[0]["shard"] = evil;
+    r.environment.shards[1] = "not an object";  // foreign data must not break the page
+    r.gate[evil] = {evil};
+    const std::string html = renderHtml(r, "/nonexistent");
+    EXPECT_EQ(html.find("<b class"), std::string::npos);
+    EXPECT_EQ(html.find("'evil'"), std::string::npos);
+    EXPECT_NE(html.find(escapeHtml(evil)), std::string::npos);
+    EXPECT_NE(html.find("<tr><td>2</td><td>-</td>"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace glassay::reports
