@@ -7,12 +7,22 @@
 namespace glassay {
 
 PhaseScope::PhaseScope(CaseContext& ctx, Phase phase)
-    : ctx_(ctx), phase_(phase), start_(std::chrono::steady_clock::now()) {}
+    : ctx_(ctx), phase_(phase), start_(Clock::now()) {
+    if (!ctx_.openPhases_.empty()) ctx_.openPhases_.back()->charge(start_);
+    ctx_.openPhases_.push_back(this);
+}
 
 PhaseScope::~PhaseScope() {
     if (phase_ == Phase::Render) ctx_.gl.Finish();
-    const std::chrono::duration<double> d = std::chrono::steady_clock::now() - start_;
-    ctx_.addTime(phase_, d.count());
+    const Clock::time_point now = Clock::now();
+    charge(now);
+    ctx_.openPhases_.pop_back();
+    if (!ctx_.openPhases_.empty()) ctx_.openPhases_.back()->start_ = now;
+}
+
+void PhaseScope::charge(Clock::time_point now) {
+    ctx_.addTime(phase_, std::chrono::duration<double>(now - start_).count());
+    start_ = now;
 }
 
 CaseContext::CaseContext(const gl::Api& api, const gl::Info& info, int width, int height,

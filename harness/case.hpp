@@ -47,6 +47,8 @@ class CaseContext;
 
 // Adds the time until it is destroyed to one phase of the case's timing. Leaving the Render phase
 // calls glFinish, so that queued GL work is charged to rendering and not to whatever comes next.
+// Scopes nest: time goes to the innermost open phase only (a readback inside a render scope is
+// readback, not both), so the phases add up to at most the case's duration.
 class PhaseScope {
   public:
     PhaseScope(CaseContext& ctx, Phase phase);
@@ -55,9 +57,12 @@ class PhaseScope {
     PhaseScope& operator=(const PhaseScope&) = delete;
 
   private:
+    using Clock = std::chrono::steady_clock;
+    void charge(Clock::time_point now);  // the time since start_ to this phase; restarts
+
     CaseContext& ctx_;
     Phase phase_;
-    std::chrono::steady_clock::time_point start_;
+    Clock::time_point start_;
 };
 
 // What the harness hands a case body: the GL of a fresh context, with the harness's FBO
@@ -89,6 +94,7 @@ class CaseContext {
     friend class PhaseScope;
     void addTime(Phase p, double seconds);
 
+    std::vector<PhaseScope*> openPhases_;  // innermost last
     int width_, height_;
     std::string artifactDir_;     // absolute directory for this case's files
     std::string artifactPrefix_;  // the same directory relative to the report root

@@ -56,6 +56,8 @@ reports::CaseResult judge(const GateSetup& g, const std::vector<reports::CaseRes
             "fails the gate: {} lists it as {} but it ended {}; remove that line "
             "from the baseline",
             e->where.text(), expectationName(e->expected), toString(outcome));
+        // The message is what a dashboard shows first: it must say what to do.
+        r.message = r.gate + (r.message.empty() ? "" : "\n" + r.message);
         return r;
     }
     if (!reports::isFailure(outcome)) {

@@ -60,6 +60,8 @@ TEST(Gate, AFaultFailsTheGateItsFailuresPassItAndWithoutTheFaultTheyAreUnexpecte
     const auto c3 = findCase(readJson(fixed / "results.json"), kCrashing);
     EXPECT_EQ(c3["status"], "unexpected_pass");
     EXPECT_NE(std::string(c3["gate"]).find("remove that line"), std::string::npos);
+    EXPECT_EQ(std::string(c3["message"]).rfind("fails the gate", 0), 0u) << c3["message"];
+    EXPECT_NE(std::string(c3["message"]).find("remove that line"), std::string::npos);
     EXPECT_EQ(readText(fixed / "failures.txt").find(kCrashing + ",Crash\n"), std::string::npos);
 }
 
