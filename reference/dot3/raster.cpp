@@ -11,22 +11,28 @@ namespace {
 double cross(glm::dvec2 a, glm::dvec2 b, glm::dvec2 p) {
     return (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x);
 }
+
+// The barycentric coordinates of pixel centre p in triangle t, when p lies in it (edges
+// included, within rounding).
+std::optional<Barycentric> inTriangle(const Mesh& mesh, int t, glm::dvec2 p) {
+    const auto& tri = mesh.triangles[t];
+    const glm::dvec2 pa = mesh.positions[tri[0]], pb = mesh.positions[tri[1]],
+                     pc = mesh.positions[tri[2]];
+    const double area = cross(pa, pb, pc);
+    if (area == 0) return std::nullopt;
+    const double a = cross(pb, pc, p) / area, b = cross(pc, pa, p) / area,
+                 c = cross(pa, pb, p) / area;
+    constexpr double kOnEdge = -1e-9;
+    if (a >= kOnEdge && b >= kOnEdge && c >= kOnEdge) return Barycentric{t, a, b, c};
+    return std::nullopt;
+}
 }  // namespace
 
 std::vector<Barycentric> locateAll(const Mesh& mesh, int x, int y) {
     std::vector<Barycentric> out;
     const glm::dvec2 p(x + 0.5, y + 0.5);
-    for (int t = 0; t < static_cast<int>(mesh.triangles.size()); ++t) {
-        const auto& tri = mesh.triangles[t];
-        const glm::dvec2 pa = mesh.positions[tri[0]], pb = mesh.positions[tri[1]],
-                         pc = mesh.positions[tri[2]];
-        const double area = cross(pa, pb, pc);
-        if (area == 0) continue;
-        const double a = cross(pb, pc, p) / area, b = cross(pc, pa, p) / area,
-                     c = cross(pa, pb, p) / area;
-        constexpr double kOnEdge = -1e-9;
-        if (a >= kOnEdge && b >= kOnEdge && c >= kOnEdge) out.push_back({t, a, b, c});
-    }
+    for (int t = 0; t < static_cast<int>(mesh.triangles.size()); ++t)
+        if (auto b = inTriangle(mesh, t, p)) out.push_back(*b);
     return out;
 }
 
@@ -43,17 +49,8 @@ std::optional<ColorInterval> primaryColorAt(const Mesh& mesh, int x, int y, bool
 
 std::optional<Barycentric> locate(const Mesh& mesh, int x, int y) {
     const glm::dvec2 p(x + 0.5, y + 0.5);
-    for (int t = 0; t < static_cast<int>(mesh.triangles.size()); ++t) {
-        const auto& tri = mesh.triangles[t];
-        const glm::dvec2 pa = mesh.positions[tri[0]], pb = mesh.positions[tri[1]],
-                         pc = mesh.positions[tri[2]];
-        const double area = cross(pa, pb, pc);
-        if (area == 0) continue;
-        const double a = cross(pb, pc, p) / area, b = cross(pc, pa, p) / area,
-                     c = cross(pa, pb, p) / area;
-        constexpr double kOnEdge = -1e-9;
-        if (a >= kOnEdge && b >= kOnEdge && c >= kOnEdge) return Barycentric{t, a, b, c};
-    }
+    for (int t = 0; t < static_cast<int>(mesh.triangles.size()); ++t)
+        if (auto b = inTriangle(mesh, t, p)) return b;
     return std::nullopt;
 }
 
