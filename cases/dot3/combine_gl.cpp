@@ -249,13 +249,4 @@ ref::ColorInterval texelAt(const analysis::Image8& tex, int x, int y, Span span)
     return out;
 }
 
-std::uint32_t hashBytes(std::uint32_t x) {
-    x ^= x >> 16;
-    x *= 0x7feb352dU;
-    x ^= x >> 15;
-    x *= 0x846ca68bU;
-    x ^= x >> 16;
-    return x;
-}
-
 }  // namespace glassay::cases::dot3

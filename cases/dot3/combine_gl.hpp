@@ -43,7 +43,4 @@ void drawMesh(const gl::Api& gl, const ref::Mesh& mesh, int units, Span span);
 // (x, y) when the texture spans `span`: their hull when two are possible.
 ref::ColorInterval texelAt(const analysis::Image8& tex, int x, int y, Span span);
 
-// Deterministic bytes for lattice textures.
-std::uint32_t hashBytes(std::uint32_t x);
-
 }  // namespace glassay::cases::dot3

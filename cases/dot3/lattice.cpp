@@ -9,6 +9,7 @@
 #include "cases/dot3/judge.hpp"
 #include "cases/dot3/lattice_textures.hpp"
 #include "reference/dot3/expectation.hpp"
+#include "reference/hash.hpp"
 
 namespace glassay::cases {
 
@@ -61,7 +62,8 @@ std::vector<ref::Stage> latticeStages(const std::vector<ref::Argument>& pool) {
             }
             s.rgbScale = kScales[(f + o) % 3];
             s.alphaScale = kScales[(f + 2 * o + 1) % 3];
-            const std::uint32_t c = hashBytes(static_cast<std::uint32_t>(f * 4 + o + 77));
+            const std::uint32_t c =
+                reference::lowbias32(static_cast<std::uint32_t>(f * 4 + o + 77));
             s.constant = ref::bytesColor(c & 255, (c >> 8) & 255, (c >> 16) & 255, c >> 24);
             out.push_back(s);
         }
@@ -74,7 +76,7 @@ Verdict lattice(CaseContext& ctx, const std::vector<ref::Argument>& pool, const 
     const analysis::Image8 tex0 = byteLattice(3), tex1 = byteLattice(4);
     std::vector<std::array<int, 4>> colors;
     for (int v = 0; v < (kMeshCells + 1) * (kMeshCells + 1); ++v) {
-        const std::uint32_t c = hashBytes(static_cast<std::uint32_t>(v + 1000));
+        const std::uint32_t c = reference::lowbias32(static_cast<std::uint32_t>(v + 1000));
         colors.push_back({static_cast<int>(c & 255), static_cast<int>((c >> 8) & 255),
                           static_cast<int>((c >> 16) & 255), static_cast<int>(c >> 24)});
     }

@@ -1,4 +1,5 @@
 #include "cases/dot3/lattice_textures.hpp"
+#include "reference/hash.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -13,7 +14,7 @@ analysis::Image8 vectorLattice(int salt, bool alongRows) {
         for (int i = 0; i < kLatticeSize; ++i) {
             const double amp = ((alongRows ? j : i) + 1.0) / kLatticeSize;
             for (int c = 0; c < 4; ++c) {
-                const std::uint32_t hsh = hashBytes(static_cast<std::uint32_t>(
+                const std::uint32_t hsh = reference::lowbias32(static_cast<std::uint32_t>(
                     ((salt * kLatticeSize + j) * kLatticeSize + i) * 4 + c));
                 const double u = (hsh & 0xFFFF) / 65535.0 - 0.5;
                 img.at(i, j, c) = c == 3 ? static_cast<std::uint8_t>(hsh >> 24)
@@ -29,7 +30,7 @@ analysis::Image8 byteLattice(int salt) {
     for (int j = 0; j < kLatticeSize; ++j)
         for (int i = 0; i < kLatticeSize; ++i)
             for (int c = 0; c < 4; ++c) {
-                const std::uint32_t hsh = hashBytes(static_cast<std::uint32_t>(
+                const std::uint32_t hsh = reference::lowbias32(static_cast<std::uint32_t>(
                     ((salt * kLatticeSize + j) * kLatticeSize + i) * 4 + c + 0x9e3779b9U));
                 std::uint8_t v = static_cast<std::uint8_t>(hsh >> 24);
                 if (j == 0) v = ((i >> c) & 1) ? 255 : 0;

@@ -1,4 +1,5 @@
 #include "reference/aniso/mip_chain.hpp"
+#include "reference/hash.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -19,16 +20,6 @@ MipChain emptyChain(int size) {
     return chain;
 }
 
-// A small integer hash (lowbias32): independent texels without a random-number engine's state.
-std::uint32_t hash(std::uint32_t x) {
-    x ^= x >> 16;
-    x *= 0x7feb352dU;
-    x ^= x >> 15;
-    x *= 0x846ca68bU;
-    x ^= x >> 16;
-    return x;
-}
-
 }  // namespace
 
 MipChain randomMipChain(int size, std::uint32_t seed) {
@@ -37,7 +28,8 @@ MipChain randomMipChain(int size, std::uint32_t seed) {
         auto& px = chain.levels[l].rgba;
         for (std::size_t i = 0; i < px.size(); ++i) {
             if (i % 4 == 3) continue;
-            px[i] = static_cast<std::uint8_t>(hash(seed ^ hash(l * 0x9E3779B9U ^ hash(i))) >> 24);
+            px[i] = static_cast<std::uint8_t>(
+                lowbias32(seed ^ lowbias32(l * 0x9E3779B9U ^ lowbias32(i))) >> 24);
         }
     }
     return chain;
