@@ -31,5 +31,9 @@ add_library(glassay_cli STATIC
   runner/runner.cpp
   cli/cli.cpp
   cli/info_text.cpp
-  cli/compare_command.cpp)
+  cli/compare_command.cpp
+  cli/bench_command.cpp
+  cli/bench_measure.cpp
+  cli/bench_summary.cpp
+  cli/bench_text.cpp)
 target_link_libraries(glassay_cli PUBLIC glassay_harness_core glassay_cases CLI11::CLI11)

@@ -33,12 +33,24 @@ struct Verdict {
     Status status = Status::Pass;
     std::string message;
     std::map<std::string, double> metrics;
+    // Choices the spec leaves to the implementation. Keys starting "choice." are also gathered
+    // into the report's table of implementation choices (e.g. "choice.cube_tie_rule").
     std::map<std::string, std::string> info;
+    std::vector<reports::Plot> plots;
+    std::vector<reports::Table> tables;
 
-    static Verdict pass(std::string msg = {}) { return {Status::Pass, std::move(msg), {}, {}}; }
-    static Verdict fail(std::string msg) { return {Status::Fail, std::move(msg), {}, {}}; }
-    static Verdict warn(std::string msg) { return {Status::Warn, std::move(msg), {}, {}}; }
-    static Verdict skip(std::string msg) { return {Status::Skip, std::move(msg), {}, {}}; }
+    static Verdict pass(std::string msg = {}) { return make(Status::Pass, std::move(msg)); }
+    static Verdict fail(std::string msg) { return make(Status::Fail, std::move(msg)); }
+    static Verdict warn(std::string msg) { return make(Status::Warn, std::move(msg)); }
+    static Verdict skip(std::string msg) { return make(Status::Skip, std::move(msg)); }
+
+  private:
+    static Verdict make(Status s, std::string msg) {
+        Verdict v;
+        v.status = s;
+        v.message = std::move(msg);
+        return v;
+    }
 };
 
 enum class Phase { Setup, Render, Readback, Reference, Analysis };

@@ -12,6 +12,7 @@ add_library(glassay_reports STATIC
   html.cpp
   html_assets.cpp
   html_cases.cpp
+  html_figures.cpp
   html_gate.cpp
   html_images.cpp
   images.cpp

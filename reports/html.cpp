@@ -244,6 +244,7 @@ std::string renderHtml(const RunResults& r, const std::filesystem::path& dir) {
     html::appendGate(out, r, ordered);
     appendSummary(out, r, ordered, statuses);
     appendMatrix(out, r, statuses);
+    html::appendChoices(out, r);
     appendEnvironment(out, r.environment);
     html::appendCases(out, ordered, dir, statuses);
     fmt::format_to(std::back_inserter(out),

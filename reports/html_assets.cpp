@@ -72,6 +72,18 @@ thead th { color: var(--muted); font-weight: 600; font-size: 12px; text-transfor
   font-size: 12px; text-transform: uppercase; }
 .kv td:last-child { font-family: ui-monospace, "DejaVu Sans Mono", monospace; font-size: 12.5px;
   overflow-wrap: anywhere; }
+.figures { display: flex; flex-wrap: wrap; gap: 16px; margin: 12px 0; align-items: flex-start; }
+.grid-table caption { text-align: left; font-weight: 600; padding: 0 0 4px; color: var(--muted);
+  font-size: 12px; text-transform: uppercase; }
+.grid-table td { font-family: ui-monospace, "DejaVu Sans Mono", monospace; font-size: 12.5px; }
+.plot-figure { margin: 0; max-width: 520px; }
+.plot-figure figcaption { font-weight: 600; font-size: 12.5px; margin: 0 0 4px; }
+svg.plot { background: #fff; border: 1px solid var(--border); max-width: 100%; height: auto; }
+svg.plot text { font: 11px system-ui, sans-serif; fill: #333; }
+svg.plot .grid { stroke: #e3e7ec; stroke-width: 1; }
+svg.plot .frame { fill: none; stroke: #8a949e; stroke-width: 1; }
+.legend { list-style: none; padding: 0; margin: 4px 0; display: flex; flex-wrap: wrap; gap: 4px 14px;
+  font-size: 12px; }
 h3.sub { font-size: 13px; color: var(--muted); text-transform: uppercase; margin: 16px 0 6px; }
 .extensions { columns: 3 280px; padding: 0; margin: 8px 0 0; list-style: none; }
 .extensions li { break-inside: avoid; }

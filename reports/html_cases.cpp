@@ -84,6 +84,7 @@ void appendCase(std::string& out, const CaseResult& c, std::size_t index,
         appendTable(out, "Info", c.info, [](const std::string& v) { return v; });
         out += "</div>\n";
     }
+    appendCaseFigures(out, c);
     appendArtifacts(out, c, dir);
     appendTiming(out, c.timing);
     out += "</div>\n</details>\n";

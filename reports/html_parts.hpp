@@ -45,6 +45,13 @@ void appendGate(std::string& out, const RunResults& r,
 void appendCases(std::string& out, const std::vector<const CaseResult*>& ordered,
                  const std::filesystem::path& dir, const std::vector<Status>& statuses);
 
+// ---- figures (html_figures.cpp) -------------------------------------------------------------
+
+// A case's tables and its plots (inline SVG with a legend and the values behind them).
+void appendCaseFigures(std::string& out, const CaseResult& c);
+// <section id="choices">: every info key "choice.*" of every case; nothing when there is none.
+void appendChoices(std::string& out, const RunResults& r);
+
 // ---- images (html_images.cpp) ----------------------------------------------------------------
 
 struct Png {

@@ -69,6 +69,10 @@ void writePng(const std::filesystem::path& path, const analysis::Image8& img) {
     // Pixels are stored exactly as read back from GL. Without this OpenImageIO assumes associated
     // alpha and divides colour by alpha on the way to PNG (whose alpha is unassociated).
     spec.attribute("oiio:UnassociatedAlpha", 1);
+    // zlib level 1: every case writes its images, passing or not, and at the default level 6
+    // compression was most of the time a case spends outside GL (docs/benchmark.md); the files
+    // are lossless either way and only somewhat larger.
+    spec.attribute("png:compressionLevel", 1);
     const std::vector<std::uint8_t> topFirst = rowsFlipped(img);
     if (!out->open(path.string(), spec) ||
         !out->write_image(OIIO::TypeDesc::UINT8, topFirst.data()))

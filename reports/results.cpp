@@ -79,6 +79,43 @@ json stringMapToJson(const std::map<std::string, std::string>& m) {
     return out;
 }
 
+json plotsToJson(const std::vector<Plot>& plots) {
+    json out = json::array();
+    for (const Plot& p : plots) {
+        json series = json::array();
+        for (const Series& s : p.series) {
+            json points = json::array();
+            for (const auto& [x, y] : s.points)
+                points.push_back({finiteOrNull(x), finiteOrNull(y)});
+            series.push_back({{"name", toValidUtf8(s.name)}, {"points", std::move(points)}});
+        }
+        out.push_back({{"title", toValidUtf8(p.title)},
+                       {"x_label", toValidUtf8(p.x_label)},
+                       {"y_label", toValidUtf8(p.y_label)},
+                       {"times", p.times},
+                       {"series", std::move(series)}});
+    }
+    return out;
+}
+
+json tablesToJson(const std::vector<Table>& tables) {
+    json out = json::array();
+    for (const Table& t : tables) {
+        json columns = json::array();
+        for (const std::string& c : t.columns) columns.push_back(toValidUtf8(c));
+        json rows = json::array();
+        for (const auto& row : t.rows) {
+            json cells = json::array();
+            for (const std::string& cell : row) cells.push_back(toValidUtf8(cell));
+            rows.push_back(std::move(cells));
+        }
+        out.push_back({{"title", toValidUtf8(t.title)},
+                       {"columns", std::move(columns)},
+                       {"rows", std::move(rows)}});
+    }
+    return out;
+}
+
 }  // namespace
 
 json toJson(const CaseResult& c) {
@@ -104,6 +141,8 @@ json toJson(const CaseResult& c) {
           {"analysis_s", finiteOrNull(c.timing.analysis_s)}}},
         {"metrics", std::move(metrics)},
         {"info", stringMapToJson(c.info)},
+        {"plots", plotsToJson(c.plots)},
+        {"tables", tablesToJson(c.tables)},
         {"artifacts", stringMapToJson(c.artifacts)},
         {"baseline", toValidUtf8(c.baseline)},
         {"attempts", std::move(attempts)},
@@ -200,6 +239,80 @@ std::map<std::string, std::string> stringMapField(const json& object, std::strin
     return out;
 }
 
+const json& arrayField(const json& object, std::string_view key, const std::string& path) {
+    const json& j = member(object, key, path);
+    if (!j.is_array())
+        fail(join(path, key), fmt::format("expected an array, got {}", j.type_name()));
+    return j;
+}
+
+std::vector<std::string> stringArrayField(const json& object, std::string_view key,
+                                          const std::string& path) {
+    const json& array = arrayField(object, key, path);
+    std::vector<std::string> out;
+    for (std::size_t i = 0; i < array.size(); ++i)
+        out.push_back(readString(array[i], fmt::format("{}[{}]", join(path, key), i)));
+    return out;
+}
+
+std::vector<Plot> parsePlots(const json& j, const std::string& path) {
+    std::vector<Plot> plots;
+    const json& array = arrayField(j, "plots", path);
+    for (std::size_t i = 0; i < array.size(); ++i) {
+        const std::string p = fmt::format("{}[{}]", join(path, "plots"), i);
+        expectObject(array[i], p);
+        Plot plot{stringField(array[i], "title", p),
+                  stringField(array[i], "x_label", p),
+                  stringField(array[i], "y_label", p),
+                  {},
+                  false};
+        if (array[i].contains("times")) {
+            const json& times = array[i]["times"];
+            if (!times.is_boolean())
+                fail(join(p, "times"),
+                     fmt::format("expected a boolean, got {}", times.type_name()));
+            plot.times = times.get<bool>();
+        }
+        const json& series = arrayField(array[i], "series", p);
+        for (std::size_t k = 0; k < series.size(); ++k) {
+            const std::string sp = fmt::format("{}[{}]", join(p, "series"), k);
+            expectObject(series[k], sp);
+            Series s{stringField(series[k], "name", sp), {}};
+            const json& points = arrayField(series[k], "points", sp);
+            for (std::size_t n = 0; n < points.size(); ++n) {
+                const std::string pp = fmt::format("{}[{}]", join(sp, "points"), n);
+                if (!points[n].is_array() || points[n].size() != 2)
+                    fail(pp, "expected an [x, y] pair");
+                s.points.emplace_back(readNumber(points[n][0], pp), readNumber(points[n][1], pp));
+            }
+            plot.series.push_back(std::move(s));
+        }
+        plots.push_back(std::move(plot));
+    }
+    return plots;
+}
+
+std::vector<Table> parseTables(const json& j, const std::string& path) {
+    std::vector<Table> tables;
+    const json& array = arrayField(j, "tables", path);
+    for (std::size_t i = 0; i < array.size(); ++i) {
+        const std::string p = fmt::format("{}[{}]", join(path, "tables"), i);
+        expectObject(array[i], p);
+        Table t{stringField(array[i], "title", p), stringArrayField(array[i], "columns", p), {}};
+        const json& rows = arrayField(array[i], "rows", p);
+        for (std::size_t r = 0; r < rows.size(); ++r) {
+            const std::string rp = fmt::format("{}[{}]", join(p, "rows"), r);
+            if (!rows[r].is_array()) fail(rp, "expected an array of strings");
+            std::vector<std::string> cells;
+            for (std::size_t k = 0; k < rows[r].size(); ++k)
+                cells.push_back(readString(rows[r][k], fmt::format("{}[{}]", rp, k)));
+            t.rows.push_back(std::move(cells));
+        }
+        tables.push_back(std::move(t));
+    }
+    return tables;
+}
+
 Status parseStatus(const json& object, const std::string& path) {
     const std::string status = stringField(object, "status", path);
     const std::optional<Status> parsed = statusFromString(status);
@@ -231,6 +344,9 @@ CaseResult parseCase(const json& j, const std::string& path) {
         c.metrics[name] = readNumber(value, join(metricsPath, quoteForMessage(name)));
     c.info = stringMapField(j, "info", path);
     c.artifacts = stringMapField(j, "artifacts", path);
+    // Figures arrived after the first files were written: absent means "none".
+    if (j.contains("plots")) c.plots = parsePlots(j, path);
+    if (j.contains("tables")) c.tables = parseTables(j, path);
     // The gate's fields arrived after the first files were written: absent means "no gate".
     if (j.contains("baseline")) c.baseline = stringField(j, "baseline", path);
     if (j.contains("gate")) c.gate = stringField(j, "gate", path);

@@ -10,6 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "reports/figures.hpp"
+
 namespace glassay::reports {
 
 inline constexpr std::string_view kResultsSchema = "glassay.results.v1";
@@ -68,6 +70,9 @@ struct CaseResult {
     std::map<std::string, double> metrics;
     // Choices the spec leaves to the implementation, reported as information (never a verdict).
     std::map<std::string, std::string> info;
+    // Informational figures (never a verdict): plots drawn as SVG, tables shown as they are.
+    std::vector<Plot> plots;
+    std::vector<Table> tables;
     // name -> path relative to the report directory, e.g. "cases/<id>/actual.png".
     std::map<std::string, std::string> artifacts;
     // The gate's view: the baseline line this case matched ("Fail", "Crash", ... at file:line;

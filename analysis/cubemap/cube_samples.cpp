@@ -243,6 +243,16 @@ TieRule observeTieRule(const CubeSampleCheck& check, const std::map<int, glm::dv
             fits.push_back(fmt::format("{} before {} before {}", "xyz"[order[0]], "xyz"[order[1]],
                                        "xyz"[order[2]]));
     } while (std::next_permutation(order.begin(), order.end()));
+    std::map<std::vector<int>, std::set<int>> chosenPerKind;
+    for (const auto& [tied, chosen] : choices) chosenPerKind[tied].insert(chosen);
+    std::vector<std::string> kinds;
+    for (const auto& [tied, chosen] : chosenPerKind) {
+        std::vector<std::string> eq, ax;
+        for (int a : tied) eq.push_back(fmt::format("|{}|", "xyz"[a]));
+        for (int a : chosen) ax.push_back(std::string(1, "xyz"[a]));
+        kinds.push_back(fmt::format("{} -> {}", fmt::join(eq, "="), fmt::join(ax, " or ")));
+    }
+    rule.perKind = fmt::format("{}", fmt::join(kinds, "; "));
     if (choices.empty())
         rule.summary = "no tie direction was sampled by a single face";
     else if (fits.empty())

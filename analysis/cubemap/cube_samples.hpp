@@ -36,6 +36,8 @@ CubeSampleCheck checkCubeSamples(const analysis::Image8& actual,
 // (glspec21 3.8.6: the rule must be deterministic and depend only on the direction).
 struct TieRule {
     std::string summary;
+    // Per kind of tie, the axes chosen: "|x|=|y| -> x; |x|=|z| -> x; |y|=|z| -> y; ...".
+    std::string perKind;
     std::map<std::string, std::string> perDirection;  // "(+1,+1,+0.5)" -> "+X"
     std::vector<std::string> problems;
 };

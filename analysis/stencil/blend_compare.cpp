@@ -1,9 +1,10 @@
 #include "analysis/stencil/blend_compare.hpp"
 
-#include <cmath>
 #include <stdexcept>
 
 #include <fmt/format.h>
+
+#include "analysis/stencil/shadow_pass_compare.hpp"
 
 namespace glassay::analysis::stencil {
 
@@ -17,43 +18,12 @@ BlendDiff compareComposite(const Image8& actual, const Image8& base, const Image
         shadow.height != actual.height || !shadow.sameShape(excluded))
         throw std::invalid_argument("composite images differ in shape");
     const double a = shadowColor[3] / 255.0;
-    BlendDiff d;
-    d.bound = blendBound(a);
-    d.errorMap = Image8(actual.width, actual.height, 3);
-    for (int y = 0; y < actual.height; ++y) {
-        for (int x = 0; x < actual.width; ++x) {
-            if (excluded.at(x, y)) {
-                ++d.excluded;
-                for (int c = 0; c < 3; ++c) d.errorMap.at(x, y, c) = 64;
-                continue;
-            }
-            ++d.compared;
-            const bool inShadow = shadow.at(x, y) != 0;
-            d.shadowed += inShadow;
-            bool bad = false;
-            for (int c = 0; c < 4; ++c) {
-                const double b = base.at(x, y, c);
-                // Unshaded pixels are never written: they read back exactly as before.
-                const double expected = inShadow ? b * (1 - a) + shadowColor[c] * a : b;
-                const double err = std::abs(actual.at(x, y, c) - expected);
-                d.maxError = std::max(d.maxError, err);
-                if (err <= (inShadow ? d.bound : 0)) continue;
-                if (!bad && d.mismatches == 0) {
-                    d.firstX = x;
-                    d.firstY = y;
-                    d.firstChannel = c;
-                    d.firstActual = actual.at(x, y, c);
-                    d.firstExpected = expected;
-                }
-                bad = true;
-            }
-            if (bad) {
-                ++d.mismatches;
-                d.errorMap.at(x, y, 0) = 255;
-            }
-        }
-    }
-    return d;
+    // Unshaded pixels are never written: they read back exactly as before.
+    return compareShadowPass(actual, shadow, excluded, blendBound(a), 0,
+                             [&](int x, int y, int c, bool inShadow) {
+                                 const double b = base.at(x, y, c);
+                                 return inShadow ? b * (1 - a) + shadowColor[c] * a : b;
+                             });
 }
 
 std::string describe(const BlendDiff& d) {

@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include "analysis/stencil/excluded_walk.hpp"
+
 namespace glassay::analysis::stencil {
 
 MaskedDiff compareMasked(const Image8& actual, const Image8& expected, const Image8& excluded) {
@@ -12,24 +14,17 @@ MaskedDiff compareMasked(const Image8& actual, const Image8& expected, const Ima
         throw std::invalid_argument("stencil images must be one channel of the same size");
     MaskedDiff d;
     d.errorMap = Image8(actual.width, actual.height, 3);
-    for (int y = 0; y < actual.height; ++y) {
-        for (int x = 0; x < actual.width; ++x) {
-            if (excluded.at(x, y)) {
-                ++d.excluded;
-                for (int c = 0; c < 3; ++c) d.errorMap.at(x, y, c) = 64;
-                continue;
-            }
-            ++d.compared;
-            if (actual.at(x, y) == expected.at(x, y)) continue;
-            if (d.mismatches++ == 0) {
-                d.firstX = x;
-                d.firstY = y;
-                d.firstActual = actual.at(x, y);
-                d.firstExpected = expected.at(x, y);
-            }
-            d.errorMap.at(x, y, 0) = 255;
+    d.excluded = forEachIncluded(excluded, d.errorMap, [&](int x, int y) {
+        ++d.compared;
+        if (actual.at(x, y) == expected.at(x, y)) return;
+        if (d.mismatches++ == 0) {
+            d.firstX = x;
+            d.firstY = y;
+            d.firstActual = actual.at(x, y);
+            d.firstExpected = expected.at(x, y);
         }
-    }
+        d.errorMap.at(x, y, 0) = 255;
+    });
     return d;
 }
 

@@ -6,4 +6,6 @@ target_sources(glassay_cases PRIVATE
   filter_bounds.cpp
   baselines.cpp
   levels.cpp
-  quality.cpp)
+  quality.cpp
+  quality_verdict.cpp
+  filter_comparison.cpp)

@@ -8,5 +8,6 @@ void addAnisoState(Registry& r);
 void addAnisoBaselines(Registry& r);
 void addAnisoLevels(Registry& r);
 void addAnisoQuality(Registry& r);
+void addAnisoFilterComparison(Registry& r);
 
 }  // namespace glassay::cases

@@ -9,6 +9,7 @@ void addAniso(Registry& r) {
     addAnisoBaselines(r);
     addAnisoLevels(r);
     addAnisoQuality(r);
+    addAnisoFilterComparison(r);
 }
 
 }  // namespace glassay::cases

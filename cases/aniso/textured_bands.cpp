@@ -43,8 +43,7 @@ gl::Texture uploadMipChain(const gl::Api& gl, const ref::MipChain& chain) {
     return tex;
 }
 
-void drawBands(const gl::Api& gl, const std::vector<Band>& bands, int width, int height,
-               int baseWidth, int baseHeight) {
+void setUpWindowTexturing(const gl::Api& gl, int width, int height) {
     gl.MatrixMode(GL_PROJECTION);
     gl.LoadIdentity();
     gl.Ortho(0, width, 0, height, -1, 1);
@@ -52,6 +51,11 @@ void drawBands(const gl::Api& gl, const std::vector<Band>& bands, int width, int
     gl.LoadIdentity();
     gl.Enable(GL_TEXTURE_2D);
     gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+}
+
+void drawBands(const gl::Api& gl, const std::vector<Band>& bands, int width, int height,
+               int baseWidth, int baseHeight) {
+    setUpWindowTexturing(gl, width, height);
     gl.Begin(GL_QUADS);
     for (const Band& b : bands) {
         const double xs[4] = {0, static_cast<double>(width), static_cast<double>(width), 0};

@@ -39,6 +39,10 @@ const Band* judgedBand(const std::vector<Band>& bands, int y);
 // Uploads every level of the chain to a new TEXTURE_2D, REPEAT in s and t.
 gl::Texture uploadMipChain(const gl::Api& gl, const ref::MipChain& chain);
 
+// Window coordinates in pixels through an orthographic projection (identity modelview), and
+// TEXTURE_2D enabled under REPLACE, so a fragment's color is its filtered texel unchanged.
+void setUpWindowTexturing(const gl::Api& gl, int width, int height);
+
 // Draws the bands with the bound TEXTURE_2D under REPLACE, an orthographic projection onto
 // window coordinates and texture coordinates s = u / baseWidth, t = v / baseHeight.
 void drawBands(const gl::Api& gl, const std::vector<Band>& bands, int width, int height,

@@ -2,6 +2,9 @@ target_sources(glassay_cases PRIVATE
   register.cpp
   limits.cpp
   coded_cube.cpp
+  draw_sphere_mesh.cpp
   explicit.cpp
   texgen.cpp
-  completeness.cpp)
+  completeness.cpp
+  edge_filter.cpp
+  compare.cpp)

@@ -121,6 +121,10 @@ Verdict judgeCubeDrawing(CaseContext& ctx, const rc::PixelExpectations& expected
     v.metrics["distinct_texels"] = double(check.distinctTexels);
     if (!tieGroups.empty()) {
         v.info["tie_rule"] = ties.summary;
+        // The spec leaves ties to the implementation (glspec21 3.8.6): the report's table of
+        // implementation choices shows this per driver.
+        if (!ties.perKind.empty())
+            v.info["choice.cube_tie_rule"] = fmt::format("{} ({})", ties.perKind, ties.summary);
         for (const auto& [k, face] : ties.perDirection) v.info[k] = face;
     }
     return v;

@@ -8,6 +8,7 @@
 #include "cases/cubemap/coded_cube.hpp"
 #include "harness/gl/objects.hpp"
 #include "reference/cubemap/explicit_scene.hpp"
+#include "reference/cubemap/perspective_scene.hpp"
 
 namespace glassay::cases {
 
@@ -70,6 +71,58 @@ Verdict explicitCoordinates(CaseContext& ctx, int size, bool mipPanels) {
     return v;
 }
 
+// The face tiles on a plane receding under glFrustum: clip w varies per vertex, and every pixel
+// must sample the face and texel of the perspective-correct (s t r) of glspec21 3.5.1, eq. 3.8.
+Verdict perspectiveCoordinates(CaseContext& ctx) {
+    const auto& gl = ctx.gl;
+    const int w = ctx.width(), h = ctx.height();
+    constexpr int kSize = 16;
+    gl::Texture tex(gl);
+    rc::PerspectiveScene scene;
+    rc::SamplePrecision precision;
+    {
+        auto t = ctx.phase(Phase::Setup);
+        gl.BindTexture(GL_TEXTURE_CUBE_MAP, tex.id());
+        cubemap::uploadCodedCube(gl, kSize, 1);
+        cubemap::setUpCodedDrawing(gl, w, h);
+        scene = rc::perspectiveScene(w, h);
+        gl.MatrixMode(GL_PROJECTION);
+        gl.LoadIdentity();
+        gl.Frustum(-1, 1, -1, 1, rc::kPerspectiveNear, rc::kPerspectiveFar);
+        gl.MatrixMode(GL_MODELVIEW);
+        precision = cubemap::queryPrecision(gl);
+    }
+    {
+        auto t = ctx.phase(Phase::Render);
+        gl.Begin(GL_TRIANGLES);
+        for (size_t k = 0; k < scene.triangles.size(); ++k)
+            for (int i = 0; i < 3; ++i) {
+                const auto& c = scene.triangles[k].v[i].coord;
+                const auto& p = scene.eyePositions[k * 3 + i];
+                gl.TexCoord3f(float(c.x), float(c.y), float(c.z));
+                gl.Vertex3f(float(p.x), float(p.y), float(p.z));
+            }
+        gl.End();
+    }
+    rc::PixelExpectations expected;
+    {
+        auto t = ctx.phase(Phase::Reference);
+        expected = rc::expectPixels(w, h, scene.triangles, kSize, precision);
+    }
+    Verdict v = cubemap::judgeCubeDrawing(
+        ctx, expected, {}, "TEXTURE_BASE_LEVEL = TEXTURE_MAX_LEVEL",
+        fmt::format("{0}x{0} faces under glFrustum, (s,t,r) interpolated perspective-correctly "
+                    "(glspec21 3.5.1, equation 3.8)",
+                    kSize));
+    if (v.status == Status::Fail)
+        v.message +=
+            "\nexpected (s,t,r) interpolated perspective-correctly, (a fa/wa + b fb/wb + "
+            "c fc/wc) / (a/wa + b/wb + c/wc) with clip w from 2.2 to 8.8 across the "
+            "drawing; glspec21 3.5.1, equation 3.8";
+    v.metrics["face_size"] = kSize;
+    return v;
+}
+
 }  // namespace
 
 void addCubemapExplicit(Registry& r) {
@@ -88,6 +141,11 @@ void addCubemapExplicit(Registry& r) {
            "level at the face and texel of table 3.19",
            kCubeMaps},
           [](CaseContext& ctx) { return explicitCoordinates(ctx, 32, true); });
+    r.add({"cubemap.explicit.perspective_16",
+           "Explicit (s,t,r) on face tiles receding under glFrustum: the face and NEAREST texel "
+           "of the perspective-correct interpolation",
+           kCubeMaps},
+          perspectiveCoordinates);
     r.add({"cubemap.explicit.mip_levels_npot_48",
            "Each level of a 48x48 (non-power-of-two) cube mipmap, forced by BASE_LEVEL = "
            "MAX_LEVEL, samples its own level at the face and texel of table 3.19",

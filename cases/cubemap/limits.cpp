@@ -24,6 +24,64 @@ Verdict maxSize(CaseContext& ctx) {
     return atLeast(m.name, size, m.minimum, m.source);
 }
 
+// MAX_CUBE_MAP_TEXTURE_SIZE is a promise: a face that large can be specified. The proxy target
+// asks without allocating six faces of it (glspec21 3.8.11, proxy state; ARB_texture_cube_map
+// adds PROXY_TEXTURE_CUBE_MAP): a supported cube reads back its width, one that is not reads 0,
+// without an error. Twice the maximum is never supported (3.8.1). At the maximum itself a driver
+// may still lack the memory for six faces (OUT_OF_MEMORY may happen at any time, 2.5): that is
+// a warning, not a failure, after trying the largest and the smallest internal format.
+Verdict maxSizeFaceDefinable(CaseContext& ctx) {
+    const auto& gl = ctx.gl;
+    Rules rules(gl);
+    GLint max = 0;
+    gl.GetIntegerv(GL_MAX_CUBE_MAP_TEXTURE_SIZE, &max);
+    const auto& m = reference::kMaxCubeMapTextureSize;
+    rules.expectTrue(max >= m.minimum,
+                     fmt::format("{} is {}, below the minimum {}", m.name, max, m.minimum),
+                     m.source);
+    constexpr const char* kSource = "glspec21 3.8.11 (proxy state), 3.8.1; ARB_texture_cube_map";
+    auto proxyWidth = [&](GLint size, GLint format) {
+        gl.TexImage2D(GL_PROXY_TEXTURE_CUBE_MAP, 0, format, size, size, 0, GL_RGBA,
+                      GL_UNSIGNED_BYTE, nullptr);
+        rules.expectNoError(fmt::format("TexImage2D(PROXY_TEXTURE_CUBE_MAP, {0}x{0}, {1})", size,
+                                        gl::enumName(GLenum(format))),
+                            kSource);
+        GLint width = -1;
+        gl.GetTexLevelParameteriv(GL_PROXY_TEXTURE_CUBE_MAP, 0, GL_TEXTURE_WIDTH, &width);
+        return width;
+    };
+    std::string acceptedAs;
+    for (GLint format : {GL_RGBA8, GL_ALPHA8})
+        if (max > 0 && acceptedAs.empty() && proxyWidth(max, format) == max)
+            acceptedAs = gl::enumName(GLenum(format));
+    GLint largest = 0;  // the largest power-of-two-step size the proxy accepts in RGBA8
+    for (GLint size = max; size >= 1 && largest == 0; size /= 2)
+        if (proxyWidth(size, GL_RGBA8) == size) largest = size;
+    if (max > 0 && max <= (1 << 29)) {
+        const GLint w = proxyWidth(2 * max, GL_RGBA8);
+        rules.expectTrue(w == 0,
+                         fmt::format("a {0}x{0} face, twice MAX_CUBE_MAP_TEXTURE_SIZE, is accepted "
+                                     "by the proxy (TEXTURE_WIDTH {1}, not 0)",
+                                     2 * max, w),
+                         kSource);
+    }
+    Verdict v = rules.verdict(fmt::format(
+        "MAX_CUBE_MAP_TEXTURE_SIZE = {} (minimum {}): the proxy accepts a cube of that size ({}) "
+        "and refuses one twice as large",
+        max, m.minimum, acceptedAs));
+    if (v.status == Status::Pass && acceptedAs.empty())
+        v = Verdict::warn(fmt::format(
+            "MAX_CUBE_MAP_TEXTURE_SIZE is {0}, but the proxy refuses a {0}x{0} cube in RGBA8 and "
+            "in ALPHA8 (six faces of {1} MiB at one byte per texel); the largest it accepts is "
+            "{2}x{2}: allowed for lack of memory (glspec21 2.5, OUT_OF_MEMORY), but a size that "
+            "can never be specified is not a useful maximum; glspec21 3.8.11",
+            max, (double(max) * max) / (1 << 20), largest));
+    v.metrics["max_cube_map_texture_size"] = max;
+    v.metrics["largest_rgba8_cube_accepted"] = largest;
+    if (!acceptedAs.empty()) v.info["max_size_accepted_as"] = acceptedAs;
+    return v;
+}
+
 // Cube faces are square: a face of another shape is an error, not a texture.
 Verdict facesMustBeSquare(CaseContext& ctx) {
     const auto& gl = ctx.gl;
@@ -93,6 +151,10 @@ void addCubemapLimits(Registry& r) {
     r.add(
         {"cubemap.limits.max_texture_size", "MAX_CUBE_MAP_TEXTURE_SIZE is at least 16", kCubeMaps},
         maxSize);
+    r.add({"cubemap.limits.max_size_face_definable",
+           "A face of MAX_CUBE_MAP_TEXTURE_SIZE is accepted (proxy), one twice as large refused",
+           kCubeMaps},
+          maxSizeFaceDefinable);
     r.add({"cubemap.limits.faces_must_be_square",
            "TexImage2D on a cube face rejects width != height with INVALID_VALUE", kCubeMaps},
           facesMustBeSquare);

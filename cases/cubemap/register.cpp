@@ -6,12 +6,16 @@ namespace glassay::cases {
 void addCubemapExplicit(Registry& r);
 void addCubemapTexgen(Registry& r);
 void addCubemapCompleteness(Registry& r);
+void addCubemapEdgeFilter(Registry& r);
+void addCubemapCompare(Registry& r);
 
 void addCubemap(Registry& r) {
     addCubemapLimits(r);
     addCubemapExplicit(r);
     addCubemapTexgen(r);
     addCubemapCompleteness(r);
+    addCubemapEdgeFilter(r);
+    addCubemapCompare(r);
 }
 
 }  // namespace glassay::cases

@@ -5,10 +5,10 @@
 #include <fmt/format.h>
 
 #include <glm/gtc/matrix_transform.hpp>
-#include <glm/gtc/type_ptr.hpp>
 
 #include "cases/all_cases.hpp"
 #include "cases/cubemap/coded_cube.hpp"
+#include "cases/cubemap/draw_sphere_mesh.hpp"
 #include "harness/gl/objects.hpp"
 #include "reference/cubemap/face_selection.hpp"
 #include "reference/cubemap/texgen_sphere.hpp"
@@ -69,12 +69,7 @@ Verdict texgenSphere(CaseContext& ctx, rc::CubeTexgen mode, const SphereSetup& s
             cubemap::uploadCodedCube(gl, kFaceSize, 1);
         }
         precision = cubemap::queryPrecision(gl);
-        gl.MatrixMode(GL_PROJECTION);
-        gl.LoadIdentity();
-        gl.Ortho(-kHalf, kHalf, -kHalf, kHalf, 0.25, 20);
-        gl.MatrixMode(GL_MODELVIEW);
-        const glm::mat4 mv(view.modelview);
-        gl.LoadMatrixf(glm::value_ptr(mv));
+        cubemap::loadSphereView(gl, view);
         if (setup.normalize) gl.Enable(GL_NORMALIZE);
         // After the modelview: texgen state does not depend on it, but a driver might.
         for (GLenum coord : {GL_S, GL_T, GL_R}) {
@@ -86,15 +81,7 @@ Verdict texgenSphere(CaseContext& ctx, rc::CubeTexgen mode, const SphereSetup& s
     }
     {
         auto t = ctx.phase(Phase::Render);
-        gl.Begin(GL_TRIANGLES);
-        for (const auto& tri : sphere.drawn)
-            for (int k : tri) {
-                const glm::dvec3 n = mesh.normals[k] * setup.normalScale;
-                const glm::dvec3 p = mesh.positions[k];
-                gl.Normal3f(float(n.x), float(n.y), float(n.z));
-                gl.Vertex3f(float(p.x), float(p.y), float(p.z));
-            }
-        gl.End();
+        cubemap::drawSphereMesh(gl, mesh, sphere.drawn, setup.normalScale);
     }
     rc::PixelExpectations expected;
     {

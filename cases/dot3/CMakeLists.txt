@@ -7,4 +7,9 @@ target_sources(glassay_cases PRIVATE
   token_sets.cpp
   pipeline.cpp
   lattice.cpp
-  state.cpp)
+  state.cpp
+  normalization.cpp
+  perspective.cpp
+  requirements.cpp
+  light_vector_view.cpp
+  primitives.cpp)

@@ -189,12 +189,16 @@ gl::Texture bindTexture(const gl::Api& gl, int unit, const analysis::Image8& rgb
     gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
     gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, rgba.width, rgba.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
                   rgba.data.data());
-    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    setNearestClampToEdge(gl, GL_TEXTURE_2D);
     gl.Enable(GL_TEXTURE_2D);
     return tex;
+}
+
+void setNearestClampToEdge(const gl::Api& gl, GLenum target) {
+    gl.TexParameteri(target, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    gl.TexParameteri(target, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    gl.TexParameteri(target, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    gl.TexParameteri(target, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
 }
 
 void windowProjection(const gl::Api& gl, int w, int h) {
@@ -207,27 +211,47 @@ void windowProjection(const gl::Api& gl, int w, int h) {
 }
 
 void drawMesh(const gl::Api& gl, const ref::Mesh& mesh, int units, Span span) {
-    std::vector<GLfloat> pos, tc;
+    drawMesh(gl, mesh, std::vector<UnitCoords>(static_cast<std::size_t>(units), {false, span}));
+}
+
+void drawMesh(const gl::Api& gl, const ref::Mesh& mesh, const std::vector<UnitCoords>& units,
+              const std::vector<std::array<float, 4>>& eye) {
+    const int n = static_cast<int>(units.size());
+    std::vector<GLfloat> pos;
+    std::vector<std::vector<GLfloat>> tc(units.size());
     std::vector<GLubyte> col;
     for (const auto& tri : mesh.triangles)
         for (int v : tri) {
             const auto p = mesh.positions[v];
-            pos.insert(pos.end(), {static_cast<GLfloat>(p.x), static_cast<GLfloat>(p.y)});
-            tc.insert(tc.end(), {static_cast<GLfloat>((p.x - span.x0) / span.w),
-                                 static_cast<GLfloat>((p.y - span.y0) / span.h)});
+            if (eye.empty())
+                pos.insert(pos.end(), {static_cast<GLfloat>(p.x), static_cast<GLfloat>(p.y)});
+            else
+                pos.insert(pos.end(), eye[v].begin(), eye[v].end());
+            for (int u = 0; u < n; ++u) {
+                const Span sp = units[u].span;
+                if (units[u].fromMesh) {
+                    const auto c = mesh.texcoords[v];
+                    tc[u].insert(tc[u].end(), {static_cast<GLfloat>(c.x), static_cast<GLfloat>(c.y),
+                                               static_cast<GLfloat>(c.z)});
+                } else {
+                    tc[u].insert(tc[u].end(), {static_cast<GLfloat>((p.x - sp.x0) / sp.w),
+                                               static_cast<GLfloat>((p.y - sp.y0) / sp.h), 0.f});
+                }
+            }
             for (int c : mesh.colors[v]) col.push_back(static_cast<GLubyte>(c));
         }
+    const int posSize = eye.empty() ? 2 : 4;
     gl.EnableClientState(GL_VERTEX_ARRAY);
-    gl.VertexPointer(2, GL_FLOAT, 0, pos.data());
+    gl.VertexPointer(posSize, GL_FLOAT, 0, pos.data());
     gl.EnableClientState(GL_COLOR_ARRAY);
     gl.ColorPointer(4, GL_UNSIGNED_BYTE, 0, col.data());
-    for (int u = 0; u < units; ++u) {
+    for (int u = 0; u < n; ++u) {
         gl.ClientActiveTexture(GL_TEXTURE0 + u);
         gl.EnableClientState(GL_TEXTURE_COORD_ARRAY);
-        gl.TexCoordPointer(2, GL_FLOAT, 0, tc.data());
+        gl.TexCoordPointer(3, GL_FLOAT, 0, tc[u].data());
     }
-    gl.DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(pos.size() / 2));
-    for (int u = 0; u < units; ++u) {
+    gl.DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(pos.size() / posSize));
+    for (int u = 0; u < n; ++u) {
         gl.ClientActiveTexture(GL_TEXTURE0 + u);
         gl.DisableClientState(GL_TEXTURE_COORD_ARRAY);
     }

@@ -26,6 +26,9 @@ void applyStage(const gl::Api& gl, int unit, const ref::Stage& s);
 
 // An RGBA8 texture with NEAREST filtering and CLAMP_TO_EDGE on `unit`, TEXTURE_2D enabled there.
 gl::Texture bindTexture(const gl::Api& gl, int unit, const analysis::Image8& rgba);
+// NEAREST minification and magnification, CLAMP_TO_EDGE in s and t on the texture bound to
+// `target`: every pixel then reads whole texels the reference can name (texelAt), never a blend.
+void setNearestClampToEdge(const gl::Api& gl, GLenum target);
 
 // Orthographic projection onto the whole w x h framebuffer, window coordinates = object x, y.
 void windowProjection(const gl::Api& gl, int w, int h);
@@ -38,6 +41,17 @@ struct Span {
 // Draws `mesh` as GL_TRIANGLES from client arrays: its Color4ub colors, and on each of the first
 // `units` texture units the coordinate ((x - x0) / w, (y - y0) / h).
 void drawMesh(const gl::Api& gl, const ref::Mesh& mesh, int units, Span span);
+
+// Where one texture unit's coordinates come from: the mesh's own (s, t, r), or the position over
+// a span as above.
+struct UnitCoords {
+    bool fromMesh = false;
+    Span span{};
+};
+// The same with coordinates per unit (unit i gets units[i]) and, when `eye` is not empty, the
+// vertex positions given as eye coordinates (x, y, z, w) instead of the mesh's window positions.
+void drawMesh(const gl::Api& gl, const ref::Mesh& mesh, const std::vector<UnitCoords>& units,
+              const std::vector<std::array<float, 4>>& eye = {});
 
 // The texture source color (glspec21 table 3.20, RGBA) of the texels NEAREST may pick at pixel
 // (x, y) when the texture spans `span`: their hull when two are possible.

@@ -8,6 +8,8 @@
 #include "cases/dot3/groups.hpp"
 #include "cases/dot3/judge.hpp"
 #include "cases/dot3/lattice_textures.hpp"
+#include "cases/dot3/requirements.hpp"
+#include "reference/dot3/coverage.hpp"
 #include "reference/dot3/expectation.hpp"
 #include "reference/hash.hpp"
 
@@ -17,17 +19,7 @@ namespace {
 
 using namespace dot3;
 
-const std::vector<Requirement> kCombine = {
-    {{1, 3}, {}},
-    {{1, 0}, {"GL_ARB_multitexture", "GL_ARB_texture_env_combine", "GL_ARB_texture_env_dot3"}}};
-const std::vector<Requirement> kCrossbar = {
-    {{1, 4}, {}},
-    {{1, 3}, {"GL_ARB_texture_env_crossbar"}},
-    {{1, 0},
-     {"GL_ARB_multitexture", "GL_ARB_texture_env_combine", "GL_ARB_texture_env_dot3",
-      "GL_ARB_texture_env_crossbar"}}};
-
-constexpr int kColumns = 5, kRows = 5, kMeshCells = 8;
+constexpr int kColumns = 5, kMeshCells = 8;
 constexpr ref::Function kRgbFunctions[] = {ref::Function::Replace,     ref::Function::Modulate,
                                            ref::Function::Add,         ref::Function::AddSigned,
                                            ref::Function::Interpolate, ref::Function::Subtract,
@@ -70,7 +62,102 @@ std::vector<ref::Stage> latticeStages(const std::vector<ref::Argument>& pool) {
     return out;
 }
 
-Verdict lattice(CaseContext& ctx, const std::vector<ref::Argument>& pool, const char* what) {
+// The source pools of the three lattice draws, and the unit their environments are tested on.
+struct LatticeDraw {
+    std::vector<ref::Argument> pool;
+    int unit;
+};
+const LatticeDraw kCombinePool = {{{ref::Source::Texture},
+                                   {ref::Source::Constant},
+                                   {ref::Source::PrimaryColor},
+                                   {ref::Source::Previous}},
+                                  1};
+const LatticeDraw kCrossbarPool = {{{ref::Source::TextureUnit, ref::Operand::SrcColor, 0},
+                                    {ref::Source::Constant},
+                                    {ref::Source::TextureUnit, ref::Operand::SrcColor, 1},
+                                    {ref::Source::Previous},
+                                    {ref::Source::Texture}},
+                                   1};
+// On unit 0 PREVIOUS is the primary color (3.8.13); TEXTURE1 reads unit 1 through crossbar. The
+// unit-0 draw picks its environments from the lattice over this pool and over kUnit0Second.
+const LatticeDraw kUnit0Pool = {{{ref::Source::Previous},
+                                 {ref::Source::Texture},
+                                 {ref::Source::Constant},
+                                 {ref::Source::TextureUnit, ref::Operand::SrcColor, 1}},
+                                0};
+const LatticeDraw kUnit0Second = {{{ref::Source::Previous},
+                                   {ref::Source::PrimaryColor},
+                                   {ref::Source::Texture},
+                                   {ref::Source::Constant}},
+                                  0};
+
+int coveredPairs(const std::vector<ref::PlacedStage>& draws) {
+    int n = 0;
+    for (const auto& c : ref::pairwiseCoverage(draws)) n += c.covered;
+    return n;
+}
+
+std::vector<ref::PlacedStage> placedAll(const LatticeDraw& d) {
+    std::vector<ref::PlacedStage> out;
+    for (const auto& s : latticeStages(d.pool)) out.push_back({s, d.unit});
+    return out;
+}
+
+// The environments a draw tests. The unit-0 draw keeps, in order, only those that add a pair the
+// two unit-1 draws (and its environments kept so far) leave uncovered: every environment costs
+// llvmpipe a shader compile.
+std::vector<ref::PlacedStage> placed(const LatticeDraw& d) {
+    if (&d != &kUnit0Pool) return placedAll(d);
+    std::vector<ref::PlacedStage> so = placedAll(kCombinePool), kept;
+    const auto crossbar = placedAll(kCrossbarPool);
+    so.insert(so.end(), crossbar.begin(), crossbar.end());
+    int covered = coveredPairs(so);
+    std::vector<ref::PlacedStage> candidates = placedAll(d);
+    const auto second = placedAll(kUnit0Second);
+    candidates.insert(candidates.end(), second.begin(), second.end());
+    for (const auto& s : candidates) {
+        so.push_back(s);
+        const int now = coveredPairs(so);
+        if (now > covered) {
+            kept.push_back(s);
+            covered = now;
+        } else {
+            so.pop_back();
+        }
+    }
+    return kept;
+}
+
+// Which pairs of function, operand, source and scale this draw and the three lattice draws
+// together exercise (the issue asks for every pair at least once across the family).
+reports::Table coverageTable(const LatticeDraw& self, int& missingPairs) {
+    std::vector<ref::PlacedStage> all;
+    for (const LatticeDraw* d : {&kCombinePool, &kCrossbarPool, &kUnit0Pool}) {
+        const auto p = placed(*d);
+        all.insert(all.end(), p.begin(), p.end());
+    }
+    const auto mine = ref::pairwiseCoverage(placed(self));
+    const auto family = ref::pairwiseCoverage(all);
+    reports::Table t{
+        "Pairwise coverage of the combiner lattice (sources told apart by what they "
+        "read: PREVIOUS on unit 0 is the primary color)",
+        {"pair", "pairs", "covered here", "covered by the three lattice cases",
+         "missing from all three"},
+        {}};
+    missingPairs = 0;
+    for (std::size_t i = 0; i < family.size(); ++i) {
+        missingPairs += family[i].total - family[i].covered;
+        std::string missing;
+        for (const auto& m : family[i].missing) missing += (missing.empty() ? "" : "; ") + m;
+        t.rows.push_back({family[i].kind, std::to_string(family[i].total),
+                          std::to_string(mine[i].covered), std::to_string(family[i].covered),
+                          missing.empty() ? "none" : missing});
+    }
+    return t;
+}
+
+Verdict lattice(CaseContext& ctx, const LatticeDraw& draw, const char* what) {
+    const bool onUnit0 = draw.unit == 0;
     const auto& gl = ctx.gl;
     const int w = ctx.width(), h = ctx.height();
     const analysis::Image8 tex0 = byteLattice(3), tex1 = byteLattice(4);
@@ -85,9 +172,18 @@ Verdict lattice(CaseContext& ctx, const std::vector<ref::Argument>& pool, const 
     ref::Stage first;
     first.rgbArgs[1] = first.alphaArgs[1] = {ref::Source::PrimaryColor, ref::Operand::SrcColor};
     first.alphaArgs[1].operand = ref::Operand::SrcAlpha;
-    const std::vector<ref::Stage> tested = latticeStages(pool);
+    // Tested on unit 0: unit 1 (its texture read as TEXTURE1) only passes the result on.
+    ref::Stage pass;
+    pass.rgb = pass.alpha = ref::Function::Replace;
+    pass.rgbArgs[0] = {ref::Source::Previous, ref::Operand::SrcColor};
+    pass.alphaArgs[0] = {ref::Source::Previous, ref::Operand::SrcAlpha};
+    std::vector<ref::Stage> tested;
+    for (const auto& p : placed(draw)) tested.push_back(p.stage);
+    const int kRows = (static_cast<int>(tested.size()) + kColumns - 1) / kColumns;
     std::vector<std::vector<ref::Stage>> chains;
-    for (const auto& s : tested) chains.push_back({first, s});
+    for (const auto& s : tested)
+        chains.push_back(onUnit0 ? std::vector<ref::Stage>{s, pass}
+                                 : std::vector<ref::Stage>{first, s});
 
     auto tileRect = [&](int k) {
         const int c = k % kColumns, r = k / kColumns;
@@ -106,16 +202,15 @@ Verdict lattice(CaseContext& ctx, const std::vector<ref::Argument>& pool, const 
         auto t = ctx.phase(Phase::Render);
         windowProjection(gl, w, h);
         gl::Texture t0 = bindTexture(gl, 0, tex0), t1 = bindTexture(gl, 1, tex1);
-        applyStage(gl, 0, first);
+        applyStage(gl, onUnit0 ? 1 : 0, onUnit0 ? pass : first);
         gl.Enable(GL_SCISSOR_TEST);
         for (int k = 0; k < static_cast<int>(tested.size()); ++k) {
             const Span r = tileRect(k);
             gl.Scissor(r.x0, r.y0, r.w, r.h);
-            applyStage(gl, 1, tested[k]);
+            applyStage(gl, draw.unit, tested[k]);
             drawMesh(gl, mesh, 2, {0, 0, w, h});
         }
         gl.Disable(GL_SCISSOR_TEST);
-        gl.Finish();
         actual = ctx.readColor();
     }
     analysis::dot3::ByteBounds bounds;
@@ -126,7 +221,9 @@ Verdict lattice(CaseContext& ctx, const std::vector<ref::Argument>& pool, const 
                                       ref::PixelSetup p;
                                       const auto primary = ref::primaryColorAt(mesh, x, y, false);
                                       if (!primary) return p;
-                                      p.stages = &chains[tileAt(x, y)];
+                                      const int k = tileAt(x, y);
+                                      if (k >= static_cast<int>(chains.size())) return p;
+                                      p.stages = &chains[k];
                                       p.fragment.primary = *primary;
                                       p.fragment.textures[0] = texelAt(tex0, x, y, {0, 0, w, h});
                                       p.fragment.textures[1] = texelAt(tex1, x, y, {0, 0, w, h});
@@ -136,20 +233,27 @@ Verdict lattice(CaseContext& ctx, const std::vector<ref::Argument>& pool, const 
     }
     Judgement j;
     j.rule = fmt::format(
-        "the combiner lattice ({}: 8 RGB functions x 4 operands, 6 alpha "
-        "functions, scales 1/2/4, in 25 tiles) matches tables 3.23-3.25",
-        what);
+        "the combiner lattice ({}: RGB functions x operands, alpha functions, scales 1/2/4, in {} "
+        "tiles) matches tables 3.23-3.25",
+        what, tested.size());
     j.section =
         "glspec21 3.8.13 tables 3.20, 3.23, 3.24, 3.25; ARB_texture_env_combine; "
         "ARB_texture_env_dot3; ARB_texture_env_crossbar";
     j.drawnAt = [&](int x, int y) {
         const int k = tileAt(x, y);
-        return fmt::format(
-            "tile {} (column {}, row {}): {} on unit 1 after MODULATE(TEXTURE, "
-            "PRIMARY_COLOR)",
-            k, k % kColumns, k / kColumns, describeStage(tested[k]));
+        if (k >= static_cast<int>(tested.size())) return std::string("no tile (left clear)");
+        return fmt::format("tile {} (column {}, row {}): {} {}", k, k % kColumns, k / kColumns,
+                           describeStage(tested[k]),
+                           onUnit0
+                               ? "on unit 0 (PREVIOUS = PRIMARY_COLOR), unit 1 REPLACE(PREVIOUS)"
+                               : "on unit 1 after MODULATE(TEXTURE, PRIMARY_COLOR)");
     };
-    return judge(ctx, actual, bounds, j);
+    Verdict v = judge(ctx, actual, bounds, j);
+    int missing = 0;
+    v.tables.push_back(coverageTable(draw, missing));
+    // Zero by construction; a change to the lattice that loses a pair shows here.
+    v.metrics["lattice_pairs_missing"] = missing;
+    return v;
 }
 
 }  // namespace
@@ -158,27 +262,27 @@ void addDot3Lattice(Registry& r) {
     r.add({"dot3.lattice.combine",
            "Every COMBINE function x operand x source (TEXTURE, CONSTANT, PRIMARY_COLOR, PREVIOUS) "
            "x scale pairwise, 25 environments in one image, per pixel",
-           kCombine},
+           combineDot3Requirements()},
           [](CaseContext& ctx) {
-              return lattice(ctx,
-                             {{ref::Source::Texture},
-                              {ref::Source::Constant},
-                              {ref::Source::PrimaryColor},
-                              {ref::Source::Previous}},
+              return lattice(ctx, kCombinePool,
                              "sources TEXTURE, CONSTANT, PRIMARY_COLOR, PREVIOUS");
           });
     r.add({"dot3.lattice.crossbar",
            "The lattice with crossbar sources TEXTURE0 and TEXTURE1 beside TEXTURE, CONSTANT and "
            "PREVIOUS on unit 1, per pixel",
-           kCrossbar},
+           crossbarRequirements()},
           [](CaseContext& ctx) {
-              return lattice(ctx,
-                             {{ref::Source::TextureUnit, ref::Operand::SrcColor, 0},
-                              {ref::Source::Constant},
-                              {ref::Source::TextureUnit, ref::Operand::SrcColor, 1},
-                              {ref::Source::Previous},
-                              {ref::Source::Texture}},
+              return lattice(ctx, kCrossbarPool,
                              "sources TEXTURE0, TEXTURE1, TEXTURE, CONSTANT, PREVIOUS");
+          });
+    r.add({"dot3.lattice.unit0",
+           "The lattice on texture unit 0, where PREVIOUS is the primary color, with TEXTURE, "
+           "CONSTANT and crossbar TEXTURE1, per pixel",
+           crossbarRequirements()},
+          [](CaseContext& ctx) {
+              return lattice(ctx, kUnit0Pool,
+                             "on unit 0: sources PREVIOUS (= PRIMARY_COLOR), TEXTURE, CONSTANT, "
+                             "TEXTURE1");
           });
 }
 

@@ -11,8 +11,11 @@
 #include "cases/dot3/combine_gl.hpp"
 #include "cases/dot3/groups.hpp"
 #include "cases/dot3/judge.hpp"
+#include "cases/dot3/light_vector_view.hpp"
+#include "cases/dot3/requirements.hpp"
 #include "reference/dot3/expectation.hpp"
 #include "reference/dot3/normal_map.hpp"
+#include "reference/dot3/precision.hpp"
 #include "reference/dot3/scene.hpp"
 
 namespace glassay::cases {
@@ -20,10 +23,6 @@ namespace glassay::cases {
 namespace {
 
 using namespace dot3;
-
-const std::vector<Requirement> kArb = {
-    {{1, 3}, {}},
-    {{1, 0}, {"GL_ARB_multitexture", "GL_ARB_texture_env_combine", "GL_ARB_texture_env_dot3"}}};
 
 constexpr int kTextureSize = 64;
 constexpr double kBumpiness = 0.3;  // height units per texture width
@@ -58,8 +57,11 @@ struct Located {
 };
 
 Located locateIn(const Scene& scene, int x, int y, bool flat = false) {
-    for (int q = 0; q < 4; ++q)
+    for (int q = 0; q < 4; ++q) {
+        const Span& s = scene.spans[q];  // a mesh covers only its own quadrant
+        if (x < s.x0 || x >= s.x0 + s.w || y < s.y0 || y >= s.y0 + s.h) continue;
         if (auto c = ref::primaryColorAt(scene.meshes[q], x, y, flat)) return {q, *c};
+    }
     return {};
 }
 
@@ -88,7 +90,6 @@ Verdict bumpPipeline(CaseContext& ctx, int cells) {
         applyStage(gl, 0, bump);
         applyStage(gl, 1, modulate);
         for (int q = 0; q < 4; ++q) drawMesh(gl, scene.meshes[q], 2, scene.spans[q]);
-        gl.Finish();
         actual = ctx.readColor();
     }
     analysis::dot3::ByteBounds bounds;
@@ -131,25 +132,10 @@ Verdict lightVectors(CaseContext& ctx, bool flat) {
     const int w = ctx.width(), h = ctx.height();
     constexpr int kCells = 8;
     const Scene scene = buildScene(w, h, kCells);
-    ref::Stage show;
-    show.rgb = show.alpha = ref::Function::Replace;
-    show.rgbArgs[0] = {ref::Source::PrimaryColor, ref::Operand::SrcColor};
-    show.alphaArgs[0] = {ref::Source::PrimaryColor, ref::Operand::SrcAlpha};
-    const std::vector<ref::Stage> stages = {show};
-    const analysis::Image8 white(1, 1, 4, 255);
-
-    analysis::Image8 actual;
-    {
-        auto t = ctx.phase(Phase::Render);
-        windowProjection(gl, w, h);
-        gl::Texture t0 = bindTexture(gl, 0, white);
-        applyStage(gl, 0, show);
-        gl.ShadeModel(flat ? GL_FLAT : GL_SMOOTH);
+    const LightVectorView view;
+    const analysis::Image8 actual = view.render(ctx, flat, [&] {
         for (int q = 0; q < 4; ++q) drawMesh(gl, scene.meshes[q], 1, scene.spans[q]);
-        gl.ShadeModel(GL_SMOOTH);
-        gl.Finish();
-        actual = ctx.readColor();
-    }
+    });
     analysis::dot3::ByteBounds bounds;
     {
         auto t = ctx.phase(Phase::Reference);
@@ -158,9 +144,7 @@ Verdict lightVectors(CaseContext& ctx, bool flat) {
                                       ref::PixelSetup p;
                                       const Located l = locateIn(scene, x, y, flat);
                                       if (l.quadrant < 0) return p;
-                                      p.stages = &stages;
-                                      p.fragment.primary = l.primary;
-                                      p.fragment.textures[0] = ref::bytesColor(255, 255, 255, 255);
+                                      p = view.pixel(l.primary);
                                       return p;
                                   },
                                   {});
@@ -180,7 +164,7 @@ Verdict lightVectors(CaseContext& ctx, bool flat) {
     std::size_t n = 0;
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
-            if (locateIn(scene, x, y).quadrant < 0) continue;
+            if (bounds.hi.at(x, y, 3) <= ref::kFinalSlackUnits) continue;  // nothing drawn there
             const double len = glm::length(
                 ref::decodeVector(actual.at(x, y, 0), actual.at(x, y, 1), actual.at(x, y, 2)));
             minLength = std::min(minLength, len);
@@ -199,21 +183,21 @@ Verdict lightVectors(CaseContext& ctx, bool flat) {
 void addDot3Pipeline(Registry& r) {
     r.add({"dot3.pipeline.flat_quad",
            "Two-stage DOT3 bump mapping of a two-triangle quad, light at four positions, per pixel",
-           kArb},
+           combineDot3Requirements()},
           [](CaseContext& ctx) { return bumpPipeline(ctx, 1); });
     r.add({"dot3.pipeline.tessellated_quad",
            "Two-stage DOT3 bump mapping of an 8x8-cell quad, light at four positions, per pixel",
-           kArb},
+           combineDot3Requirements()},
           [](CaseContext& ctx) { return bumpPipeline(ctx, 8); });
     r.add({"dot3.pipeline.light_vectors",
            "The encoded per-vertex light vectors alone (stage 0 REPLACE of the primary color), "
            "smooth shaded, per pixel",
-           kArb},
+           combineDot3Requirements()},
           [](CaseContext& ctx) { return lightVectors(ctx, false); });
     r.add({"dot3.interpolation.flat_light_vectors",
            "The light vectors with ShadeModel(FLAT): each triangle takes its provoking vertex's "
            "color, per pixel",
-           kArb},
+           combineDot3Requirements()},
           [](CaseContext& ctx) { return lightVectors(ctx, true); });
 }
 

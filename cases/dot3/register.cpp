@@ -9,6 +9,9 @@ void addDot3(Registry& r) {
     addDot3Pipeline(r);
     addDot3Lattice(r);
     addDot3State(r);
+    addDot3Normalization(r);
+    addDot3Perspective(r);
+    addDot3Primitives(r);
 }
 
 }  // namespace glassay::cases

@@ -5,15 +5,12 @@
 #include "cases/common/rules.hpp"
 #include "cases/dot3/combine_gl.hpp"
 #include "cases/dot3/groups.hpp"
+#include "cases/dot3/requirements.hpp"
 #include "harness/gl/enum_names.hpp"
 
 namespace glassay::cases {
 
 namespace {
-
-const std::vector<Requirement> kArb = {
-    {{1, 3}, {}},
-    {{1, 0}, {"GL_ARB_multitexture", "GL_ARB_texture_env_combine", "GL_ARB_texture_env_dot3"}}};
 
 GLint envInt(const gl::Api& gl, GLenum pname) {
     GLint v = -1;
@@ -124,15 +121,17 @@ Verdict alphaRejectsDot3(CaseContext& ctx) {
 
 void addDot3State(Registry& r) {
     r.add({"dot3.state.initial_values",
-           "Every COMBINE parameter starts at the value of the spec's state table", kArb},
+           "Every COMBINE parameter starts at the value of the spec's state table",
+           dot3::combineDot3Requirements()},
           initialState);
     r.add({"dot3.state.round_trip",
-           "Every COMBINE parameter and TEXTURE_ENV_COLOR reads back what was set, per unit", kArb},
+           "Every COMBINE parameter and TEXTURE_ENV_COLOR reads back what was set, per unit",
+           dot3::combineDot3Requirements()},
           roundTrip);
-    r.add(
-        {"dot3.errors.combine_alpha_rejects_dot3",
-         "DOT3 tokens for COMBINE_ALPHA and SRC_COLOR for OPERANDn_ALPHA give INVALID_ENUM", kArb},
-        alphaRejectsDot3);
+    r.add({"dot3.errors.combine_alpha_rejects_dot3",
+           "DOT3 tokens for COMBINE_ALPHA and SRC_COLOR for OPERANDn_ALPHA give INVALID_ENUM",
+           dot3::combineDot3Requirements()},
+          alphaRejectsDot3);
 }
 
 }  // namespace glassay::cases

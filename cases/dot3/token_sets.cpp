@@ -7,6 +7,7 @@
 #include "cases/dot3/groups.hpp"
 #include "cases/dot3/judge.hpp"
 #include "cases/dot3/lattice_textures.hpp"
+#include "cases/dot3/requirements.hpp"
 #include "reference/dot3/expectation.hpp"
 
 namespace glassay::cases {
@@ -15,9 +16,6 @@ namespace {
 
 using namespace dot3;
 
-const std::vector<Requirement> kArb = {
-    {{1, 3}, {}},
-    {{1, 0}, {"GL_ARB_multitexture", "GL_ARB_texture_env_combine", "GL_ARB_texture_env_dot3"}}};
 const std::vector<Requirement> kExt = {
     {{1, 3}, {"GL_EXT_texture_env_combine", "GL_EXT_texture_env_dot3"}},
     {{1, 0}, {"GL_ARB_multitexture", "GL_EXT_texture_env_combine", "GL_EXT_texture_env_dot3"}}};
@@ -66,7 +64,6 @@ Verdict tokenSetCase(CaseContext& ctx, ref::TokenSet tokens, ref::Function fn, i
             drawMesh(gl, quad, 2, {0, 0, w, h});
         }
         gl.Disable(GL_SCISSOR_TEST);
-        gl.Finish();
         actual = ctx.readColor();
     }
 
@@ -137,7 +134,7 @@ void addDot3TokenSets(Registry& r) {
                                  "channels per pixel against the {} semantics",
                                  fn == ref::Function::Dot3Rgb ? "DOT3_RGB" : "DOT3_RGBA",
                                  ext ? "_EXT" : "", scale, ext ? "EXT (unscaled)" : "ARB (scaled)"),
-                     ext ? kExt : kArb},
+                     ext ? kExt : combineDot3Requirements()},
                     [tokens, fn, scale](CaseContext& ctx) {
                         return tokenSetCase(ctx, tokens, fn, scale);
                     });

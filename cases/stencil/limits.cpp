@@ -5,6 +5,7 @@
 #include "analysis/compare.hpp"
 #include "cases/all_cases.hpp"
 #include "cases/common/rules.hpp"
+#include "cases/stencil/state_queries.hpp"
 #include "harness/gl/enum_names.hpp"
 #include "reference/spec_minimums.hpp"
 #include "reference/stencil_write.hpp"
@@ -16,11 +17,7 @@ namespace {
 const std::vector<Requirement> kFramebufferQueries = {{{3, 0}, {}},
                                                       {{1, 0}, {"GL_ARB_framebuffer_object"}}};
 
-GLint integer(const gl::Api& gl, GLenum pname) {
-    GLint v = -1;
-    gl.GetIntegerv(pname, &v);
-    return v;
-}
+using stencil::integer;
 
 Verdict fboStencilBits(CaseContext& ctx) {
     const auto& gl = ctx.gl;
@@ -104,12 +101,7 @@ Verdict wrapOps(CaseContext& ctx) {
     constexpr const char* kSource = "EXT_stencil_wrap; glspec21 4.1.5";
     gl.StencilOp(GL_INCR_WRAP, GL_DECR_WRAP, GL_INCR_WRAP);
     rules.expectNoError("StencilOp(INCR_WRAP, DECR_WRAP, INCR_WRAP)", kSource);
-    rules.expectEnum("GetIntegerv(STENCIL_FAIL)", integer(gl, GL_STENCIL_FAIL), GL_INCR_WRAP,
-                     kSource);
-    rules.expectEnum("GetIntegerv(STENCIL_PASS_DEPTH_FAIL)",
-                     integer(gl, GL_STENCIL_PASS_DEPTH_FAIL), GL_DECR_WRAP, kSource);
-    rules.expectEnum("GetIntegerv(STENCIL_PASS_DEPTH_PASS)",
-                     integer(gl, GL_STENCIL_PASS_DEPTH_PASS), GL_INCR_WRAP, kSource);
+    stencil::expectOps(rules, gl, "", GL_INCR_WRAP, GL_DECR_WRAP, GL_INCR_WRAP, kSource);
     return rules.verdict("StencilOp accepts INCR_WRAP and DECR_WRAP and reads them back");
 }
 

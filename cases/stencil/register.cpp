@@ -7,6 +7,8 @@ void addStencil(Registry& r) {
     addStencilLimits(r);
     addStencilVolumes(r);
     addStencilShading(r);
+    addStencilSemantics(r);
+    addStencilQueries(r);
 }
 
 }  // namespace glassay::cases

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "analysis/stencil/blend_compare.hpp"
+#include "analysis/stencil/multipass_compare.hpp"
 #include "analysis/stencil/stencil_compare.hpp"
 #include "cases/stencil/volume_cases.hpp"
 #include "cases/stencil/volume_draw.hpp"
@@ -84,23 +85,30 @@ analysis::Image8 composite(const analysis::Image8& base, const analysis::Image8&
     return out;
 }
 
-Verdict runShade(CaseContext& ctx, Method m, std::vector<std::uint8_t> alphas) {
-    const auto& gl = ctx.gl;
+// The scene every shading case draws, and the INVERT mask the reference expects of it.
+struct MaskedScene {
+    rs::ShadowScene geometry;
+    rs::ExpectedStencil mask;
+};
+MaskedScene lowLightScene(CaseContext& ctx) {
     const int w = ctx.width(), h = ctx.height();
     GLint subpixelBits = 4;
-    gl.GetIntegerv(GL_SUBPIXEL_BITS, &subpixelBits);
+    ctx.gl.GetIntegerv(GL_SUBPIXEL_BITS, &subpixelBits);
     const rs::RasterSettings raster{w, h, rs::edgeMarginFor(subpixelBits), false, true};
     // The low light: the sphere's volume crosses the box, so parity and counts part ways.
     const rs::SceneSpec spec = rs::groundSphereBoxScenes()[1];
-    rs::ShadowScene geometry;
-    rs::ExpectedStencil mask;
-    {
-        auto t = ctx.phase(Phase::Reference);
-        geometry = rs::buildShadowScene(spec, {}, w, h);
-        const rs::SceneDepth d = rs::sceneDepth(geometry.scene, raster);
-        mask = rs::expectedStencil(rs::countCrossings(geometry.volumes, d, raster),
-                                   rs::Technique::InvertDepthPass);
-    }
+    auto t = ctx.phase(Phase::Reference);
+    MaskedScene s;
+    s.geometry = rs::buildShadowScene(spec, {}, w, h);
+    const rs::SceneDepth d = rs::sceneDepth(s.geometry.scene, raster);
+    s.mask = rs::expectedStencil(rs::countCrossings(s.geometry.volumes, d, raster),
+                                 rs::Technique::InvertDepthPass);
+    return s;
+}
+
+Verdict runShade(CaseContext& ctx, Method m, std::vector<std::uint8_t> alphas) {
+    const auto& gl = ctx.gl;
+    const auto [geometry, mask] = lowLightScene(ctx);
     std::string failure;
     std::size_t mismatches = 0;
     Verdict v;
@@ -152,6 +160,93 @@ Verdict runShade(CaseContext& ctx, Method m, std::vector<std::uint8_t> alphas) {
     return v;
 }
 
+// The scene's flat colours split into an ambient third and the direct rest, so the two add up to
+// the single-pass colour exactly; ambient carries alpha 255, direct 0.
+void splitLight(const ClipTriangles& scene, ClipTriangles& ambient, ClipTriangles& direct) {
+    ambient = direct = scene;
+    for (std::size_t v = 0; v < scene.colors.size(); ++v) {
+        for (int c = 0; c < 3; ++c) {
+            const int full = scene.colors[v][c];
+            ambient.colors[v][c] = static_cast<std::uint8_t>(full / 3);
+            direct.colors[v][c] = static_cast<std::uint8_t>(full - full / 3);
+        }
+        ambient.colors[v][3] = 255;
+        direct.colors[v][3] = 0;
+    }
+}
+
+// The talk's second way: ambient everywhere, then the direct light added (BlendFunc(ONE, ONE))
+// with DepthFunc(EQUAL) only where the stencil is clear.
+Verdict runMultipass(CaseContext& ctx) {
+    const auto& gl = ctx.gl;
+    const auto [geometry, mask] = lowLightScene(ctx);
+    ClipTriangles ambient, direct;
+    {
+        auto t = ctx.phase(Phase::Reference);
+        splitLight(geometry.scene, ambient, direct);
+    }
+    {
+        auto t = ctx.phase(Phase::Render);
+        gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+        stencil::drawScene(gl, direct);
+    }
+    const analysis::Image8 directImage = ctx.readColor();
+    {
+        auto t = ctx.phase(Phase::Render);
+        gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+        stencil::drawScene(gl, ambient);
+        stencilInvertMask(gl, geometry.volumes);
+    }
+    const analysis::Image8 ambientImage = ctx.readColor();
+    {
+        auto t = ctx.phase(Phase::Render);
+        gl.Enable(GL_STENCIL_TEST);
+        gl.StencilFunc(GL_EQUAL, 0, 0xFF);
+        gl.StencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+        gl.Enable(GL_BLEND);
+        gl.BlendFunc(GL_ONE, GL_ONE);
+        gl.Enable(GL_DEPTH_TEST);
+        // Invariance (glspec21 appendix A) gives the same vertices the same depths: EQUAL picks
+        // exactly the surface the ambient pass left.
+        gl.DepthFunc(GL_EQUAL);
+        gl.DepthMask(GL_FALSE);
+        gl.Enable(GL_CULL_FACE);
+        gl.CullFace(GL_BACK);
+        gl.ShadeModel(GL_FLAT);
+        stencil::drawTriangles(gl, direct, true);
+        gl.ShadeModel(GL_SMOOTH);
+        gl.DepthFunc(GL_LESS);
+        gl.DepthMask(GL_TRUE);
+        gl.Disable(GL_BLEND);
+        gl.Disable(GL_STENCIL_TEST);
+        gl.Disable(GL_CULL_FACE);
+    }
+    const analysis::Image8 actual = ctx.readColor();
+    analysis::stencil::BlendDiff diff;
+    {
+        auto t = ctx.phase(Phase::Analysis);
+        diff = analysis::stencil::compareAdditive(actual, ambientImage, directImage, mask.stencil,
+                                                  mask.excluded);
+    }
+    ctx.savePng("actual", actual);
+    ctx.savePng("expected", analysis::stencil::additiveComposite(ambientImage, directImage,
+                                                                 mask.stencil, mask.excluded));
+    ctx.savePng("error", diff.errorMap);
+    ctx.savePng("ambient", ambientImage);
+    ctx.savePng("direct", directImage);
+    ctx.savePng("stencil_expected", analysis::stencil::falseColor(mask.stencil, &mask.excluded));
+    Verdict v = diff.mismatches == 0
+                    ? Verdict::pass(analysis::stencil::describe(diff))
+                    : Verdict::fail(fmt::format(
+                          "multi-pass image differs from ambient + direct where the INVERT mask "
+                          "is clear (ambient alone where it is set): {}; glspec21 4.1.5 "
+                          "(StencilFunc EQUAL 0), 4.1.8 (BlendFunc ONE, ONE; clamped)",
+                          analysis::stencil::describe(diff)));
+    v.metrics["mismatched_pixels"] = static_cast<double>(diff.mismatches);
+    v.metrics["max_error"] = diff.maxError;
+    return v;
+}
+
 }  // namespace
 
 void addStencilShading(Registry& r) {
@@ -159,6 +254,10 @@ void addStencilShading(Registry& r) {
            "A full-screen black quad at 50% alpha blended where the INVERT mask is set",
            {}},
           [](CaseContext& ctx) { return runShade(ctx, Method::Overlay, {128}); });
+    r.add({"stencil.shade.multipass",
+           "Ambient everywhere, direct light added only where the INVERT mask is clear",
+           {}},
+          runMultipass);
     r.add({"stencil.shade.volume_again",
            "The volume drawn again into colour at 85%, 50% and 5% alpha where the mask is set",
            {}},

@@ -35,6 +35,51 @@ void twoPasses(const gl::Api& gl, const ClipTriangles& t, int layers, Ops first,
     stencil::drawTriangles(gl, t, false, layers);
 }
 
+// The wrapping counts of the one-pass two-sided cases, on depth pass and on depth fail.
+constexpr Ops kZPassIncr{GL_KEEP, GL_KEEP, GL_INCR_WRAP};
+constexpr Ops kZPassDecr{GL_KEEP, GL_KEEP, GL_DECR_WRAP};
+constexpr Ops kZFailIncr{GL_KEEP, GL_INCR_WRAP, GL_KEEP};
+constexpr Ops kZFailDecr{GL_KEEP, GL_DECR_WRAP, GL_KEEP};
+
+// One pass with culling off, the ops picked by facing through one of the APIs for two-sided
+// stencil. The faces are set in the order given: a driver whose call for one face also writes the
+// other shows only in the order the case chose.
+enum class TwoSidedApi {
+    Gl20,  // StencilOpSeparate
+    Ext,   // EXT_stencil_two_side: ActiveStencilFaceEXT then StencilOp
+    Ati    // StencilOpSeparateATI
+};
+struct FaceOps {
+    GLenum face;
+    Ops ops;
+};
+void twoSidedPass(const gl::Api& gl, const ClipTriangles& t, int layers, TwoSidedApi api,
+                  FaceOps first, FaceOps second) {
+    if (api == TwoSidedApi::Ext) gl.Enable(GL_STENCIL_TEST_TWO_SIDE_EXT);
+    if (api == TwoSidedApi::Ati) gl.StencilFuncSeparateATI(GL_ALWAYS, GL_ALWAYS, 0, 0xFF);
+    for (const FaceOps& f : {first, second}) {
+        switch (api) {
+            case TwoSidedApi::Gl20:
+                gl.StencilOpSeparate(f.face, f.ops.sfail, f.ops.dpfail, f.ops.dppass);
+                break;
+            case TwoSidedApi::Ext:
+                gl.ActiveStencilFaceEXT(f.face);
+                // Under EXT_stencil_two_side the back face has its own func and mask too.
+                if (f.face == GL_BACK) {
+                    gl.StencilFunc(GL_ALWAYS, 0, 0xFF);
+                    gl.StencilMask(0xFF);
+                }
+                gl.StencilOp(f.ops.sfail, f.ops.dpfail, f.ops.dppass);
+                break;
+            case TwoSidedApi::Ati:
+                gl.StencilOpSeparateATI(f.face, f.ops.sfail, f.ops.dpfail, f.ops.dppass);
+                break;
+        }
+    }
+    stencil::drawTriangles(gl, t, false, layers);
+    if (api == TwoSidedApi::Ext) gl.Disable(GL_STENCIL_TEST_TWO_SIDE_EXT);
+}
+
 ShadowCase base(Technique t, const char* source) {
     ShadowCase c{};
     c.scenes = reference::stencil::groundSphereBoxScenes();
@@ -114,9 +159,8 @@ void addStencilVolumes(Registry& r) {
         ShadowCase c = base(Technique::ZPassWrapping, kTwoSideSource);
         c.order = ShadowCase::Order::BackFacingFirst;
         c.draw = [](const gl::Api& gl, const ClipTriangles& t, int layers) {
-            gl.StencilOpSeparate(GL_FRONT, GL_KEEP, GL_KEEP, GL_INCR_WRAP);
-            gl.StencilOpSeparate(GL_BACK, GL_KEEP, GL_KEEP, GL_DECR_WRAP);
-            stencil::drawTriangles(gl, t, false, layers);
+            twoSidedPass(gl, t, layers, TwoSidedApi::Gl20, {GL_FRONT, kZPassIncr},
+                         {GL_BACK, kZPassDecr});
         };
         add(r, "stencil.volume.two_sided_gl20",
             "z-pass in one pass: StencilOpSeparate INCR_WRAP front, DECR_WRAP back", kGl20, c);
@@ -126,15 +170,8 @@ void addStencilVolumes(Registry& r) {
                             "EXT_stencil_two_side 4.1.5 (ActiveStencilFaceEXT), EXT_stencil_wrap");
         c.order = ShadowCase::Order::BackFacingFirst;
         c.draw = [](const gl::Api& gl, const ClipTriangles& t, int layers) {
-            gl.Enable(GL_STENCIL_TEST_TWO_SIDE_EXT);
-            gl.ActiveStencilFaceEXT(GL_BACK);
-            gl.StencilFunc(GL_ALWAYS, 0, 0xFF);
-            gl.StencilMask(0xFF);
-            gl.StencilOp(GL_KEEP, GL_KEEP, GL_DECR_WRAP);
-            gl.ActiveStencilFaceEXT(GL_FRONT);
-            gl.StencilOp(GL_KEEP, GL_KEEP, GL_INCR_WRAP);
-            stencil::drawTriangles(gl, t, false, layers);
-            gl.Disable(GL_STENCIL_TEST_TWO_SIDE_EXT);
+            twoSidedPass(gl, t, layers, TwoSidedApi::Ext, {GL_BACK, kZPassDecr},
+                         {GL_FRONT, kZPassIncr});
         };
         add(r, "stencil.volume.two_sided_ext",
             "z-pass in one pass: EXT_stencil_two_side, INCR_WRAP front, DECR_WRAP back",
@@ -147,10 +184,8 @@ void addStencilVolumes(Registry& r) {
                             "ATI_separate_stencil (StencilOpSeparateATI), EXT_stencil_wrap");
         c.order = ShadowCase::Order::BackFacingFirst;
         c.draw = [](const gl::Api& gl, const ClipTriangles& t, int layers) {
-            gl.StencilFuncSeparateATI(GL_ALWAYS, GL_ALWAYS, 0, 0xFF);
-            gl.StencilOpSeparateATI(GL_FRONT, GL_KEEP, GL_KEEP, GL_INCR_WRAP);
-            gl.StencilOpSeparateATI(GL_BACK, GL_KEEP, GL_KEEP, GL_DECR_WRAP);
-            stencil::drawTriangles(gl, t, false, layers);
+            twoSidedPass(gl, t, layers, TwoSidedApi::Ati, {GL_FRONT, kZPassIncr},
+                         {GL_BACK, kZPassDecr});
         };
         add(r, "stencil.volume.two_sided_ati",
             "z-pass in one pass: ATI_separate_stencil, INCR_WRAP front, DECR_WRAP back",
@@ -165,9 +200,8 @@ void addStencilVolumes(Registry& r) {
         c.volumesClockwise = true;
         c.order = ShadowCase::Order::BackFacingFirst;
         c.draw = [](const gl::Api& gl, const ClipTriangles& t, int layers) {
-            gl.StencilOpSeparate(GL_FRONT, GL_KEEP, GL_KEEP, GL_INCR_WRAP);
-            gl.StencilOpSeparate(GL_BACK, GL_KEEP, GL_KEEP, GL_DECR_WRAP);
-            stencil::drawTriangles(gl, t, false, layers);
+            twoSidedPass(gl, t, layers, TwoSidedApi::Gl20, {GL_FRONT, kZPassIncr},
+                         {GL_BACK, kZPassDecr});
         };
         add(r, "stencil.volume.two_sided_front_face_cw",
             "Two-sided z-pass with volumes wound clockwise under FrontFace(CW)", kGl20, c);
@@ -199,20 +233,48 @@ void addStencilVolumes(Registry& r) {
             "z-fail with volumes extruded to infinity (w = 0) under a far plane at infinity", {},
             c);
     }
-    {
-        ShadowCase c = base(Technique::ZFailWrapping, kZFailSource);
+    // One-pass z-fail, INCR_WRAP back and DECR_WRAP front on depth fail under DEPTH_CLAMP, through
+    // each API that exposes two-sided stencil.
+    struct OnePassZFail {
+        TwoSidedApi api;
+        const char* id;
+        const char* description;
+        const char* source;
+        std::vector<Requirement> req;
+    };
+    const OnePassZFail onePassZFail[] = {
+        {TwoSidedApi::Gl20,
+         "stencil.volume.zfail_two_sided",
+         "z-fail in one pass: StencilOpSeparate INCR_WRAP back, DECR_WRAP front on depth fail, "
+         "DEPTH_CLAMP",
+         kZFailSource,
+         {{{3, 2}, {}}, {{2, 0}, {"GL_ARB_depth_clamp"}}}},
+        {TwoSidedApi::Ext,
+         "stencil.volume.zfail_two_sided_ext",
+         "z-fail in one pass: EXT_stencil_two_side INCR_WRAP back, DECR_WRAP front on depth "
+         "fail, DEPTH_CLAMP",
+         "EXT_stencil_two_side 4.1.5 (ActiveStencilFaceEXT), glspec21 4.1.5 (dpfail op), "
+         "ARB_depth_clamp",
+         {{{3, 2}, {"GL_EXT_stencil_two_side"}},
+          {{1, 4}, {"GL_EXT_stencil_two_side", "GL_ARB_depth_clamp"}}}},
+        {TwoSidedApi::Ati,
+         "stencil.volume.zfail_two_sided_ati",
+         "z-fail in one pass: ATI_separate_stencil INCR_WRAP back, DECR_WRAP front on depth "
+         "fail, DEPTH_CLAMP",
+         "ATI_separate_stencil (StencilOpSeparateATI), glspec21 4.1.5 (dpfail op), "
+         "ARB_depth_clamp",
+         {{{3, 2}, {"GL_ATI_separate_stencil"}},
+          {{1, 4}, {"GL_ATI_separate_stencil", "GL_ARB_depth_clamp"}}}},
+    };
+    for (const OnePassZFail& z : onePassZFail) {
+        ShadowCase c = base(Technique::ZFailWrapping, z.source);
         c.volumes.caps = true;
         c.depthClamp = true;
         c.order = ShadowCase::Order::EyeFacingFirst;
-        c.draw = [](const gl::Api& gl, const ClipTriangles& t, int layers) {
-            gl.StencilOpSeparate(GL_BACK, GL_KEEP, GL_INCR_WRAP, GL_KEEP);
-            gl.StencilOpSeparate(GL_FRONT, GL_KEEP, GL_DECR_WRAP, GL_KEEP);
-            stencil::drawTriangles(gl, t, false, layers);
+        c.draw = [api = z.api](const gl::Api& gl, const ClipTriangles& t, int layers) {
+            twoSidedPass(gl, t, layers, api, {GL_BACK, kZFailIncr}, {GL_FRONT, kZFailDecr});
         };
-        add(r, "stencil.volume.zfail_two_sided",
-            "z-fail in one pass: StencilOpSeparate INCR_WRAP back, DECR_WRAP front on depth fail, "
-            "DEPTH_CLAMP",
-            {{{3, 2}, {}}, {{2, 0}, {"GL_ARB_depth_clamp"}}}, c);
+        add(r, z.id, z.description, z.req, c);
     }
     // The eye inside a volume: z-fail stays right; z-pass is off by one, as predicted.
     {

@@ -11,6 +11,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cases/all_cases.hpp"
+#include "harness/cli/bench_command.hpp"
 #include "harness/cli/compare_command.hpp"
 #include "harness/cli/info_text.hpp"
 #include "harness/gate/lists.hpp"
@@ -134,6 +135,9 @@ int main(int argc, char** argv) {
     merge->add_flag("--allow-mixed", mergeOpt.allowMixed,
                     "Accept shards from different renderers, versions or glassay builds");
 
+    BenchOptions benchOpt;
+    auto* bench = addBenchCommand(app, benchOpt);
+
     runner::WorkerArgs workerArgs;
     auto* worker = app.add_subcommand("worker", "");  // internal: started by `run`
     worker->group("");
@@ -141,11 +145,12 @@ int main(int argc, char** argv) {
     worker->add_option("--out", outDir);
     worker->add_option("--size", size);
 
-    const std::set<std::string> commands = {"list",    "info",  "run",   "report",
-                                            "compare", "merge", "worker"};
+    const std::set<std::string> commands = {"list",    "info",  "run",    "report",
+                                            "compare", "merge", "worker", "bench"};
     if (argc > 1 && argv[1][0] != '-' && !commands.count(argv[1]))
         return usageError(fmt::format(
-            "unknown command '{}' (known: list, info, run, report, compare, merge)", argv[1]));
+            "unknown command '{}' (known: list, info, run, report, compare, merge, bench)",
+            argv[1]));
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -185,6 +190,7 @@ int main(int argc, char** argv) {
             mergeOpt.out = mergeOut;
             return gate::mergeRuns(mergeOpt, registry);
         }
+        if (*bench) return benchCommand(benchOpt, registry);
         if (*worker) {
             workerArgs.backend = backendFlags.options();
             workerArgs.settings.outDir = outDir;

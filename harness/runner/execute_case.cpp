@@ -18,6 +18,20 @@ std::string describe(const Requirement& r) {
     return s;
 }
 
+// Successive intervals: each lap() is the time since the previous one.
+class Stopwatch {
+  public:
+    double lap() {
+        const auto now = std::chrono::steady_clock::now();
+        const double s = std::chrono::duration<double>(now - last_).count();
+        last_ = now;
+        return s;
+    }
+
+  private:
+    std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
 struct LoadedContext {
     std::unique_ptr<backend::Context> context;
     gl::Api api;
@@ -48,8 +62,12 @@ std::string unmetRequirement(const CaseInfo& info, const gl::Info& gl) {
 }
 
 reports::CaseResult executeCase(const Case& c, backend::Backend& backend, const CaseSettings& s,
-                                int attempt) {
+                                int attempt, HarnessTiming* timing) {
     const auto start = std::chrono::steady_clock::now();
+    HarnessTiming unused;
+    HarnessTiming& t = timing ? *timing : unused;
+    t = {};
+    Stopwatch watch;
     reports::CaseResult r;
     r.id = c.info.id;
     r.feature = c.feature();
@@ -65,10 +83,12 @@ reports::CaseResult executeCase(const Case& c, backend::Backend& backend, const 
     // Artifacts of an earlier run into the same directory must not pass for this run's.
     std::error_code ec;
     std::filesystem::remove_all(s.outDir / prefix, ec);
+    t.clean_s = watch.lap();
 
     LoadedContext l;
     try {
         l = load(backend);
+        t.context_s = watch.lap();
     } catch (const backend::ContextError& e) {
         r.status = Status::Crash;
         r.message = std::string("no GL context for this case: ") + e.what();
@@ -100,20 +120,25 @@ reports::CaseResult executeCase(const Case& c, backend::Backend& backend, const 
         l.api.ClearStencil(0);
         l.api.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
     }
+    t.fbo_s = watch.lap();
     try {
         Verdict v = c.body(ctx);
         r.status = v.status;
         r.message = std::move(v.message);
         r.metrics = std::move(v.metrics);
         r.info = std::move(v.info);
+        r.plots = std::move(v.plots);
+        r.tables = std::move(v.tables);
     } catch (const std::exception& e) {
         r.status = Status::Fail;
         r.message = std::string("internal error in glassay (not a driver verdict): ") + e.what();
     }
+    t.body_s = watch.lap();
     fbo.reset();
     r.timing = ctx.timing();
     r.artifacts = ctx.artifacts();
     l = {};
+    t.teardown_s = watch.lap();
     return finish();
 }
 

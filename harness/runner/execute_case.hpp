@@ -14,10 +14,21 @@ struct CaseSettings {
     int width = 256, height = 256;
 };
 
+// The harness's own work around a case body, which no phase of the case covers (except the
+// framebuffer, which is also inside the case's setup phase).
+struct HarnessTiming {
+    double clean_s = 0;     // removing artifacts of an earlier run
+    double context_s = 0;   // a fresh context: create, make current, load entry points, query
+    double fbo_s = 0;       // the harness framebuffer: create, check, bind, clear
+    double body_s = 0;      // the case body as a whole, its phases included
+    double teardown_s = 0;  // framebuffer and context destroyed
+};
+
 // `attempt` 1 is the case's own run; a retry (2, 3, ...) keeps its artifacts apart, in
 // cases/<id>/attempt-<n>/, so that the first attempt's images survive it.
+// `timing`, when given, receives the harness's split of the time.
 reports::CaseResult executeCase(const Case& c, backend::Backend& backend, const CaseSettings& s,
-                                int attempt = 1);
+                                int attempt = 1, HarnessTiming* timing = nullptr);
 
 // Why the context cannot run the case ("needs GL 1.3 or GL_ARB_texture_cube_map; ..."), or
 // empty when one of its requirements holds.

@@ -29,6 +29,7 @@ Progress::Progress(std::FILE* out, bool terminal, std::size_t total)
     : out_(out), terminal_(terminal), total_(total) {}
 
 void Progress::started(const std::string& id) {
+    if (!out_) return;
     inFlight_.insert(id);
     if (terminal_) redraw();
 }
@@ -37,6 +38,7 @@ void Progress::finished(const reports::CaseResult& r) {
     inFlight_.erase(r.id);
     ++done_;
     ++counts_[r.status];
+    if (!out_) return;
     if (terminal_) {
         if (reports::isFailure(r.status)) {
             fmt::print(out_, "\r\033[K{} {}: {}\n", reports::toString(r.status), r.id,
@@ -64,6 +66,7 @@ void Progress::redraw() {
 
 void Progress::summary(const reports::RunResults& results, const std::string& reportPath,
                        bool interrupted) {
+    if (!out_) return;
     if (terminal_) fmt::print(out_, "\r\033[K");
     const double secs =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();

@@ -13,6 +13,7 @@ namespace glassay::runner {
 
 class Progress {
   public:
+    // A null `out` prints nothing.
     Progress(std::FILE* out, bool terminal, std::size_t total);
     void started(const std::string& id);
     void finished(const reports::CaseResult& r);

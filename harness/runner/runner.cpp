@@ -6,15 +6,19 @@
 
 #include <chrono>
 #include <csignal>
+#include <cstdlib>
 #include <ctime>
 #include <deque>
 #include <fstream>
+#include <functional>
 #include <memory>
 #include <optional>
+#include <string_view>
 
 #include <fmt/format.h>
 
 #include "harness/runner/progress.hpp"
+#include "harness/runner/worker_main.hpp"
 #include "harness/runner/worker_process.hpp"
 #include "harness/version.hpp"
 #include "reports/writers.hpp"
@@ -24,6 +28,9 @@ namespace glassay::runner {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+using namespace std::chrono_literals;
+
+constexpr auto kResultsInterval = 1s;
 
 volatile std::sig_atomic_t gInterrupted = 0;  // set by SIGINT/SIGTERM; the loop checks it
 extern "C" void onInterrupt(int) {
@@ -124,6 +131,71 @@ reports::Environment environmentFrom(const nlohmann::json& info) {
     return e;
 }
 
+double secondsSince(Clock::time_point t) {
+    return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+// Starts workers the way the run asked for, and notes how long each took to come up.
+class Launcher {
+  public:
+    Launcher(const backend::Options& b, const CaseSettings& s, const Registry& registry,
+             WorkerSpawn spawn, RunStats* stats)
+        : spawn_(spawn), stats_(stats), registry_(registry) {
+        workerArgs_.backend = b;
+        workerArgs_.settings = s;
+        if (spawn == WorkerSpawn::Exec) command_ = workerCommand(b, s);
+        if (stats_) stats_->spawn = spawn;
+    }
+
+    struct Started {
+        std::unique_ptr<WorkerProcess> proc;
+        Clock::time_point at;
+        int statsIndex = -1;  // into stats->workers; -1 once its start-up is noted
+        double readyAt = 0;   // monotonic seconds at which its backend was open
+    };
+
+    Started start(bool probe) {
+        Started w;
+        w.at = Clock::now();
+        if (spawn_ == WorkerSpawn::Exec)
+            w.proc = std::make_unique<WorkerProcess>(command_);
+        else
+            w.proc = std::make_unique<WorkerProcess>(
+                std::function<int()>([this] { return workerMain(workerArgs_, registry_); }));
+        if (stats_) {
+            WorkerStartup st;
+            st.probe = probe;
+            st.launch_s = secondsSince(w.at);
+            stats_->workers.push_back(st);
+            w.statsIndex = static_cast<int>(stats_->workers.size()) - 1;
+        }
+        return w;
+    }
+
+    // A worker's first answer carries the monotonic times at which its loop started and its
+    // backend was open.
+    void noteReply(Started& w, const nlohmann::json& reply) {
+        if (!stats_ || w.statsIndex < 0) return;
+        WorkerStartup& st = stats_->workers[static_cast<std::size_t>(w.statsIndex)];
+        st.first_reply_s = secondsSince(w.at);
+        w.statsIndex = -1;
+        if (!reply.contains("worker")) return;
+        const double at = std::chrono::duration<double>(w.at.time_since_epoch()).count();
+        const double entered = reply["worker"].value("entered_ns", 0.0) * 1e-9;
+        const double ready = reply["worker"].value("ready_ns", 0.0) * 1e-9;
+        st.to_main_s = entered - at;
+        st.backend_s = ready - entered;
+        w.readyAt = ready;
+    }
+
+  private:
+    WorkerSpawn spawn_;
+    RunStats* stats_;
+    const Registry& registry_;
+    WorkerArgs workerArgs_;
+    std::vector<std::string> command_;
+};
+
 reports::CaseResult blankResult(const Case& c) {
     reports::CaseResult r;
     r.id = c.info.id;
@@ -134,21 +206,20 @@ reports::CaseResult blankResult(const Case& c) {
 
 class SuiteRun {
   public:
-    SuiteRun(const RunOptions& o, std::vector<const Case*> cases)
+    SuiteRun(const RunOptions& o, std::vector<const Case*> cases, Launcher& launcher)
         : opt_(o),
+          launcher_(launcher),
           cases_(std::move(cases)),
           attempts_(cases_.size()),
           results_(cases_.size()),
           slots_(static_cast<std::size_t>(
               std::max(1, std::min<int>(o.jobs, static_cast<int>(cases_.size()))))),
-          progress_(stdout, isatty(STDOUT_FILENO), cases_.size()),
-          command_(workerCommand(o.backend, o.settings)) {}
+          progress_(o.quiet ? nullptr : stdout, isatty(STDOUT_FILENO), cases_.size()) {}
 
-    int run(std::unique_ptr<WorkerProcess> firstWorker, const nlohmann::json& info,
-            nlohmann::json gate) {
+    int run(Launcher::Started firstWorker, const nlohmann::json& info, nlohmann::json gate) {
         run_.environment = environmentFrom(info);
         run_.gate = std::move(gate);
-        slots_[0].proc = std::move(firstWorker);
+        slots_[0].worker = std::move(firstWorker);
         for (std::size_t i = 0; i < cases_.size(); ++i) {
             const auto* skip =
                 opt_.gate.skips ? opt_.gate.skips->match(cases_[i]->info.id) : nullptr;
@@ -161,14 +232,22 @@ class SuiteRun {
         while (finished_ < cases_.size() && !gInterrupted) {
             dispatch();
             waitAndCollect();
+            // Idle workers get their next case before results.json is rewritten, so that the
+            // rewrite overlaps their work. It serializes every result and fsyncs twice (about
+            // 20 ms on a virtual disk): at most once per kResultsInterval while cases finish, and
+            // always at the end, also when interrupted.
+            dispatch();
+            if (resultsChanged_ && Clock::now() - lastWrite_ >= kResultsInterval) writeResults();
         }
-        for (Slot& s : slots_) s.proc.reset();
+        for (Slot& s : slots_) retire(s);
         const bool interrupted = finished_ < cases_.size();
         writeResults();
+        const auto reportsStart = Clock::now();
         reports::writeFileAtomically(opt_.settings.outDir / "failures.txt",
                                      gate::failuresTxt(run_));
         reports::writeHtml(opt_.settings.outDir, run_);
         reports::writeJunit(opt_.settings.outDir, run_);
+        if (opt_.stats) opt_.stats->final_reports_s = secondsSince(reportsStart);
         progress_.summary(run_, (opt_.settings.outDir / "index.html").string(), interrupted);
         if (interrupted) return 130;
         for (const reports::CaseResult& r : run_.cases)
@@ -182,10 +261,12 @@ class SuiteRun {
         int attempt;        // 1 for the case's own run
     };
     struct Slot {
-        std::unique_ptr<WorkerProcess> proc;
+        Launcher::Started worker;
         std::optional<Work> running;
         bool used = false;  // has run a case: a retry needs a process that has not
         Clock::time_point deadline;
+        Clock::time_point sent;  // when the running case was asked for
+        nlohmann::json harness;  // the worker's split of the running case's time
     };
 
     void dispatch() {
@@ -193,20 +274,22 @@ class SuiteRun {
             if (s.running || pending_.empty()) continue;
             const Work w = pending_.front();
             pending_.pop_front();
-            if (w.attempt > 1 && s.used) s.proc.reset();  // retries run in a fresh process
-            if (!s.proc) {
-                s.proc = std::make_unique<WorkerProcess>(command_);
+            if (w.attempt > 1 && s.used) retire(s);  // retries run in a fresh process
+            if (!s.worker.proc) {
+                s.worker = launcher_.start(false);
                 s.used = false;
             }
             s.running = w;
             s.used = true;
             s.deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                             std::chrono::duration<double>(opt_.timeoutS));
-            s.proc->clearOutputTail();
+            s.worker.proc->clearOutputTail();
             const std::string& id = cases_[w.index]->info.id;
             progress_.started(id);
+            s.sent = Clock::now();
+            s.harness = nullptr;
             // A failed send means the worker is already gone; the pipe's EOF charges the case.
-            s.proc->send(fmt::format("run {} {}", id, w.attempt));
+            s.worker.proc->send(fmt::format("run {} {}", id, w.attempt));
         }
     }
 
@@ -214,9 +297,9 @@ class SuiteRun {
         std::vector<pollfd> fds;
         auto wait = std::chrono::milliseconds(1000);
         for (Slot& s : slots_) {
-            if (!s.proc) continue;
-            fds.push_back({s.proc->resultFd(), POLLIN, 0});
-            if (!s.proc->outputEof()) fds.push_back({s.proc->outputFd(), POLLIN, 0});
+            if (!s.worker.proc) continue;
+            fds.push_back({s.worker.proc->resultFd(), POLLIN, 0});
+            if (!s.worker.proc->outputEof()) fds.push_back({s.worker.proc->outputFd(), POLLIN, 0});
             if (s.running) {
                 auto left = std::chrono::duration_cast<std::chrono::milliseconds>(s.deadline -
                                                                                   Clock::now());
@@ -228,11 +311,16 @@ class SuiteRun {
     }
 
     void collect(Slot& s) {
-        if (!s.proc) return;
-        s.proc->readOutput();
-        for (const std::string& line : s.proc->readResults()) {
+        if (!s.worker.proc) return;
+        WorkerProcess& proc = *s.worker.proc;
+        proc.readOutput();
+        for (const std::string& line : proc.readResults()) {
             if (!s.running) continue;
             auto j = nlohmann::json::parse(line, nullptr, false);
+            if (!j.is_discarded()) {
+                launcher_.noteReply(s.worker, j);
+                if (j.contains("harness")) s.harness = j["harness"];
+            }
             if (j.is_discarded() || !j.contains("result")) {
                 attemptDone(s, died(s, reports::Status::Crash,
                                     "the worker answered with something that is not a result: " +
@@ -245,21 +333,31 @@ class SuiteRun {
                 attemptDone(s, died(s, reports::Status::Crash, e.what()));
             }
         }
-        if (s.proc->resultEof()) {
-            const std::string how = s.proc->kill();
+        if (proc.resultEof()) {
+            const std::string how = proc.kill();
             if (s.running)
                 attemptDone(s, died(s, reports::Status::Crash,
                                     fmt::format("the case's process {} while running it; {}", how,
-                                                tailForMessage(s.proc->outputTail()))));
-            s.proc.reset();
+                                                tailForMessage(proc.outputTail()))));
+            retire(s);
         } else if (s.running && Clock::now() >= s.deadline) {
-            s.proc->kill();
+            proc.kill();
             attemptDone(s, died(s, reports::Status::Timeout,
                                 fmt::format("no result after {} s (--timeout); the case's "
                                             "process group was killed; {}",
-                                            opt_.timeoutS, tailForMessage(s.proc->outputTail()))));
-            s.proc.reset();
+                                            opt_.timeoutS, tailForMessage(proc.outputTail()))));
+            retire(s);
         }
+    }
+
+    // Ends the slot's worker (an idle one is killed: it holds no case) and notes its peak memory.
+    void retire(Slot& s) {
+        if (!s.worker.proc) return;
+        s.worker.proc->kill();
+        if (opt_.stats)
+            opt_.stats->worker_max_rss_kib =
+                std::max(opt_.stats->worker_max_rss_kib, s.worker.proc->maxRssKiB());
+        s.worker.proc.reset();
     }
 
     // A result for the running case that the worker could not report itself.
@@ -270,7 +368,7 @@ class SuiteRun {
         r.message = std::move(message);
         r.duration_s =
             opt_.timeoutS - std::chrono::duration<double>(s.deadline - Clock::now()).count();
-        const std::string& tail = s.proc->outputTail();
+        const std::string& tail = s.worker.proc->outputTail();
         if (!tail.empty()) {
             const std::string dir =
                 "cases/" + r.id + (w.attempt > 1 ? "/attempt-" + std::to_string(w.attempt) : "");
@@ -284,6 +382,7 @@ class SuiteRun {
     void attemptDone(Slot& s, reports::CaseResult r) {
         const Work w = *s.running;
         s.running.reset();
+        if (opt_.stats) noteCost(s, w, r);
         if (r.id != cases_[w.index]->info.id) {
             s.running = w;
             r = died(s, reports::Status::Crash,
@@ -300,32 +399,65 @@ class SuiteRun {
         record(w.index, gate::judge(opt_.gate, attempts));
     }
 
+    void noteCost(const Slot& s, const Work& w, const reports::CaseResult& r) {
+        CaseCost c;
+        c.id = r.id;
+        c.attempt = w.attempt;
+        // A fresh worker's first request waits for its start-up, which is counted apart.
+        const double sent = std::max(
+            std::chrono::duration<double>(s.sent.time_since_epoch()).count(), s.worker.readyAt);
+        const double now = std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
+        c.roundtrip_s = now - sent;
+        c.finished_at_s = secondsSince(started_);
+        if (s.harness.is_object()) {
+            c.harness.clean_s = s.harness.value("clean_s", 0.0);
+            c.harness.context_s = s.harness.value("context_s", 0.0);
+            c.harness.fbo_s = s.harness.value("fbo_s", 0.0);
+            c.harness.body_s = s.harness.value("body_s", 0.0);
+            c.harness.teardown_s = s.harness.value("teardown_s", 0.0);
+            if (s.harness.contains("received_ns") && s.harness.contains("replied_ns")) {
+                c.to_worker_s = s.harness.value("received_ns", 0.0) * 1e-9 - sent;
+                c.to_runner_s = now - s.harness.value("replied_ns", 0.0) * 1e-9;
+            }
+        }
+        opt_.stats->cases.push_back(std::move(c));
+    }
+
     void record(std::size_t i, reports::CaseResult r) {
         progress_.finished(r);
         results_[i] = std::move(r);
         ++finished_;
-        writeResults();
+        resultsChanged_ = true;
     }
 
     void writeResults() {
+        resultsChanged_ = false;
+        const auto start = Clock::now();
+        lastWrite_ = start;
         run_.cases.clear();
         for (const auto& r : results_)
             if (r) run_.cases.push_back(*r);
         run_.environment.duration_s =
             std::chrono::duration<double>(Clock::now() - started_).count();
         reports::writeResultsJson(opt_.settings.outDir, run_);
+        if (opt_.stats) {
+            opt_.stats->results_json_s += secondsSince(start);
+            ++opt_.stats->results_json_writes;
+        }
     }
 
     const RunOptions& opt_;
+    Launcher& launcher_;
     std::vector<const Case*> cases_;
     std::vector<std::vector<reports::CaseResult>> attempts_;   // per case, in attempt order
     std::vector<std::optional<reports::CaseResult>> results_;  // final, in registry order
     std::deque<Work> pending_;                                 // retries go to the front
     std::vector<Slot> slots_;
     Progress progress_;
-    std::vector<std::string> command_;
     reports::RunResults run_;
     std::size_t finished_ = 0;
+    bool resultsChanged_ = false;  // a case finished since results.json was last written
+    Clock::time_point lastWrite_;
     Clock::time_point started_ = Clock::now();
 };
 
@@ -342,12 +474,14 @@ nlohmann::json describeGate(const RunOptions& o, const Registry& registry) {
     return g;
 }
 
-std::unique_ptr<WorkerProcess> startProbe(const backend::Options& b, const CaseSettings& s,
-                                          double timeoutS, nlohmann::json& info) {
-    auto w = std::make_unique<WorkerProcess>(workerCommand(b, s));
+Launcher::Started startProbe(Launcher& launcher, const backend::Options& b, double timeoutS,
+                             nlohmann::json& info) {
+    Launcher::Started started = launcher.start(true);
+    WorkerProcess* w = started.proc.get();
     std::string why;
     w->send("info");
     auto reply = awaitReply(*w, timeoutS, why);
+    if (reply) launcher.noteReply(started, *reply);
     if (!reply) {
         throw NoContextError(
             fmt::format("no context could be created on backend {}: the "
@@ -360,7 +494,7 @@ std::unique_ptr<WorkerProcess> startProbe(const backend::Options& b, const CaseS
         throw NoContextError("no context could be created on backend " + b.name + ": " + err);
     }
     info = (*reply)["info"];
-    return w;
+    return started;
 }
 
 }  // namespace
@@ -376,14 +510,24 @@ std::vector<std::string> workerCommand(const backend::Options& b, const CaseSett
     return argv;
 }
 
-nlohmann::json probeContext(const backend::Options& backend, double timeoutS) {
+WorkerSpawn chooseSpawn(std::optional<WorkerSpawn> asked) {
+    if (asked) return *asked;
+    const char* env = std::getenv("GLASSAY_WORKER_SPAWN");
+    return env && std::string_view(env) == "exec" ? WorkerSpawn::Exec : WorkerSpawn::Fork;
+}
+
+nlohmann::json probeContext(const backend::Options& backend, double timeoutS,
+                            std::optional<WorkerSpawn> spawn) {
     nlohmann::json info;
     InterruptGuard guard;
-    startProbe(backend, CaseSettings{}, timeoutS, info);
+    const Registry none;  // `info` runs no case
+    Launcher launcher(backend, CaseSettings{}, none, chooseSpawn(spawn), nullptr);
+    startProbe(launcher, backend, timeoutS, info);
     return info;
 }
 
 int runSuite(const RunOptions& o, const Registry& registry) {
+    const auto start = Clock::now();
     std::vector<const Case*> cases = registry.select(o.filters);
     if (cases.empty()) {
         std::string globs;
@@ -402,8 +546,14 @@ int runSuite(const RunOptions& o, const Registry& registry) {
                     stale.get<std::string>().c_str());
     InterruptGuard guard;
     nlohmann::json info;
-    auto first = startProbe(o.backend, o.settings, o.timeoutS, info);
-    return SuiteRun(o, std::move(cases)).run(std::move(first), info, std::move(gate));
+    Launcher launcher(o.backend, o.settings, registry, chooseSpawn(o.spawn), o.stats);
+    const auto probeStart = Clock::now();
+    auto first = startProbe(launcher, o.backend, o.timeoutS, info);
+    if (o.stats) o.stats->probe_s = secondsSince(probeStart);
+    const int rc =
+        SuiteRun(o, std::move(cases), launcher).run(std::move(first), info, std::move(gate));
+    if (o.stats) o.stats->wall_s = secondsSince(start);
+    return rc;
 }
 
 }  // namespace glassay::runner

@@ -2,6 +2,7 @@
 // `glassay run` and `glassay info`: cases run in worker processes, so a crash or a hang inside
 // the driver costs only the case that caused it.
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -11,6 +12,7 @@
 #include "harness/gate/shard.hpp"
 #include "harness/registry.hpp"
 #include "harness/runner/execute_case.hpp"
+#include "harness/runner/run_stats.hpp"
 
 namespace glassay::runner {
 
@@ -31,16 +33,26 @@ struct RunOptions {
     double timeoutS = 60;
     gate::GateSetup gate;
     std::optional<gate::Shard> shard;
+    // Unset: fork, unless GLASSAY_WORKER_SPAWN=exec asks for re-executed workers (for a tool
+    // that must see every worker start from exec).
+    std::optional<WorkerSpawn> spawn;
+    RunStats* stats = nullptr;  // when given, filled with where the run's time went
+    bool quiet = false;         // no progress lines and no summary line
 };
 
-// Runs the selected cases and writes DIR/results.json (after every case), index.html,
+// The spawn mode to use: `asked`, else GLASSAY_WORKER_SPAWN ("exec" or "fork"), else fork.
+WorkerSpawn chooseSpawn(std::optional<WorkerSpawn> asked);
+
+// Runs the selected cases and writes DIR/results.json (while cases finish, at most once a
+// second, and at the end), index.html,
 // junit.xml and failures.txt. Returns the exit code: 0 nothing failed, 1 something failed, crashed
 // or timed out, 130 interrupted. Throws UsageError, NoContextError.
 int runSuite(const RunOptions& options, const Registry& registry);
 
 // Describes a fresh context, created in a worker process so that a driver that crashes while
 // creating one is reported, not inherited. Throws NoContextError.
-nlohmann::json probeContext(const backend::Options& backend, double timeoutS);
+nlohmann::json probeContext(const backend::Options& backend, double timeoutS,
+                            std::optional<WorkerSpawn> spawn = std::nullopt);
 
 // argv for `glassay worker ...` re-executing this binary.
 std::vector<std::string> workerCommand(const backend::Options& backend, const CaseSettings& s);

@@ -2,15 +2,18 @@
 
 #include <unistd.h>
 
+#include <chrono>
+#include <cstdint>
 #include <iostream>
 #include <sstream>
 #include <string>
+#include <utility>
 
 namespace glassay::runner {
 
 namespace {
 
-void reply(int fd, const nlohmann::json& j) {
+void writeLine(int fd, const nlohmann::json& j) {
     std::string line = j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
     for (std::size_t off = 0; off < line.size();) {
         const ssize_t n = write(fd, line.data() + off, line.size() - off);
@@ -19,9 +22,26 @@ void reply(int fd, const nlohmann::json& j) {
     }
 }
 
+std::int64_t monotonicNs() {
+    // steady_clock is CLOCK_MONOTONIC, one clock for every process: the runner subtracts it from
+    // its own readings to see how long start-up took.
+    return std::chrono::duration_cast<std::chrono::nanoseconds>(
+               std::chrono::steady_clock::now().time_since_epoch())
+        .count();
+}
+
+nlohmann::json toJson(const HarnessTiming& t) {
+    return {{"clean_s", t.clean_s},
+            {"context_s", t.context_s},
+            {"fbo_s", t.fbo_s},
+            {"body_s", t.body_s},
+            {"teardown_s", t.teardown_s}};
+}
+
 }  // namespace
 
 int workerMain(const WorkerArgs& args, const Registry& registry) {
+    const std::int64_t enteredNs = monotonicNs();
     // The backend (EGL display, OSMesa library state) lives as long as the worker; contexts are
     // made fresh for each case so that no GL state leaks from one case into the next.
     std::unique_ptr<backend::Backend> backend;
@@ -33,31 +53,39 @@ int workerMain(const WorkerArgs& args, const Registry& registry) {
     } catch (const std::exception& e) {
         openError = e.what();
     }
+    // Start-up times ride along with the first answer, whatever it is.
+    nlohmann::json startup = {{"entered_ns", enteredNs}, {"ready_ns", monotonicNs()}};
+    auto reply = [&](nlohmann::json j) {
+        if (!startup.is_null()) j["worker"] = std::exchange(startup, nullptr);
+        writeLine(args.resultFd, j);
+    };
 
     for (std::string line; std::getline(std::cin, line);) {
         if (line == "info") {
             if (!backend) {
-                reply(args.resultFd, {{"error", openError}});
+                reply({{"error", openError}});
                 continue;
             }
             try {
-                reply(args.resultFd, {{"info", describeContext(*backend)}});
+                reply({{"info", describeContext(*backend)}});
             } catch (const std::exception& e) {
-                reply(args.resultFd, {{"error", e.what()}});
+                reply({{"error", e.what()}});
             }
         } else if (line.rfind("run ", 0) == 0) {
+            const std::int64_t receivedNs = monotonicNs();
             std::istringstream words(line.substr(4));
             std::string id;
             int attempt = 1;
             words >> id >> attempt;
             const Case* c = registry.find(id);
             if (!c) {
-                reply(args.resultFd, {{"error", "unknown case " + id}});
+                reply({{"error", "unknown case " + id}});
                 continue;
             }
             reports::CaseResult r;
+            HarnessTiming harness;
             if (backend) {
-                r = executeCase(*c, *backend, args.settings, attempt);
+                r = executeCase(*c, *backend, args.settings, attempt, &harness);
             } else {
                 r.id = c->info.id;
                 r.feature = c->feature();
@@ -65,9 +93,14 @@ int workerMain(const WorkerArgs& args, const Registry& registry) {
                 r.status = Status::Crash;
                 r.message = "no GL context for this case: " + openError;
             }
-            reply(args.resultFd, {{"result", reports::toJson(r)}});
+            nlohmann::json j = {{"result", reports::toJson(r)}, {"harness", toJson(harness)}};
+            // When the command arrived and the answer left: the runner's view of the round
+            // trip, less these, is the pipes' and its own latency.
+            j["harness"]["received_ns"] = receivedNs;
+            j["harness"]["replied_ns"] = monotonicNs();
+            reply(std::move(j));
         } else {
-            reply(args.resultFd, {{"error", "unknown command: " + line}});
+            reply({{"error", "unknown command: " + line}});
         }
     }
     return 0;

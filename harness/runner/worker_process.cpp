@@ -1,13 +1,17 @@
 #include "harness/runner/worker_process.hpp"
 
+#include <dirent.h>
 #include <fcntl.h>
 #include <signal.h>
 #include <string.h>
 #include <sys/prctl.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 
 extern char** environ;
@@ -28,9 +32,33 @@ void closeFd(int& fd) {
     fd = -1;
 }
 
+// What exec does to descriptors, for a copy that does not exec: the runner's own (other workers'
+// pipes, its files) are all close-on-exec; descriptors that something else (a preloaded tool)
+// opened without the flag stay open.
+void closeOnExecDescriptors() {
+    std::vector<int> marked;
+    if (DIR* d = opendir("/proc/self/fd")) {
+        const int own = dirfd(d);
+        while (const dirent* e = readdir(d)) {
+            const int fd = std::atoi(e->d_name);
+            if (fd > 3 && fd != own && (fcntl(fd, F_GETFD) & FD_CLOEXEC)) marked.push_back(fd);
+        }
+        closedir(d);
+    }
+    for (int fd : marked) close(fd);
+}
+
 }  // namespace
 
 WorkerProcess::WorkerProcess(const std::vector<std::string>& argv) {
+    start(argv, {});
+}
+
+WorkerProcess::WorkerProcess(const std::function<int()>& main) {
+    start({}, main);
+}
+
+void WorkerProcess::start(const std::vector<std::string>& argv, const std::function<int()>& main) {
     int command[2], result[2], output[2];
     makePipe(command);
     makePipe(result);
@@ -40,6 +68,8 @@ WorkerProcess::WorkerProcess(const std::vector<std::string>& argv) {
     for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
     args.push_back(nullptr);
     const pid_t parent = getpid();
+    // What the runner has buffered must not be printed a second time by the copy.
+    std::fflush(nullptr);
 
     pid_ = fork();
     if (pid_ < 0) throw std::runtime_error(std::string("fork: ") + strerror(errno));
@@ -55,8 +85,19 @@ WorkerProcess::WorkerProcess(const std::vector<std::string>& argv) {
         signal(SIGINT, SIG_DFL);
         signal(SIGTERM, SIG_DFL);
         signal(SIGPIPE, SIG_DFL);
-        execve(args[0], args.data(), environ);
-        _exit(127);
+        if (!main) {
+            execve(args[0], args.data(), environ);
+            _exit(127);
+        }
+        closeOnExecDescriptors();
+        int rc = 70;
+        try {
+            rc = main();
+        } catch (...) {
+            // Never unwind into the runner's code in the copy.
+        }
+        std::fflush(nullptr);
+        _exit(rc);
     }
     setpgid(pid_, pid_);  // also from here, so the group exists before any kill
     close(command[0]);
@@ -132,11 +173,13 @@ std::string WorkerProcess::kill() {
 std::string WorkerProcess::reap() {
     if (reaped_) return "already reaped";
     int status = 0;
+    rusage usage = {};
     pid_t r;
     do {
-        r = waitpid(pid_, &status, 0);
+        r = wait4(pid_, &status, 0, &usage);
     } while (r < 0 && errno == EINTR);
     reaped_ = true;
+    if (r == pid_) maxRssKiB_ = usage.ru_maxrss;
     // Children the driver forked may outlive the worker in its group.
     ::kill(-pid_, SIGKILL);
     if (r < 0) return "could not be reaped";

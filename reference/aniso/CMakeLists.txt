@@ -3,4 +3,5 @@ target_sources(glassay_reference PRIVATE
   mip_chain.cpp
   lod.cpp
   texture_filter.cpp
-  ideal_image.cpp)
+  ideal_image.cpp
+  receding_plane.cpp)

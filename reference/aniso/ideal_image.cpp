@@ -19,8 +19,18 @@ int samplesAlong(glm::dvec2 axis) {
     return std::max(8, static_cast<int>(std::ceil(4.0 * glm::length(axis))));
 }
 
+// A texture whose red, green and blue agree everywhere and whose alpha is one value: its ideal
+// is computed on red alone and copied, a quarter of the work.
+bool isGrey(const MipLevel& t) {
+    for (std::size_t i = 0; i < t.rgba.size(); i += 4)
+        if (t.rgba[i + 1] != t.rgba[i] || t.rgba[i + 2] != t.rgba[i] || t.rgba[i + 3] != t.rgba[3])
+            return false;
+    return true;
+}
+
 void idealRows(const MipLevel& tex, const IdealBand& b, int width, int rowFirst, int rowLast,
-               analysis::ImageF& out) {
+               bool grey, analysis::ImageF& out) {
+    const int channels = grey ? 1 : 4;
     const int nx = samplesAlong(b.map.dx), ny = samplesAlong(b.map.dy);
     const double inv = 1.0 / (static_cast<double>(nx) * ny);
     for (int y = rowFirst; y < rowLast; ++y)
@@ -35,12 +45,13 @@ void idealRows(const MipLevel& tex, const IdealBand& b, int width, int rowFirst,
                               i1 = wrap(i0 + 1, tex.width);
                     const int j0 = wrap(static_cast<int>(fv), tex.height),
                               j1 = wrap(j0 + 1, tex.height);
-                    for (int ch = 0; ch < 4; ++ch)
+                    for (int ch = 0; ch < channels; ++ch)
                         sum[ch] += (1 - a) * (1 - c) * tex.texel(i0, j0, ch) +
                                    a * (1 - c) * tex.texel(i1, j0, ch) +
                                    (1 - a) * c * tex.texel(i0, j1, ch) +
                                    a * c * tex.texel(i1, j1, ch);
                 }
+            if (grey) sum[1] = sum[2] = sum[0], sum[3] = tex.rgba[3] / inv;
             for (int ch = 0; ch < 4; ++ch) out.at(x, y, ch) = static_cast<float>(sum[ch] * inv);
         }
 }
@@ -66,13 +77,14 @@ analysis::ImageF idealImage(const MipLevel& level0, const std::vector<IdealBand>
     analysis::ImageF out(width, height, 4, 0.0f);
     // Row chunks across the hardware threads; every band's rows split the same way.
     const int threads = std::max(1u, std::min(8u, std::thread::hardware_concurrency()));
+    const bool grey = isGrey(level0);
     std::vector<std::thread> pool;
     for (int t = 0; t < threads; ++t)
         pool.emplace_back([&, t] {
             for (const IdealBand& b : bands) {
                 const int rows = b.y1 - b.y0;
                 const int first = b.y0 + rows * t / threads, last = b.y0 + rows * (t + 1) / threads;
-                idealRows(level0, b, width, first, last, out);
+                idealRows(level0, b, width, first, last, grey, out);
             }
         });
     for (auto& th : pool) th.join();

@@ -21,16 +21,24 @@ Key edgeKey(glm::dvec2 a, glm::dvec2 b) {
 
 // A triangle's interpolation in window space: barycentrics, and the plane of each attribute.
 struct Setup {
-    const CubeTriangle* tri;
-    double area2;
-    glm::dvec3 dAdx, dAdy, eps;
-    std::array<bool, 3> outerEdge;  // edge k joins vertices k and k + 1
-    std::array<double, 3> edgeLength;
+    const CubeTriangle* tri = nullptr;
+    double area2 = 0;
+    glm::dvec3 dAdx{0}, dAdy{0}, eps{0};
+    // Perspective: the planes of coord / w (dNdx, dNdy) and of 1 / w (dDdx, dDdy).
+    bool perspective = false;
+    glm::dvec3 dNdx{0}, dNdy{0};
+    double dDdx = 0, dDdy = 0;
+    double extent = 0;                // the window's larger side, in pixels
+    std::array<bool, 3> outerEdge{};  // edge k joins vertices k and k + 1
+    std::array<double, 3> edgeLength{};
 };
 
 Setup setUp(const CubeTriangle& t, int width, int height, const SamplePrecision& p,
             const std::map<Key, int>& edgeUse) {
-    Setup s{&t, 0, {}, {}, {}, {}, {}};
+    Setup s{};
+    s.tri = &t;
+    s.area2 = 0;
+    s.extent = std::max(width, height);
     const glm::dvec2 a = t.v[0].window, b = t.v[1].window, c = t.v[2].window;
     s.area2 = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
     for (int k = 0; k < 3; ++k) {
@@ -39,6 +47,17 @@ Setup setUp(const CubeTriangle& t, int width, int height, const SamplePrecision&
         s.edgeLength[k] = std::hypot(p1.x - p0.x, p1.y - p0.y);
     }
     if (s.area2 == 0) return s;
+    auto plane = [&](double fa, double fb, double fc, double& dx, double& dy) {
+        dx = ((fb - fa) * (c.y - a.y) - (fc - fa) * (b.y - a.y)) / s.area2;
+        dy = ((fc - fa) * (b.x - a.x) - (fb - fa) * (c.x - a.x)) / s.area2;
+    };
+    s.perspective = t.v[0].w != 1 || t.v[1].w != 1 || t.v[2].w != 1;
+    if (s.perspective) {
+        plane(1 / t.v[0].w, 1 / t.v[1].w, 1 / t.v[2].w, s.dDdx, s.dDdy);
+        for (int comp = 0; comp < 3; ++comp)
+            plane(t.v[0].coord[comp] / t.v[0].w, t.v[1].coord[comp] / t.v[1].w,
+                  t.v[2].coord[comp] / t.v[2].w, s.dNdx[comp], s.dNdy[comp]);
+    }
     for (int comp = 0; comp < 3; ++comp) {
         const double fa = t.v[0].coord[comp], fb = t.v[1].coord[comp], fc = t.v[2].coord[comp];
         s.dAdx[comp] = ((fb - fa) * (c.y - a.y) - (fc - fa) * (b.y - a.y)) / s.area2;
@@ -76,7 +95,26 @@ void fill(PixelExpect& px, const Setup& s, const glm::dvec3& w, int baseSize,
     px.covered = true;
     px.level = s.tri->level;
     px.group = s.tri->group;
-    px.direction = w[0] * v[0].coord + w[1] * v[1].coord + w[2] * v[2].coord;
+    px.eps = s.eps;
+    if (!s.perspective) {
+        px.direction = w[0] * v[0].coord + w[1] * v[1].coord + w[2] * v[2].coord;
+    } else {
+        // Equation 3.8: (a fa/wa + b fb/wb + c fc/wc) / (a/wa + b/wb + c/wc). Its gradient at
+        // this pixel, (dN - f dD) / D, replaces the plane's in the snapping bound; the division
+        // costs `relative` once more.
+        const double d = w[0] / v[0].w + w[1] / v[1].w + w[2] / v[2].w;
+        const glm::dvec3 n =
+            w[0] * v[0].coord / v[0].w + w[1] * v[1].coord / v[1].w + w[2] * v[2].coord / v[2].w;
+        px.direction = n / d;
+        for (int comp = 0; comp < 3; ++comp) {
+            const double gx = (s.dNdx[comp] - px.direction[comp] * s.dDdx) / d;
+            const double gy = (s.dNdy[comp] - px.direction[comp] * s.dDdy) / d;
+            const double mag = std::max({std::abs(v[0].coord[comp]), std::abs(v[1].coord[comp]),
+                                         std::abs(v[2].coord[comp])});
+            px.eps[comp] = (std::abs(gx) + std::abs(gy)) * 2 * p.positionQuantum +
+                           2 * p.relative * (mag + (std::abs(gx) + std::abs(gy)) * s.extent);
+        }
+    }
     px.tableFace = selectFace(px.direction);
     px.size = std::max(1, baseSize >> px.level);
     px.allowed = allowedSamples(px.direction, s.eps, px.size, p.relative);

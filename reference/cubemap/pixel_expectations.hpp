@@ -1,8 +1,8 @@
 #pragma once
 // What every pixel of a drawing with per-vertex cube coordinates must sample: the (s t r) each
-// pixel center interpolates from its triangle's vertices (orthographic, w = 1, so interpolation
-// is linear in window coordinates; glspec21 3.5.1), the face table 3.19 selects for it and the
-// faces and texels allowed within the precision bound.
+// pixel center interpolates from its triangle's vertices (equation 3.8 of glspec21 3.5.1: linear in
+// window coordinates where every clip w is 1, perspective-correct otherwise), the face table 3.19
+// selects for it and the faces and texels allowed within the precision bound.
 #include <array>
 #include <span>
 #include <vector>
@@ -17,6 +17,7 @@ namespace glassay::reference::cubemap {
 struct CubeVertex {
     glm::dvec2 window;  // window coordinates in pixels
     glm::dvec3 coord;   // (s t r): given, or generated per vertex by texgen
+    double w = 1;       // clip w: attributes interpolate perspective-correctly (glspec21 3.5.1)
 };
 
 struct CubeTriangle {
@@ -34,6 +35,7 @@ struct PixelExpect {
     int size = 1;  // texels on a side of that level
     int group = -1;
     glm::dvec3 direction{0};
+    glm::dvec3 eps{0};  // how far the GL's direction may be from `direction`, per component
     AllowedSamples allowed;
 };
 

@@ -34,12 +34,11 @@ int texelIndex(double q, int size) {
 
 }  // namespace
 
-AllowedSamples allowedSamples(const glm::dvec3& r, const glm::dvec3& eps, int size,
-                              double relative) {
+FaceSTRanges faceSTRanges(const glm::dvec3& r, const glm::dvec3& eps, double relative) {
     // The smallest value the largest magnitude can take.
     double floorOfMax = 0;
     for (int a = 0; a < 3; ++a) floorOfMax = std::max(floorOfMax, std::abs(r[a]) - eps[a]);
-    AllowedSamples out;
+    FaceSTRanges out;
     for (int face = 0; face < kFaceCount; ++face) {
         const FaceRow& row = faceRow(face);
         const double ma = row.sign * r[row.axis];  // positive when the sign matches
@@ -49,8 +48,21 @@ AllowedSamples allowedSamples(const glm::dvec3& r, const glm::dvec3& eps, int si
         const FaceCoords c = faceCoords(face, r);
         const Interval qs = quotient(c.sc, eps[row.scAxis], m, relative);
         const Interval qt = quotient(c.tc, eps[row.tcAxis], m, relative);
-        out.faces[out.count++] = {face, texelIndex(qs.lo, size), texelIndex(qs.hi, size),
-                                  texelIndex(qt.lo, size), texelIndex(qt.hi, size)};
+        out.faces[out.count++] = {face, (qs.lo + 1) / 2, (qs.hi + 1) / 2, (qt.lo + 1) / 2,
+                                  (qt.hi + 1) / 2};
+    }
+    return out;
+}
+
+AllowedSamples allowedSamples(const glm::dvec3& r, const glm::dvec3& eps, int size,
+                              double relative) {
+    const FaceSTRanges st = faceSTRanges(r, eps, relative);
+    AllowedSamples out;
+    for (int k = 0; k < st.count; ++k) {
+        const FaceSTRange& f = st.faces[k];
+        out.faces[out.count++] = {f.face, texelIndex(2 * f.sLo - 1, size),
+                                  texelIndex(2 * f.sHi - 1, size), texelIndex(2 * f.tLo - 1, size),
+                                  texelIndex(2 * f.tHi - 1, size)};
     }
     return out;
 }

@@ -42,6 +42,18 @@ struct AllowedSamples {
     }
 };
 
+// The faces a direction within `eps` (per component) of `r` may select, each with the range of
+// its (s t) = ((sc/|ma| + 1)/2, (tc/|ma| + 1)/2) over that neighbourhood, before any wrap mode.
+struct FaceSTRange {
+    int face = -1;
+    double sLo = 0, sHi = 0, tLo = 0, tHi = 0;
+};
+struct FaceSTRanges {
+    int count = 0;
+    std::array<FaceSTRange, 6> faces{};
+};
+FaceSTRanges faceSTRanges(const glm::dvec3& r, const glm::dvec3& eps, double relative);
+
 // Every face and NEAREST texel (CLAMP_TO_EDGE, glspec21 3.8.7 and 3.8.8) of a face `size`
 // texels wide that a direction within `eps` (per component) of `r` can select.
 AllowedSamples allowedSamples(const glm::dvec3& r, const glm::dvec3& eps, int size,

@@ -6,4 +6,6 @@ target_sources(glassay_reference PRIVATE
   normal_map.cpp
   tangent_space.cpp
   expectation.cpp
-  scene.cpp)
+  scene.cpp
+  cube_map.cpp
+  coverage.cpp)

@@ -145,6 +145,15 @@ std::array<double, 4> exactChain(const std::vector<Stage>& stages, const Fragmen
     for (auto& t : f.textures) mid(t);
     Freedom exact = freedom;
     exact.roundSteps = false;
+    // Constants are exact bytes in every case; copy the stages (per pixel, so only then) when one
+    // is not.
+    bool exactConstants = true;
+    for (const auto& st : stages)
+        for (const auto& c : st.constant) exactConstants = exactConstants && c.lo == c.hi;
+    if (exactConstants) {
+        const ColorInterval r = evaluateChain(stages, f, exact);
+        return {r[0].lo, r[1].lo, r[2].lo, r[3].lo};
+    }
     std::vector<Stage> s = stages;
     for (auto& st : s) mid(st.constant);
     const ColorInterval r = evaluateChain(s, f, exact);

@@ -23,7 +23,7 @@ analysis::dot3::ByteBounds expectChain(int width, int height, const PixelSetupFn
             const auto exact = exactChain(*p.stages, p.fragment, freedom);
             for (int c = 0; c < 4; ++c) {
                 const ByteRange range = allowedBytes(r[c]);
-                b.lo.at(x, y, c) = static_cast<std::uint8_t>(range.lo);
+                b.lo.at(x, y, c) = static_cast<std::uint8_t>(p.mayKeepClear ? 0 : range.lo);
                 b.hi.at(x, y, c) = static_cast<std::uint8_t>(range.hi);
                 b.exact.at(x, y, c) = static_cast<float>(exact[c] * 255.0);
             }

@@ -14,6 +14,9 @@ namespace glassay::reference::dot3 {
 struct PixelSetup {
     const std::vector<Stage>* stages = nullptr;
     Fragment fragment;
+    // The center lies on an edge no other polygon shares: the GL may or may not produce the
+    // fragment (3.5.1 settles only shared edges), so the clear color 0 is allowed too.
+    bool mayKeepClear = false;
 };
 using PixelSetupFn = std::function<PixelSetup(int x, int y)>;
 

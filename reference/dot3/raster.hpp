@@ -1,12 +1,14 @@
 #pragma once
-// Where each pixel center falls in a triangle mesh drawn with an orthographic projection, and the
-// values the GL interpolates there (glspec21 3.5.1, equation 3.8 with all w equal to 1), or the
-// provoking vertex's value with flat shading (2.14.7, table 2.12).
+// Where each pixel center falls in a triangle mesh, and the values the GL interpolates there
+// (glspec21 3.5.1, equation 3.8: perspective-correct with the vertices' clip w, all w equal to 1
+// for an orthographic projection), or the provoking vertex's value with flat shading (2.14.7,
+// table 2.12).
 #include <array>
 #include <optional>
 #include <vector>
 
 #include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
 
 #include "reference/dot3/interval.hpp"
 
@@ -17,7 +19,20 @@ struct Mesh {
     std::vector<glm::dvec2> positions;
     std::vector<std::array<int, 4>> colors;  // bytes per vertex (Color4ub)
     std::vector<std::array<int, 3>> triangles;
+    // Optional, per vertex: clip w (empty: all 1, an orthographic projection) and texture
+    // coordinates (s, t, r) for cases whose coordinates are not a function of the position.
+    std::vector<double> clipW;
+    std::vector<glm::dvec3> texcoords;
+    // Optional, per triangle: the vertex whose colors flat shading uses (empty: the third, as for
+    // independent triangles). Strips, fans, quads and polygons cut into triangles set it per
+    // table 2.12.
+    std::vector<int> provoking;
 };
+
+// How a smooth datum is interpolated: eq. 3.8 (what glspec21 3.5.1 demands of every attribute but
+// depth, appendix J.5), or linearly in window coordinates (what GL versions before 2.1 allowed
+// for colors under PERSPECTIVE_CORRECTION_HINT; identical when all w are equal).
+enum class Interpolation { PerspectiveCorrect, ScreenLinear };
 
 struct Barycentric {
     int triangle = -1;
@@ -32,15 +47,29 @@ std::optional<Barycentric> locate(const Mesh& mesh, int x, int y);
 // lies on a shared edge or vertex.
 std::vector<Barycentric> locateAll(const Mesh& mesh, int x, int y);
 
+// The weights equation 3.8 gives the vertices: (a / wa, b / wb, c / wc) / (a / wa + b / wb + c /
+// wc); `at` itself without clip w or for ScreenLinear.
+Barycentric dataWeights(const Mesh& mesh, const Barycentric& at, Interpolation how);
+
 // The primary color at the pixel: exact interpolation widened by kInterpolationSlack, or the
 // provoking vertex's bytes when `flat`.
-ColorInterval interpolatedColor(const Mesh& mesh, const Barycentric& at, bool flat);
+ColorInterval interpolatedColor(const Mesh& mesh, const Barycentric& at, bool flat,
+                                Interpolation how = Interpolation::PerspectiveCorrect);
+
+// The texture coordinates (s, t, r) at the pixel (eq. 3.8), widened by kInterpolationSlack.
+std::array<Interval, 3> interpolatedTexcoord(const Mesh& mesh, const Barycentric& at,
+                                             Interpolation how = Interpolation::PerspectiveCorrect);
+
+// Whether the center of pixel (x, y) lies on an edge of exactly one triangle of the mesh (an
+// outer edge, where producing the fragment is the rasterizer's choice).
+bool onOuterEdge(const Mesh& mesh, int x, int y);
 
 // The primary color a conforming rasterizer may give pixel (x, y), or nothing where no triangle
 // covers it. On a shared edge exactly one of the triangles produces the fragment and the GL does
 // not say which (3.5.1): with flat shading their provoking colors differ, so the result is the
 // hull over every candidate triangle.
-std::optional<ColorInterval> primaryColorAt(const Mesh& mesh, int x, int y, bool flat);
+std::optional<ColorInterval> primaryColorAt(const Mesh& mesh, int x, int y, bool flat,
+                                            Interpolation how = Interpolation::PerspectiveCorrect);
 
 // A w x h quad of window coordinates from (x0, y0) cut into n x n cells of two triangles each,
 // vertices rounded to whole pixels (so no subpixel snapping moves them);
@@ -52,5 +81,7 @@ Mesh gridMesh(int x0, int y0, int w, int h, int n,
 // CLAMP_TO_EDGE (3.8.8): one, or two when s lies within kTexelTolerance of a texel boundary.
 std::vector<int> nearestTexels(double s, int size);
 inline constexpr double kTexelTolerance = 1e-3;  // in texels
+// The same for every s in an interval: the texels from the lowest to the highest possible.
+std::vector<int> nearestTexels(Interval s, int size);
 
 }  // namespace glassay::reference::dot3

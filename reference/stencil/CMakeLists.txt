@@ -5,4 +5,6 @@ target_sources(glassay_reference PRIVATE
   shadow_scene.cpp
   crossings.cpp
   techniques.cpp
-  scenes.cpp)
+  scenes.cpp
+  stencil_ops.cpp
+  lattice.cpp)

@@ -1,7 +1,7 @@
 // Writes a small report directory for the browser test: markup as GL_RENDERER, in messages and in
-// what the gate says; cases with PNG (embedded) and EXR (linked) artifacts; every status the
-// gate gives, retries, and the environments of two shards.
-// Also REPORT_DIR/compare/index.html, the compare page against an older run in REPORT_DIR/old.
+// what the gate says, in plots, tables and choices; cases with PNG (embedded) and EXR (linked)
+// artifacts; every status the gate gives, retries, and the environments of two shards. Also
+// REPORT_DIR/compare/index.html, the compare page against an older run in REPORT_DIR/old.
 //   make_sample_report REPORT_DIR
 #include <cstdio>
 #include <exception>
@@ -108,7 +108,13 @@ RunResults sampleRun(const std::filesystem::path& dir) {
     fail.message = std::string("max error 0.5 > 0.1 at (3, 4)\n") + kMarkup;
     fail.duration_s = 0.4;
     fail.metrics = {{"max_error", 0.5}, {"mean_error", 0.02}};
-    fail.info = {{"note", kMarkup}};
+    fail.info = {{"note", kMarkup}, {std::string("choice.") + kMarkup, kMarkup}};
+    fail.plots.push_back({kMarkup,
+                          "tilt (degrees)",
+                          kMarkup,
+                          {{"trilinear", {{0, 0.01}, {45, 0.03}, {80, 0.08}}},
+                           {kMarkup, {{0, 0.01}, {45, 0.02}, {80, 0.04}}}}});
+    fail.tables.push_back({kMarkup, {"filter", kMarkup}, {{"bilinear", kMarkup}}});
     addImages(dir, fail,
               {{"actual", checkerboard(16, 200, 40, 40)},
                {"expected", checkerboard(16, 40, 200, 40)},

@@ -13,3 +13,7 @@ GLASSAY_ENTRY_POINT(glGetTexGeniv, void, (GLenum coord, GLenum pname, GLint* par
 GLASSAY_ENTRY_POINT(glIsEnabled, GLboolean, (GLenum cap), (cap))
 GLASSAY_ENTRY_POINT(glMatrixMode, void, (GLenum mode), (mode))
 GLASSAY_ENTRY_POINT(glLoadMatrixf, void, (const GLfloat* m), (m))
+GLASSAY_ENTRY_POINT(glEnable, void, (GLenum cap), (cap))
+GLASSAY_ENTRY_POINT(glVertex3f, void, (GLfloat x, GLfloat y, GLfloat z), (x, y, z))
+GLASSAY_ENTRY_POINT(glTexCoord4f, void, (GLfloat s, GLfloat t, GLfloat r, GLfloat q), (s, t, r, q))
+GLASSAY_ENTRY_POINT(glGetTexLevelParameteriv, void, (GLenum target, GLint level, GLenum pname, GLint* params), (target, level, pname, params))

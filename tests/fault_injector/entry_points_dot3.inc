@@ -17,3 +17,14 @@ GLASSAY_ENTRY_POINT(glTexEnvf, void, (GLenum target, GLenum pname, GLfloat param
 GLASSAY_ENTRY_POINT(glTexEnvfv, void, (GLenum target, GLenum pname, const GLfloat* params),
                     (target, pname, params))
 GLASSAY_ENTRY_POINT(glShadeModel, void, (GLenum mode), (mode))
+GLASSAY_ENTRY_POINT(glGetPointerv, void, (GLenum pname, void** params), (pname, params))
+GLASSAY_ENTRY_POINT(glVertexPointer, void,
+                    (GLint size, GLenum type, GLsizei stride, const void* pointer),
+                    (size, type, stride, pointer))
+GLASSAY_ENTRY_POINT(glTexCoordPointer, void,
+                    (GLint size, GLenum type, GLsizei stride, const void* pointer),
+                    (size, type, stride, pointer))
+GLASSAY_ENTRY_POINT(glClientActiveTexture, void, (GLenum texture), (texture))
+GLASSAY_ENTRY_POINT(glPushMatrix, void, (void), ())
+GLASSAY_ENTRY_POINT(glPopMatrix, void, (void), ())
+GLASSAY_ENTRY_POINT(glLoadIdentity, void, (void), ())

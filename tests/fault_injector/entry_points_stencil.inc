@@ -11,3 +11,11 @@ GLASSAY_ENTRY_POINT(glStencilOpSeparateATI, void,
 GLASSAY_ENTRY_POINT(glActiveStencilFaceEXT, void, (GLenum face), (face))
 GLASSAY_ENTRY_POINT(glFrontFace, void, (GLenum mode), (mode))
 GLASSAY_ENTRY_POINT(glStencilMask, void, (GLuint mask), (mask))
+GLASSAY_ENTRY_POINT(glStencilFunc, void, (GLenum func, GLint ref, GLuint mask), (func, ref, mask))
+GLASSAY_ENTRY_POINT(glStencilFuncSeparate, void, (GLenum face, GLenum func, GLint ref, GLuint mask),
+                    (face, func, ref, mask))
+GLASSAY_ENTRY_POINT(glStencilFuncSeparateATI, void,
+                    (GLenum frontfunc, GLenum backfunc, GLint ref, GLuint mask),
+                    (frontfunc, backfunc, ref, mask))
+GLASSAY_ENTRY_POINT(glStencilMaskSeparate, void, (GLenum face, GLuint mask), (face, mask))
+GLASSAY_ENTRY_POINT(glDisable, void, (GLenum cap), (cap))

@@ -2,6 +2,7 @@
 // another feature. Each is written the way the bug would sit in a driver: in the state a
 // TexParameter/SamplerParameter call stores, in the reported limit, or in the level and filter
 // state the sampler derives once anisotropy is on.
+#include <algorithm>
 #include <cmath>
 
 #include "fault_effects.hpp"
@@ -96,6 +97,41 @@ void mipmaps_without_mipmap_filter(Next<ep::glTexParameteri> next, GLenum target
     next(target, pname, v);
 }
 
+// The anisotropic path forgets the level of detail: once the degree is above 1 the texture
+// goes to a path that takes one bilinear tap from the base level, however far the footprint is
+// minified (the bug that makes a tilted plane sparkle). Imitated by storing degree 1 and
+// switching the minification filter to LINEAR when the degree goes above 1. (Clamping MAX_LOD
+// to 0 would not show on Mesa: its anisotropic path integrates the whole footprint on the base
+// level when told to stay there.)
+template <class E>
+void aniso_samples_base_only(Next<E> next, GLenum target, GLenum pname, const GLfloat* v) {
+    if (pname != kAniso || !v || !(*v > 1.0f)) return next(target, pname, v);
+    const GLfloat one = 1.0f;
+    next(target, pname, &one);
+    if (auto seti = next.template real<ep::glTexParameteri>())
+        seti(target, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+}
+void aniso_samples_base_only_f(Next<ep::glTexParameterf> next, GLenum target, GLenum pname,
+                               GLfloat v) {
+    if (pname != kAniso || !(v > 1.0f)) return next(target, pname, v);
+    next(target, pname, 1.0f);
+    if (auto seti = next.real<ep::glTexParameteri>())
+        seti(target, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+}
+
+// The sampler's degree field holds 2 at most: every level above 2 filters as 2, while the
+// reported maximum stays what it was.
+template <class E, class Object>
+void clamp_to_two_scalar(Next<E> next, Object object, GLenum pname, GLfloat v) {
+    next(object, pname, pname == kAniso ? std::min(v, 2.0f) : v);
+}
+template <class E, class Object>
+void clamp_to_two_vector(Next<E> next, Object object, GLenum pname, const GLfloat* v) {
+    if (pname != kAniso || !v) return next(object, pname, v);
+    const GLfloat t = std::min(*v, 2.0f);
+    next(object, pname, &t);
+}
+
 // ---- the isotropic baselines -------------------------------------------------------------------
 
 // LINEAR_MIPMAP_LINEAR on 2D textures samples only the nearer level (no blend between levels).
@@ -158,6 +194,16 @@ std::span<const Fault> aniso_faults() {
     static const Hook mip_hooks[] = {hook<ep::glTexParameteri>(&mipmaps_without_mipmap_filter)};
     static const Hook trilinear_hooks[] = {hook<ep::glTexParameteri>(&trilinear_as_nearest_level)};
     static const Hook lod_hooks[] = {hook<ep::glTexParameteri>(&lod_one_level_coarse)};
+    static const Hook base_only_hooks[] = {
+        hook<ep::glTexParameterf>(&aniso_samples_base_only_f),
+        hook<ep::glTexParameterfv>(&aniso_samples_base_only<ep::glTexParameterfv>),
+    };
+    static const Hook clamp_two_hooks[] = {
+        hook<ep::glTexParameterf>(&clamp_to_two_scalar<ep::glTexParameterf, GLenum>),
+        hook<ep::glTexParameterfv>(&clamp_to_two_vector<ep::glTexParameterfv, GLenum>),
+        hook<ep::glSamplerParameterf>(&clamp_to_two_scalar<ep::glSamplerParameterf, GLuint>),
+        hook<ep::glSamplerParameterfv>(&clamp_to_two_vector<ep::glSamplerParameterfv, GLuint>),
+    };
 
     static const Fault faults[] = {
         {"aniso-max-reported-as-one",
@@ -192,6 +238,14 @@ std::span<const Fault> aniso_faults() {
         {"aniso-lod-one-level-coarse",
          "the level of detail of mipmapped 2D textures is one level too coarse (LOD bias 1)",
          lod_hooks},
+        {"aniso-samples-base-level-only",
+         "with anisotropy above 1 the filter ignores the level of detail and takes its taps "
+         "from the base level: one bilinear tap (imitated by degree 1 and MIN_FILTER LINEAR)",
+         base_only_hooks},
+        {"aniso-degree-clamped-to-two",
+         "the degree of anisotropy is clamped to 2 where it is stored, while "
+         "MAX_TEXTURE_MAX_ANISOTROPY still reports the real maximum",
+         clamp_two_hooks},
     };
     return faults;
 }

@@ -22,11 +22,14 @@ GLenum opposite_face(GLenum face) {  // +X <-> -X, +Y <-> -Y, +Z <-> -Z
     return GL_TEXTURE_CUBE_MAP_POSITIVE_X + ((face - GL_TEXTURE_CUBE_MAP_POSITIVE_X) ^ 1);
 }
 
-// A driver whose face enum -> slot table has +X and -X exchanged.
+// A driver whose pixel-transfer path of glTexImage2D has the face enum -> slot table with +X
+// and -X exchanged: an image given with data lands on the opposite face; storage allocated
+// without data (pixels NULL, then filled by TexSubImage2D) goes where it belongs.
 void swap_x_faces(Next<ep::glTexImage2D> next, GLenum target, GLint level, GLint internalformat,
                   GLsizei width, GLsizei height, GLint border, GLenum format, GLenum type,
                   const void* pixels) {
-    if (target == GL_TEXTURE_CUBE_MAP_POSITIVE_X || target == GL_TEXTURE_CUBE_MAP_NEGATIVE_X)
+    if (pixels &&
+        (target == GL_TEXTURE_CUBE_MAP_POSITIVE_X || target == GL_TEXTURE_CUBE_MAP_NEGATIVE_X))
         target = opposite_face(target);
     next(target, level, internalformat, width, height, border, format, type, pixels);
 }
@@ -211,6 +214,120 @@ void completeness_by_pos_x(Next<ep::glTexImage2D> next, GLenum target, GLint lev
     next(target, level, internalformat, width, height, border, format, type, pixels);
 }
 
+// Wrap modes of cube maps ignored: every TEXTURE_WRAP_* of TEXTURE_CUBE_MAP is stored as
+// CLAMP_TO_EDGE, as a driver that hard-wires the cube sampler's wrap does.
+void cube_wrap_forced_clamp_to_edge(Next<ep::glTexParameteri> next, GLenum target, GLenum pname,
+                                    GLint param) {
+    if (target == GL_TEXTURE_CUBE_MAP &&
+        (pname == GL_TEXTURE_WRAP_S || pname == GL_TEXTURE_WRAP_T || pname == GL_TEXTURE_WRAP_R))
+        param = GL_CLAMP_TO_EDGE;
+    next(target, pname, param);
+}
+
+// Enable(TEXTURE_CUBE_MAP_SEAMLESS) never reaches the sampler: the faces are filtered with
+// their wrap modes as if it were disabled.
+void cube_seamless_ignored(Next<ep::glEnable> next, GLenum cap) {
+    if (cap == GL_TEXTURE_CUBE_MAP_SEAMLESS) return;
+    next(cap);
+}
+
+// Seamless filtering implemented as REPEAT within the face: the texels beyond an edge come from
+// the face's opposite edge instead of the neighbouring face. The bound cube map's wraps are set
+// to REPEAT when seamless filtering is enabled.
+void cube_seamless_as_repeat(Next<ep::glEnable> next, GLenum cap) {
+    if (cap != GL_TEXTURE_CUBE_MAP_SEAMLESS) {
+        next(cap);
+        return;
+    }
+    if (auto param = next.real<ep::glTexParameteri>()) {
+        param(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_S, GL_REPEAT);
+        param(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    }
+}
+
+// Seamless filtering always on for cube maps (as on hardware whose cube sampler has no
+// non-seamless mode), whatever TEXTURE_CUBE_MAP_SEAMLESS says: each primitive drawn with
+// TEXTURE_CUBE_MAP enabled is filtered across faces.
+void cube_seamless_always(Next<ep::glBegin> next, GLenum mode) {
+    auto enabled = next.real<ep::glIsEnabled>();
+    auto enable = next.real<ep::glEnable>();
+    if (enabled && enable && enabled(GL_TEXTURE_CUBE_MAP)) enable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
+    next(mode);
+}
+
+// Cube coordinates interpolated affinely in window space, ignoring clip w. Each vertex's
+// (s t r) is sent as (s w, t w, r w, w): a GL interpolating perspective-correctly then yields
+// the affine interpolation of the direction. w comes from the matrices current at glBegin
+// (queries are not allowed inside Begin/End), only while TEXTURE_CUBE_MAP is enabled.
+std::atomic<bool> affine_primitive{false};
+std::atomic<float> affine_w_row[4] = {};  // row 3 of projection * modelview
+std::atomic<float> affine_coord[3] = {};
+
+void affine_begin(Next<ep::glBegin> next, GLenum mode) {
+    auto enabled = next.real<ep::glIsEnabled>();
+    auto getf = next.real<ep::glGetFloatv>();
+    const bool on = enabled && getf && enabled(GL_TEXTURE_CUBE_MAP);
+    if (on) {
+        GLfloat mv[16], p[16];
+        getf(GL_MODELVIEW_MATRIX, mv);
+        getf(GL_PROJECTION_MATRIX, p);
+        for (int c = 0; c < 4; ++c) {  // column-major: element (row 3, col c) of p * mv
+            float v = 0;
+            for (int k = 0; k < 4; ++k) v += p[k * 4 + 3] * mv[c * 4 + k];
+            affine_w_row[c].store(v, std::memory_order_relaxed);
+        }
+    }
+    affine_primitive.store(on, std::memory_order_relaxed);
+    next(mode);
+}
+
+void affine_end(Next<ep::glEnd> next) {
+    next();
+    affine_primitive.store(false, std::memory_order_relaxed);
+}
+
+void affine_tex_coord(Next<ep::glTexCoord3f> next, GLfloat s, GLfloat t, GLfloat r) {
+    affine_coord[0].store(s, std::memory_order_relaxed);
+    affine_coord[1].store(t, std::memory_order_relaxed);
+    affine_coord[2].store(r, std::memory_order_relaxed);
+    next(s, t, r);
+}
+
+void affine_vertex(Next<ep::glVertex3f> next, GLfloat x, GLfloat y, GLfloat z) {
+    auto coord4 = next.real<ep::glTexCoord4f>();
+    if (affine_primitive.load(std::memory_order_relaxed) && coord4) {
+        const float w = affine_w_row[0].load(std::memory_order_relaxed) * x +
+                        affine_w_row[1].load(std::memory_order_relaxed) * y +
+                        affine_w_row[2].load(std::memory_order_relaxed) * z +
+                        affine_w_row[3].load(std::memory_order_relaxed);
+        if (w > 0)
+            coord4(affine_coord[0].load(std::memory_order_relaxed) * w,
+                   affine_coord[1].load(std::memory_order_relaxed) * w,
+                   affine_coord[2].load(std::memory_order_relaxed) * w, w);
+    }
+    next(x, y, z);
+}
+
+// The cube proxy checks nothing: PROXY_TEXTURE_CUBE_MAP reads back whatever size was asked
+// for, even beyond MAX_CUBE_MAP_TEXTURE_SIZE, as though it were supported.
+std::atomic<int> proxy_cube_size{0};
+
+void proxy_record_size(Next<ep::glTexImage2D> next, GLenum target, GLint level,
+                       GLint internalformat, GLsizei width, GLsizei height, GLint border,
+                       GLenum format, GLenum type, const void* pixels) {
+    if (target == GL_PROXY_TEXTURE_CUBE_MAP)
+        proxy_cube_size.store(width, std::memory_order_relaxed);
+    next(target, level, internalformat, width, height, border, format, type, pixels);
+}
+
+void proxy_report_size(Next<ep::glGetTexLevelParameteriv> next, GLenum target, GLint level,
+                       GLenum pname, GLint* params) {
+    next(target, level, pname, params);
+    if (target == GL_PROXY_TEXTURE_CUBE_MAP && params &&
+        (pname == GL_TEXTURE_WIDTH || pname == GL_TEXTURE_HEIGHT))
+        *params = proxy_cube_size.load(std::memory_order_relaxed);
+}
+
 }  // namespace
 
 std::span<const Fault> cubemap_faults() {
@@ -226,9 +343,19 @@ std::span<const Fault> cubemap_faults() {
     static const Hook normal_map_hooks[] = {hook<ep::glTexGeni>(&normal_map_eye_position)};
     static const Hook sphere_hooks[] = {hook<ep::glTexGeni>(&sphere_map_without_plus_one)};
     static const Hook completeness_hooks[] = {hook<ep::glTexImage2D>(&completeness_by_pos_x)};
+    static const Hook wrap_hooks[] = {hook<ep::glTexParameteri>(&cube_wrap_forced_clamp_to_edge)};
+    static const Hook seamless_ignored_hooks[] = {hook<ep::glEnable>(&cube_seamless_ignored)};
+    static const Hook seamless_repeat_hooks[] = {hook<ep::glEnable>(&cube_seamless_as_repeat)};
+    static const Hook seamless_always_hooks[] = {hook<ep::glBegin>(&cube_seamless_always)};
+    static const Hook affine_hooks[] = {
+        hook<ep::glBegin>(&affine_begin), hook<ep::glEnd>(&affine_end),
+        hook<ep::glTexCoord3f>(&affine_tex_coord), hook<ep::glVertex3f>(&affine_vertex)};
+    static const Hook proxy_hooks[] = {hook<ep::glTexImage2D>(&proxy_record_size),
+                                       hook<ep::glGetTexLevelParameteriv>(&proxy_report_size)};
     static const Fault faults[] = {
         {"cube-faces-swapped-x",
-         "glTexImage2D stores TEXTURE_CUBE_MAP_POSITIVE_X into -X and -X into +X", swap_x_hooks},
+         "glTexImage2D with data stores TEXTURE_CUBE_MAP_POSITIVE_X into -X and -X into +X",
+         swap_x_hooks},
         {"cube-mip-levels-opposite-face",
          "glTexImage2D of a cube face at mip level >= 1 stores it into the opposite face",
          mip_hooks},
@@ -256,6 +383,28 @@ std::span<const Fault> cubemap_faults() {
          "cube completeness is judged by +X alone: a face of another size or internal format is "
          "stored with +X's, so an incomplete cube map samples",
          completeness_hooks},
+        {"cube-wrap-forced-clamp-to-edge",
+         "TEXTURE_WRAP_S/T/R of a cube map are stored as CLAMP_TO_EDGE whatever is set "
+         "(REPEAT, CLAMP, CLAMP_TO_BORDER ignored at face edges)",
+         wrap_hooks},
+        {"cube-seamless-ignored",
+         "Enable(TEXTURE_CUBE_MAP_SEAMLESS) is ignored: faces are filtered with their wrap modes",
+         seamless_ignored_hooks},
+        {"cube-seamless-as-repeat",
+         "seamless cube filtering takes the texels beyond an edge from the same face's opposite "
+         "edge (REPEAT) instead of the neighbouring face",
+         seamless_repeat_hooks},
+        {"cube-seamless-always",
+         "cube maps are always filtered seamlessly, even with TEXTURE_CUBE_MAP_SEAMLESS disabled",
+         seamless_always_hooks},
+        {"cube-coords-affine",
+         "cube (s,t,r) are interpolated affinely in window space, ignoring clip w (no "
+         "perspective correction)",
+         affine_hooks},
+        {"cube-proxy-accepts-any-size",
+         "PROXY_TEXTURE_CUBE_MAP reads back any requested size as supported, even beyond "
+         "MAX_CUBE_MAP_TEXTURE_SIZE",
+         proxy_hooks},
     };
     return faults;
 }

@@ -99,6 +99,127 @@ void write_mask_ignored(Next<ep::glStencilMask> next, GLuint) {
     next(0xFFFFFFFFu);
 }
 
+GLenum decr_wraps(GLenum op) {
+    return op == GL_DECR ? GL_DECR_WRAP : op;
+}
+GLenum zero_keeps(GLenum op) {
+    return op == GL_ZERO ? GL_KEEP : op;
+}
+
+// The stencil-fail op slot programmed with the depth-fail op.
+void sfail_from_dpfail(Next<ep::glStencilOp> next, GLenum, GLenum dpfail, GLenum dppass) {
+    next(dpfail, dpfail, dppass);
+}
+template <class E>
+void sfail_from_dpfail_separate(Next<E> next, GLenum face, GLenum, GLenum dpfail, GLenum dppass) {
+    next(face, dpfail, dpfail, dppass);
+}
+
+// One body for glStencilFunc, glStencilFuncSeparate and glStencilFuncSeparateATI: a rewrite of
+// (func, ref, mask) the way a driver packing them into its hardware state might get it wrong.
+struct FuncState {
+    GLenum func;
+    GLint ref;
+    GLuint mask;
+};
+template <FuncState (*Rewrite)(FuncState)>
+void rewritten_func(Next<ep::glStencilFunc> next, GLenum func, GLint ref, GLuint mask) {
+    const FuncState f = Rewrite({func, ref, mask});
+    next(f.func, f.ref, f.mask);
+}
+template <FuncState (*Rewrite)(FuncState)>
+void rewritten_func_separate(Next<ep::glStencilFuncSeparate> next, GLenum face, GLenum func,
+                             GLint ref, GLuint mask) {
+    const FuncState f = Rewrite({func, ref, mask});
+    next(face, f.func, f.ref, f.mask);
+}
+template <FuncState (*Rewrite)(FuncState)>
+void rewritten_func_ati(Next<ep::glStencilFuncSeparateATI> next, GLenum frontfunc, GLenum backfunc,
+                        GLint ref, GLuint mask) {
+    const FuncState f = Rewrite({frontfunc, ref, mask});
+    const FuncState b = Rewrite({backfunc, ref, mask});
+    next(f.func, b.func, f.ref, f.mask);
+}
+template <FuncState (*Rewrite)(FuncState)>
+std::span<const Hook> func_hooks() {
+    static const Hook hooks[] = {
+        hook<ep::glStencilFunc>(&rewritten_func<Rewrite>),
+        hook<ep::glStencilFuncSeparate>(&rewritten_func_separate<Rewrite>),
+        hook<ep::glStencilFuncSeparateATI>(&rewritten_func_ati<Rewrite>),
+    };
+    return hooks;
+}
+
+// The value mask never reaches the comparator: all bits are compared.
+FuncState value_mask_ignored(FuncState f) {
+    return {f.func, f.ref, 0xFFFFFFFFu};
+}
+// The reference goes into an 8-bit register unclamped: 300 becomes 44, -5 becomes 251.
+FuncState ref_low_bits(FuncState f) {
+    return {f.func, static_cast<GLint>(static_cast<GLuint>(f.ref) & 0xFFu), f.mask};
+}
+// The reference is stored pre-masked with the value mask: comparisons are unchanged, but REPLACE
+// writes ref & mask.
+FuncState ref_premasked(FuncState f) {
+    return {f.func, static_cast<GLint>(static_cast<GLuint>(f.ref) & f.mask), f.mask};
+}
+// No validation of the function: an unknown token is programmed as ALWAYS, without an error.
+bool valid_func(GLenum f) {
+    return f >= GL_NEVER && f <= GL_ALWAYS;
+}
+FuncState bad_func_accepted(FuncState f) {
+    return {valid_func(f.func) ? f.func : static_cast<GLenum>(GL_ALWAYS), f.ref, f.mask};
+}
+// An off-by-one in the function table: LESS compares as LEQUAL.
+FuncState less_as_lequal(FuncState f) {
+    return {f.func == GL_LESS ? static_cast<GLenum>(GL_LEQUAL) : f.func, f.ref, f.mask};
+}
+
+// INVERT takes a fast path that writes every bit: while any StencilOp slot holds INVERT, the write
+// mask programmed is all ones.
+struct InvertMaskState {
+    std::atomic<GLuint> mask{0xFFFFFFFFu};
+    std::atomic<bool> invert{false};
+};
+InvertMaskState& invert_mask_state() {
+    static InvertMaskState s;
+    return s;
+}
+GLuint effective_mask() {
+    return invert_mask_state().invert.load() ? 0xFFFFFFFFu : invert_mask_state().mask.load();
+}
+void invert_op_unmasked(Next<ep::glStencilOp> next, GLenum sfail, GLenum dpfail, GLenum dppass) {
+    next(sfail, dpfail, dppass);
+    invert_mask_state().invert.store(sfail == GL_INVERT || dpfail == GL_INVERT ||
+                                     dppass == GL_INVERT);
+    if (auto mask = next.real<ep::glStencilMask>()) mask(effective_mask());
+}
+void invert_mask_unmasked(Next<ep::glStencilMask> next, GLuint mask) {
+    invert_mask_state().mask.store(mask);
+    next(effective_mask());
+}
+
+// Separate back-face state written to both sets: the front set ends up with the back state.
+GLenum back_to_both(GLenum face) {
+    return face == GL_BACK ? static_cast<GLenum>(GL_FRONT_AND_BACK) : face;
+}
+void back_op_to_both(Next<ep::glStencilOpSeparate> next, GLenum face, GLenum sfail, GLenum dpfail,
+                     GLenum dppass) {
+    next(back_to_both(face), sfail, dpfail, dppass);
+}
+void back_func_to_both(Next<ep::glStencilFuncSeparate> next, GLenum face, GLenum func, GLint ref,
+                       GLuint mask) {
+    next(back_to_both(face), func, ref, mask);
+}
+void back_mask_to_both(Next<ep::glStencilMaskSeparate> next, GLenum face, GLuint mask) {
+    next(back_to_both(face), mask);
+}
+
+// Disabling two-sided stencil is dropped: back-facing polygons keep using the back set.
+void two_side_disable_dropped(Next<ep::glDisable> next, GLenum cap) {
+    if (cap != GL_STENCIL_TEST_TWO_SIDE_EXT) next(cap);
+}
+
 }  // namespace
 
 std::span<const Fault> stencil_faults() {
@@ -122,6 +243,22 @@ std::span<const Fault> stencil_faults() {
         hook<ep::glStencilOpSeparate>(&faces_by_raw_winding),
     };
     static const Hook mask_hooks[] = {hook<ep::glStencilMask>(&write_mask_ignored)};
+
+    static const Hook sfail_hooks[] = {
+        hook<ep::glStencilOp>(&sfail_from_dpfail),
+        hook<ep::glStencilOpSeparate>(&sfail_from_dpfail_separate<ep::glStencilOpSeparate>),
+        hook<ep::glStencilOpSeparateATI>(&sfail_from_dpfail_separate<ep::glStencilOpSeparateATI>),
+    };
+    static const Hook invert_mask_hooks[] = {
+        hook<ep::glStencilOp>(&invert_op_unmasked),
+        hook<ep::glStencilMask>(&invert_mask_unmasked),
+    };
+    static const Hook back_to_both_hooks[] = {
+        hook<ep::glStencilOpSeparate>(&back_op_to_both),
+        hook<ep::glStencilFuncSeparate>(&back_func_to_both),
+        hook<ep::glStencilMaskSeparate>(&back_mask_to_both),
+    };
+    static const Hook two_side_hooks[] = {hook<ep::glDisable>(&two_side_disable_dropped)};
 
     static const Fault faults[] = {
         {"stencil-invert-as-incr",
@@ -151,6 +288,34 @@ std::span<const Fault> stencil_faults() {
          winding_hooks},
         {"stencil-write-mask-ignored", "glStencilMask is ignored: every stencil bit is written",
          mask_hooks},
+        {"stencil-decr-wraps", "DECR is programmed as DECR_WRAP: 0 - 1 becomes 255",
+         op_hooks<&decr_wraps>()},
+        {"stencil-zero-keeps", "stencil op ZERO is programmed as KEEP", op_hooks<&zero_keeps>()},
+        {"stencil-sfail-uses-dpfail",
+         "the stencil-fail op slot receives the depth-fail op (glStencilOp*)", sfail_hooks},
+        {"stencil-value-mask-ignored",
+         "the StencilFunc value mask is dropped: all stencil bits are compared",
+         func_hooks<&value_mask_ignored>()},
+        {"stencil-ref-not-clamped",
+         "the stencil reference keeps its low 8 bits instead of being clamped to [0, 255]",
+         func_hooks<&ref_low_bits>()},
+        {"stencil-replace-uses-masked-ref",
+         "the reference is stored ANDed with the value mask: REPLACE writes ref & mask",
+         func_hooks<&ref_premasked>()},
+        {"stencil-less-as-lequal", "stencil function LESS compares as LEQUAL",
+         func_hooks<&less_as_lequal>()},
+        {"stencil-bad-func-accepted",
+         "glStencilFunc* take an unknown function as ALWAYS instead of giving INVALID_ENUM",
+         func_hooks<&bad_func_accepted>()},
+        {"stencil-invert-ignores-write-mask",
+         "while an op is INVERT the stencil write mask is programmed as all ones",
+         invert_mask_hooks},
+        {"stencil-back-state-to-both-faces",
+         "glStencil{Op,Func,Mask}Separate(BACK) also overwrite the front state",
+         back_to_both_hooks},
+        {"stencil-two-side-disable-ignored",
+         "glDisable(STENCIL_TEST_TWO_SIDE_EXT) is dropped: back faces keep the back state",
+         two_side_hooks},
     };
     return faults;
 }

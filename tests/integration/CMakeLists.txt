@@ -35,3 +35,4 @@ set_tests_properties(browser.real_run_with_markup_renderer PROPERTIES
 foreach(feature cubemap aniso dot3 stencil)
   add_subdirectory(${feature})
 endforeach()
+add_subdirectory(bench)  # glassay bench end to end

@@ -28,11 +28,15 @@ TEST(Faults, ACrashInsideAGlCallIsChargedToItsCaseAndTheRestStillRun) {
                    withFaults("crash-cube-face-upload"));
     EXPECT_EQ(f.exitCode, 1) << f.out << f.err;
     const auto results = reports::readResultsJson(dir / "results.json");
-    ASSERT_EQ(results.cases.size(), 4u);
+    ASSERT_EQ(results.cases.size(), 5u);
     for (const auto& c : results.cases) {
         if (c.id == "cubemap.limits.faces_must_be_square") {
             EXPECT_EQ(c.status, reports::Status::Crash);
             EXPECT_NE(c.message.find("signal 11 (SIGSEGV)"), std::string::npos) << c.message;
+        } else if (c.id == "cubemap.limits.max_size_face_definable") {
+            // Warns on llvmpipe (docs/findings.md); what matters is that it ran after the crash.
+            EXPECT_TRUE(c.status == reports::Status::Pass || c.status == reports::Status::Warn)
+                << c.message;
         } else {
             EXPECT_EQ(c.status, reports::Status::Pass) << c.id << ": " << c.message;
         }

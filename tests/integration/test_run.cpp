@@ -17,6 +17,9 @@ nlohmann::json withoutTimes(nlohmann::json j) {
         for (auto& a : c["attempts"]) a.erase("duration_s");
         for (auto it = c["metrics"].begin(); it != c["metrics"].end();)
             it = reports::isTimeMetric(it.key()) ? c["metrics"].erase(it) : std::next(it);
+        if (!c.contains("plots")) continue;
+        for (auto it = c["plots"].begin(); it != c["plots"].end();)
+            it = (*it)["times"].get<bool>() ? c["plots"].erase(it) : std::next(it);
     }
     return j;
 }
@@ -107,12 +110,13 @@ TEST(Run, FiltersSelectCasesAndNoMatchIsAUsageError) {
     const auto j = readJson(dir / "results.json");
     for (const auto& c : j["cases"]) {
         const std::string id = c["id"];
-        EXPECT_TRUE(id.rfind("dot3.limits.", 0) == 0 || id == "stencil.limits.two_side_state")
+        EXPECT_TRUE(id.rfind("dot3.limits.", 0) == 0 || id.find(".two_side_") != std::string::npos)
             << id;
     }
-    const Finished list = runGlassay({"list", "--filter", "dot3.limits.*"});
+    const Finished list =
+        runGlassay({"list", "--filter", "dot3.limits.*", "--filter", "*.two_side_*"});
     EXPECT_EQ(j["cases"].size(),
-              static_cast<std::size_t>(std::count(list.out.begin(), list.out.end(), '\n')) + 1);
+              static_cast<std::size_t>(std::count(list.out.begin(), list.out.end(), '\n')));
 }
 
 TEST(Report, RebuildsHtmlAndJunitFromResults) {

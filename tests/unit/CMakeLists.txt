@@ -5,7 +5,8 @@ add_executable(glassay_unit_tests
   test_stencil_reference.cpp
   test_worker_process.cpp
   test_gate.cpp
-  test_phase_timing.cpp)
+  test_phase_timing.cpp
+  test_enum_names.cpp)
 target_link_libraries(glassay_unit_tests PRIVATE glassay_cli GTest::gtest_main)
 gtest_discover_tests(glassay_unit_tests TEST_PREFIX "unit.")
 

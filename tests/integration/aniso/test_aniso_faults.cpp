@@ -1,6 +1,7 @@
 // Each aniso fault fails the aniso cases aimed at its bug, which pass without it; together they
 // change no verdict of another feature; the harmless one-unit readback change changes no aniso
-// verdict. Runs on the default driver (llvmpipe through OSMesa).
+// verdict. Runs on the default driver (llvmpipe through OSMesa), and on softpipe for the one
+// quality bar llvmpipe cannot show (it renders every degree of anisotropy above 1 alike).
 #include <gtest/gtest.h>
 
 #include <map>
@@ -37,6 +38,24 @@ const std::vector<FaultTarget> kTargets = {
     {"aniso-trilinear-as-nearest-level", {"aniso.baseline.linear_mipmap_linear"}},
     {"aniso-lod-one-level-coarse",
      {"aniso.baseline.linear_mipmap_nearest", "aniso.baseline.linear_mipmap_linear"}},
+    {"aniso-samples-base-level-only", {"aniso.state.texture_round_trip"}},
+    {"aniso-degree-clamped-to-two", {"aniso.state.texture_round_trip"}},
+};
+
+// Faults aimed at a quality bar: the case warns and its message holds `bar` under the fault,
+// and lacks it without, on `driver` (softpipe where llvmpipe itself renders every level alike).
+struct QualityTarget {
+    const char* fault;
+    const char* driver;
+    std::string caseId;
+    std::string bar;
+};
+
+const std::vector<QualityTarget> kQualityTargets = {
+    {"aniso-samples-base-level-only", "llvmpipe", "aniso.quality.filter_comparison",
+     "of a row pattern the ideal averages flat"},
+    {"aniso-degree-clamped-to-two", "softpipe", "aniso.quality.sharpness_vs_ideal",
+     "anisotropy 2 and 4 rendered alike"},
 };
 
 // A glassay run started now and judged later: the runs below go concurrently, since each spends
@@ -47,12 +66,19 @@ class GlassayRun {
                const Env& env = {})
         : dir_(freshDir(dirName)), process_(args(dir_, filters), env) {}
     std::map<std::string, std::string> statuses() {
-        const Finished f = process_.wait();
-        EXPECT_TRUE(f.exitCode == 0 || f.exitCode == 1) << f.out << f.err;
         std::map<std::string, std::string> s;
-        const nlohmann::json results = readJson(dir_ / "results.json");
-        for (const auto& c : results["cases"]) s[c["id"]] = c["status"];
+        for (const auto& [id, c] : cases()) s[id] = c["status"];
         return s;
+    }
+    // The finished run's cases by id, as results.json holds them.
+    std::map<std::string, nlohmann::json> cases() {
+        if (cases_.empty()) {
+            const Finished f = process_.wait();
+            EXPECT_TRUE(f.exitCode == 0 || f.exitCode == 1) << f.out << f.err;
+            const nlohmann::json results = readJson(dir_ / "results.json");
+            for (const auto& c : results["cases"]) cases_[c["id"]] = c;
+        }
+        return cases_;
     }
 
   private:
@@ -64,7 +90,13 @@ class GlassayRun {
     }
     std::filesystem::path dir_;
     GlassayProcess process_;
+    std::map<std::string, nlohmann::json> cases_;
 };
+
+Env onDriver(Env env, const std::string& driver) {
+    env.push_back({"GALLIUM_DRIVER", driver});
+    return env;
+}
 
 std::vector<std::string> allTargets() {
     std::vector<std::string> ids;
@@ -96,6 +128,28 @@ TEST(AnisoFaults, EachFaultFailsTheCasesAimedAtItsBugWhichPassWithoutIt) {
         const auto f = faulty[i]->statuses();
         for (const auto& id : kTargets[i].cases)
             EXPECT_EQ(f.at(id), "fail") << kTargets[i].fault << " on " << id;
+    }
+}
+
+// Under each quality fault the case aimed at it warns naming the bar it missed, which it does not
+// name without the fault.
+TEST(AnisoFaults, EachQualityFaultMissesTheBarAimedAtIt) {
+    std::vector<std::unique_ptr<GlassayRun>> clean, faulty;
+    for (const auto& t : kQualityTargets) {
+        const std::string dir = std::string("aniso-quality-") + t.fault;
+        clean.push_back(std::make_unique<GlassayRun>(dir + "-clean", std::vector{t.caseId},
+                                                     onDriver({}, t.driver)));
+        faulty.push_back(std::make_unique<GlassayRun>(dir, std::vector{t.caseId},
+                                                      onDriver(withFaults(t.fault), t.driver)));
+    }
+    for (std::size_t i = 0; i < kQualityTargets.size(); ++i) {
+        const auto& t = kQualityTargets[i];
+        const auto c = clean[i]->cases().at(t.caseId), f = faulty[i]->cases().at(t.caseId);
+        EXPECT_EQ(c["message"].get<std::string>().find(t.bar), std::string::npos)
+            << t.caseId << " on " << t.driver << " without a fault: " << c["message"];
+        EXPECT_EQ(f["status"], "warn") << t.fault << " on " << t.caseId;
+        EXPECT_NE(f["message"].get<std::string>().find(t.bar), std::string::npos)
+            << t.fault << " on " << t.caseId << ": " << f["message"];
     }
 }
 

@@ -16,6 +16,9 @@ struct FaultCase {
     const char* fault;
     const char* failingCase;  // a case that must fail under it
     const char* messagePart;  // what that case's message must say
+    // The Gallium driver to prove it on, where the case passes without the fault: llvmpipe
+    // itself filters every cube map with CLAMP_TO_EDGE (docs/findings.md).
+    const char* driver = nullptr;
 };
 
 void PrintTo(const FaultCase& fc, std::ostream* os) {
@@ -39,6 +42,17 @@ const FaultCase kFaults[] = {
      "the sphere map sampled the wrong texel"},
     {"cube-completeness-by-pos-x", "cubemap.completeness.face_size_mismatch",
      "must act as if texture mapping were disabled"},
+    {"cube-wrap-forced-clamp-to-edge", "cubemap.edge_filter.repeat",
+     "it is what WRAP CLAMP_TO_EDGE gives", "softpipe"},
+    {"cube-seamless-ignored", "cubemap.edge_filter.seamless_blend",
+     "blended across the edge from the neighbouring face"},
+    {"cube-seamless-as-repeat", "cubemap.edge_filter.seamless_blend",
+     "blended across the edge from the neighbouring face"},
+    {"cube-seamless-always", "cubemap.edge_filter.clamp_to_edge",
+     "lie outside the interval of their face filtered as its own 2D image"},
+    {"cube-coords-affine", "cubemap.explicit.perspective_16", "table 3.19"},
+    {"cube-proxy-accepts-any-size", "cubemap.limits.max_size_face_definable",
+     "twice MAX_CUBE_MAP_TEXTURE_SIZE, is accepted by the proxy"},
 };
 
 std::vector<std::string> run(const std::string& name, const std::vector<std::string>& filters,
@@ -61,8 +75,21 @@ class CubemapFault : public ::testing::TestWithParam<FaultCase> {};
 
 TEST_P(CubemapFault, FailsItsCubemapCase) {
     const FaultCase& fc = GetParam();
-    nlohmann::json j;
-    const auto failing = run(fc.fault, {fc.failingCase}, withFaults(fc.fault), &j);
+    nlohmann::json j, clean;
+    Env env = withFaults(fc.fault), cleanEnv;
+    if (fc.driver) {
+        env.push_back({"GALLIUM_DRIVER", fc.driver});
+        cleanEnv.push_back({"GALLIUM_DRIVER", fc.driver});
+    }
+    // Without the fault the case does not fail, so the fault is what fails it (on llvmpipe
+    // HarmlessReadbackUlpChangesNoCubemapVerdict checks that from its clean run).
+    if (fc.driver) {
+        run(std::string(fc.fault) + "-clean", {fc.failingCase}, cleanEnv, &clean);
+        const auto cleanCase = findCase(clean, fc.failingCase);
+        ASSERT_FALSE(cleanCase.is_null()) << fc.failingCase;
+        EXPECT_NE(cleanCase["status"], "fail") << fc.failingCase << " fails without " << fc.fault;
+    }
+    const auto failing = run(fc.fault, {fc.failingCase}, env, &j);
     // Only the case it targets is run here (time); FailNoCaseOfAnotherFeature runs the rest.
     EXPECT_FALSE(failing.empty()) << fc.fault << " failed no cubemap case";
     const auto c = findCase(j, fc.failingCase);
@@ -92,11 +119,37 @@ TEST(CubemapFaults, FailNoCaseOfAnotherFeature) {
         EXPECT_TRUE(before.count(id)) << id << " fails only under the cubemap faults";
 }
 
-TEST(CubemapFaults, HarmlessReadbackUlpFailsNoCubemapCase) {
-    nlohmann::json j;
-    const auto failing = run("ulp", {"cubemap.*"}, withFaults("harmless-readback-ulp"), &j);
-    EXPECT_TRUE(failing.empty()) << failing.front();
-    EXPECT_GE(j["cases"].size(), 21u);
+// The one-unit readback change moves no verdict: cases that pass still pass, and llvmpipe's
+// genuine failures (cube wrap modes, docs/findings.md) fail as they do without it.
+TEST(CubemapFaults, HarmlessReadbackUlpChangesNoCubemapVerdict) {
+    nlohmann::json clean, ulp;
+    run("ulp-clean", {"cubemap.*"}, {}, &clean);
+    run("ulp", {"cubemap.*"}, withFaults("harmless-readback-ulp"), &ulp);
+    EXPECT_GE(ulp["cases"].size(), 31u);
+    for (const auto& fc : kFaults) {
+        if (fc.driver) continue;
+        const auto c = findCase(clean, fc.failingCase);
+        ASSERT_FALSE(c.is_null()) << fc.failingCase;
+        EXPECT_NE(c["status"], "fail") << fc.failingCase << " fails without " << fc.fault;
+    }
+    for (const auto& c : clean["cases"]) {
+        const auto u = findCase(ulp, c["id"].get<std::string>());
+        ASSERT_FALSE(u.is_null()) << c["id"];
+        EXPECT_EQ(u["status"], c["status"]) << c["id"] << ": " << u["message"];
+    }
+}
+
+// The comparison fails where the driver's texels disagree with the formulas: under a texgen
+// bug of either technique.
+TEST(CubemapFaults, TheComparisonFailsWhereTheDriverDisagreesWithTheFormulas) {
+    for (const char* fault :
+         {"texgen-sphere-map-without-plus-one", "texgen-reflection-no-factor-2"}) {
+        nlohmann::json j;
+        run(std::string("compare-") + fault, {"cubemap.compare.*"}, withFaults(fault), &j);
+        const auto c = findCase(j, "cubemap.compare.sphere_vs_cube");
+        ASSERT_FALSE(c.is_null());
+        EXPECT_EQ(c["status"], "fail") << fault << ": " << c["message"];
+    }
 }
 
 }  // namespace

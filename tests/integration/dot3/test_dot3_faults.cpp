@@ -4,6 +4,7 @@
 // notices the dot3 faults.
 #include <gtest/gtest.h>
 
+#include <ostream>
 #include <set>
 #include <string>
 #include <vector>
@@ -26,7 +27,8 @@ const FaultCase kFaults[] = {
     {"operand-one-minus-color-as-color", {"dot3.lattice.combine"}},
     {"operand-src-alpha-as-color", {"dot3.lattice.combine"}},
     {"operand-alpha-one-minus-ignored", {"dot3.lattice.combine"}},
-    {"crossbar-reads-current-unit", {"dot3.lattice.crossbar"}},
+    {"crossbar-reads-current-unit",
+     {"dot3.lattice.crossbar", "dot3.interpolation.normalization_cube_map"}},
     {"previous-is-primary-color", {"dot3.arb.dot3_rgb_scale1"}},
     {"constant-color-lost", {"dot3.lattice.combine"}},
     {"add-signed-unbiased", {"dot3.lattice.combine"}},
@@ -37,8 +39,18 @@ const FaultCase kFaults[] = {
     {"modulate-ignores-arg1", {"dot3.pipeline.flat_quad"}},
     {"rgb-scale-ignored", {"dot3.lattice.combine"}},
     {"alpha-scale-ignored", {"dot3.arb.dot3_rgb_scale1"}},
-    {"combine-primary-color-flat", {"dot3.pipeline.light_vectors"}},
+    {"combine-primary-color-flat",
+     {"dot3.pipeline.light_vectors", "dot3.interpolation.smooth_primitives"}},
+    {"previous-on-unit0-reads-texture", {"dot3.lattice.unit0"}},
+    {"flat-shading-first-vertex",
+     {"dot3.interpolation.flat_light_vectors", "dot3.interpolation.flat_primitives"}},
+    {"color-screen-linear", {"dot3.interpolation.perspective", "dot3.pipeline.perspective_quad"}},
 };
+
+// Names the parameter in gtest's listings (its default printer dumps the struct's bytes).
+void PrintTo(const FaultCase& fc, std::ostream* os) {
+    *os << fc.fault;
+}
 
 std::string allFaults() {
     std::string s;
@@ -90,24 +102,24 @@ TEST(Dot3Faults, HarmlessReadbackUlpFailsNoDot3Case) {
     EXPECT_GT(j["summary"]["pass"].get<int>(), 20);
 }
 
-// All dot3 faults at once change nothing for the other features: each of their cases ends as it
-// does without any fault (a genuine driver failure of theirs stays theirs).
+// All dot3 faults at once change nothing for the other features: every one of their cases that
+// does not pass under them ends the same way without any fault (a genuine driver failure of
+// theirs stays theirs). Only those cases are run a second time.
 TEST(Dot3Faults, OtherFeaturesDoNotNotice) {
-    const auto base = freshDir("dot3-others-base"), faulty = freshDir("dot3-others-faulty");
-    const std::vector<std::string> filters = {"--filter", "cubemap.*", "--filter", "aniso.*",
-                                              "--filter", "stencil.*", "--jobs",   "2"};
-    auto args = [&](const std::filesystem::path& dir) {
-        std::vector<std::string> a = {"run", "--out", dir.string()};
-        a.insert(a.end(), filters.begin(), filters.end());
-        return a;
-    };
-    GlassayProcess withoutFaults(args(base));
-    GlassayProcess withAll(args(faulty), withFaults(allFaults()));
-    withoutFaults.wait();
-    const Finished f = withAll.wait();
-    const auto b = readJson(base / "results.json"), j = readJson(faulty / "results.json");
-    ASSERT_EQ(b["cases"].size(), j["cases"].size()) << f.err;
+    const auto faulty = freshDir("dot3-others-faulty"), base = freshDir("dot3-others-base");
+    const Finished f = runGlassay({"run", "--out", faulty.string(), "--filter", "cubemap.*",
+                                   "--filter", "aniso.*", "--filter", "stencil.*", "--jobs", "2"},
+                                  withFaults(allFaults()));
+    const auto j = readJson(faulty / "results.json");
+    ASSERT_GT(j["cases"].size(), 0u) << f.err;
+    std::vector<std::string> args = {"run", "--out", base.string(), "--jobs", "2"};
+    for (const auto& c : j["cases"])
+        if (c["status"] != "pass") args.insert(args.end(), {"--filter", c["id"]});
+    if (args.size() == 5) return;  // everything passed under the faults
+    runGlassay(args);
+    const auto b = readJson(base / "results.json");
     for (const auto& c : j["cases"]) {
+        if (c["status"] == "pass") continue;
         const auto ref = findCase(b, c["id"]);
         ASSERT_FALSE(ref.is_null()) << c["id"];
         EXPECT_EQ(c["status"], ref["status"]) << c["id"] << ": " << c["message"];

@@ -17,6 +17,7 @@ struct FaultProof {
     std::vector<std::string> mustFail;       // stencil case ids
     const char* messagePart;                 // what the first failing case's message must name
     std::vector<std::string> mustPass = {};  // cases the fault must leave alone
+    bool namesAPixel = true;                 // false for state and error checks
 };
 
 // gtest prints the parameter in test names and failures: the fault's name says it all.
@@ -41,14 +42,45 @@ const FaultProof kProofs[] = {
      {"stencil.volume.zfail_depth_clamp", "stencil.volume.zfail_infinite_far"},
      "on depth fail"},
     {"stencil-separate-faces-swapped",
-     {"stencil.volume.two_sided_gl20", "stencil.volume.two_sided_ati"},
+     {"stencil.volume.two_sided_gl20", "stencil.volume.two_sided_ati",
+      "stencil.volume.zfail_two_sided_ati", "stencil.semantics.faces_ati"},
      "StencilOpSeparate"},
-    {"stencil-active-face-ignored", {"stencil.volume.two_sided_ext"}, "ActiveStencilFaceEXT"},
+    {"stencil-active-face-ignored",
+     {"stencil.volume.two_sided_ext", "stencil.volume.zfail_two_sided_ext",
+      "stencil.semantics.faces_ext"},
+     "ActiveStencilFaceEXT"},
     {"stencil-two-side-ignores-front-face",
      {"stencil.volume.two_sided_front_face_cw"},
      "FrontFace(CW)",
      {"stencil.volume.two_sided_gl20"}},
-    {"stencil-write-mask-ignored", {"stencil.volume.invert_write_mask"}, "StencilMask"},
+    {"stencil-write-mask-ignored",
+     {"stencil.volume.invert_write_mask", "stencil.semantics.write_masks"},
+     "StencilMask"},
+    // The semantics lattice: each op, slot, mask, reference and face rule.
+    {"stencil-decr-wraps", {"stencil.semantics.ops"}, "op DECR under"},
+    {"stencil-zero-keeps", {"stencil.semantics.ops"}, "op ZERO under"},
+    {"stencil-sfail-uses-dpfail", {"stencil.semantics.ops"}, "sfail op"},
+    {"stencil-value-mask-ignored",
+     {"stencil.semantics.funcs", "stencil.semantics.faces_gl20"},
+     "StencilFunc"},
+    {"stencil-ref-not-clamped", {"stencil.semantics.funcs"}, ", 300, "},
+    {"stencil-replace-uses-masked-ref", {"stencil.semantics.replace_ref"}, "op REPLACE"},
+    {"stencil-less-as-lequal", {"stencil.semantics.funcs"}, "under LESS"},
+    {"stencil-bad-func-accepted",
+     {"stencil.limits.invalid_enums", "stencil.limits.invalid_enums_gl20",
+      "stencil.limits.invalid_enums_ati"},
+     "where the spec demands GL_INVALID_ENUM",
+     {"stencil.semantics.funcs"},
+     false},
+    {"stencil-invert-ignores-write-mask",
+     {"stencil.semantics.write_masks", "stencil.volume.invert_write_mask"},
+     "StencilMask",
+     {"stencil.semantics.ops"}},
+    {"stencil-back-state-to-both-faces", {"stencil.semantics.faces_gl20"}, "front-facing"},
+    {"stencil-two-side-disable-ignored",
+     {"stencil.semantics.faces_ext"},
+     "TWO_SIDE_EXT disabled",
+     {"stencil.volume.two_sided_ext"}},
 };
 
 std::vector<std::string> filters(const std::vector<std::string>& ids) {
@@ -87,7 +119,10 @@ TEST_P(StencilFault, FailsTheCasesAimedAtItsRule) {
         EXPECT_EQ(c["status"], "fail") << id << ": " << c["message"];
         const std::string message = c["message"];
         EXPECT_NE(message.find(p.messagePart), std::string::npos) << id << ": " << message;
-        EXPECT_NE(message.find("compared pixels differ (first at"), std::string::npos) << message;
+        // Where it broke: every pixel check's message names its first wrong pixel.
+        if (p.namesAPixel) {
+            EXPECT_NE(message.find("(first at"), std::string::npos) << message;
+        }
     }
     for (const auto& id : p.mustPass) EXPECT_EQ(findCase(j, id)["status"], "pass") << id;
 }
@@ -125,7 +160,8 @@ TEST(StencilFaults, TogetherFailNoCaseOfAnotherFeature) {
 TEST(StencilFaults, AWrongMaskShowsInTheShadowedImage) {
     const auto j = run("shade", {"--filter", "stencil.shade.*", "--size", "128x96"},
                        withFaults("stencil-invert-as-incr"), "1");
-    for (const char* id : {"stencil.shade.overlay", "stencil.shade.volume_again"}) {
+    for (const char* id :
+         {"stencil.shade.overlay", "stencil.shade.volume_again", "stencil.shade.multipass"}) {
         const auto c = findCase(j, id);
         EXPECT_EQ(c["status"], "fail") << id;
         EXPECT_NE(std::string(c["message"]).find("off the composite"), std::string::npos) << id;

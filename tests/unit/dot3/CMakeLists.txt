@@ -4,7 +4,10 @@ add_executable(glassay_dot3_unit_tests
   test_precision.cpp
   test_raster.cpp
   test_normal_map.cpp
-  test_bounds_check.cpp)
+  test_bounds_check.cpp
+  test_cube_map.cpp
+  test_coverage.cpp
+  test_vector_quality.cpp)
 target_link_libraries(glassay_dot3_unit_tests PRIVATE glassay_reference glassay_analysis
                       GTest::gtest_main)
 gtest_discover_tests(glassay_dot3_unit_tests TEST_PREFIX "unit.dot3.")

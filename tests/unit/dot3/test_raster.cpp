@@ -60,3 +60,39 @@ TEST(Raster, OnASharedEdgeEitherTrianglesFlatColorIsAllowed) {
 
 }  // namespace
 }  // namespace glassay::reference::dot3
+
+namespace glassay::reference::dot3 {
+namespace {
+
+TEST(Raster, PerspectiveCorrectWeightsDivideByClipW) {
+    // Equation 3.8: window barycentrics (1/2, 1/2, 0) with w = 1 and 3 give weights 3/4 and 1/4.
+    Mesh m;
+    m.positions = {{0, 0}, {8, 0}, {0, 8}};
+    m.triangles = {{0, 1, 2}};
+    m.clipW = {1, 3, 1};
+    m.colors = {{0, 0, 0, 0}, {255, 255, 255, 255}, {0, 0, 0, 0}};
+    const Barycentric at{0, 0.5, 0.5, 0.0};
+    const Barycentric p = dataWeights(m, at, Interpolation::PerspectiveCorrect);
+    EXPECT_DOUBLE_EQ(p.a, 0.75);
+    EXPECT_DOUBLE_EQ(p.b, 0.25);
+    EXPECT_DOUBLE_EQ(dataWeights(m, at, Interpolation::ScreenLinear).b, 0.5);
+    const ColorInterval c = interpolatedColor(m, at, false);
+    EXPECT_NEAR((c[0].lo + c[0].hi) / 2, 0.25, 1e-12);
+}
+
+TEST(Raster, FlatShadingUsesTheProvokingVertexGiven) {
+    Mesh m = gridMesh(0, 0, 4, 4, 1, {{1, 1, 1, 1}, {2, 2, 2, 2}, {3, 3, 3, 3}, {4, 4, 4, 4}});
+    m.provoking = {0, 0};  // vertex 00 for both triangles
+    const auto lower = locate(m, 3, 0);
+    ASSERT_TRUE(lower);
+    EXPECT_DOUBLE_EQ(interpolatedColor(m, *lower, true)[0].lo * 255, 1);
+}
+
+TEST(Raster, NearestTexelsOfAnIntervalSpanItsRange) {
+    EXPECT_EQ(nearestTexels(Interval{0.26, 0.30}, 16), std::vector<int>({4}));
+    EXPECT_EQ(nearestTexels(Interval{0.24, 0.40}, 16), std::vector<int>({3, 4, 5, 6}));
+    EXPECT_EQ(nearestTexels(Interval{-0.5, 0.01}, 16), std::vector<int>({0}));
+}
+
+}  // namespace
+}  // namespace glassay::reference::dot3

@@ -4,7 +4,9 @@ add_executable(glassay_stencil_unit_tests
   test_homogeneous_triangle.cpp
   test_crossings.cpp
   test_techniques.cpp
-  test_stencil_compare.cpp)
+  test_stencil_compare.cpp
+  test_stencil_ops.cpp
+  test_lattice_compare.cpp)
 target_link_libraries(glassay_stencil_unit_tests PRIVATE
   glassay_analysis glassay_reference GTest::gtest_main)
 gtest_discover_tests(glassay_stencil_unit_tests TEST_PREFIX "unit.stencil.")

@@ -1,5 +1,8 @@
+#include <cmath>
+
 #include <gtest/gtest.h>
 
+#include "analysis/stencil/blend_compare.hpp"
 #include "analysis/stencil/stencil_compare.hpp"
 
 namespace glassay::analysis::stencil {
@@ -23,6 +26,34 @@ TEST(StencilCompare, SkipsExcludedPixelsAndReportsTheFirstMismatch) {
     EXPECT_EQ(d.errorMap.at(1, 0, 0), 0);
     EXPECT_NE(describe(d).find("2 of 5 compared pixels differ (first at 2,0: got 1, expected 0)"),
               std::string::npos);
+}
+
+// Shadowed pixels within the blend bound, the others exact, excluded ones counted apart.
+TEST(BlendCompare, BlendsInShadowWithinTheBoundAndLeavesTheRestExact) {
+    Image8 base(3, 1, 4, 200), shadow(3, 1, 1, 0), excluded(3, 1, 1, 0);
+    shadow.at(0, 0) = 1;
+    excluded.at(2, 0) = 1;
+    const std::array<std::uint8_t, 4> black{0, 0, 0, 128};
+    const double a = 128 / 255.0;
+    Image8 actual = base;
+    // One unit above the exact blend: inside the bound.
+    for (int c = 0; c < 4; ++c)
+        actual.at(0, 0, c) =
+            static_cast<std::uint8_t>(std::lround(200 * (1 - a) + black[c] * a) + 1);
+    actual.at(2, 0, 1) = 0;  // excluded: not a mismatch
+    BlendDiff d = compareComposite(actual, base, shadow, excluded, black);
+    EXPECT_EQ(d.compared, 2u);
+    EXPECT_EQ(d.excluded, 1u);
+    EXPECT_EQ(d.shadowed, 1u);
+    EXPECT_EQ(d.mismatches, 0u);
+    EXPECT_DOUBLE_EQ(d.bound, blendBound(a));
+    EXPECT_EQ(d.errorMap.at(2, 0, 0), 64);
+    actual.at(1, 0, 3) = 199;  // one unit off where nothing was drawn
+    d = compareComposite(actual, base, shadow, excluded, black);
+    EXPECT_EQ(d.mismatches, 1u);
+    EXPECT_EQ(d.firstX, 1);
+    EXPECT_EQ(d.firstChannel, 3);
+    EXPECT_EQ(d.errorMap.at(1, 0, 0), 255);
 }
 
 TEST(StencilCompare, FalseColorKeepsZeroBlackAndFullWhite) {

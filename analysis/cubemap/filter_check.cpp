@@ -1,0 +1,33 @@
+#include "analysis/cubemap/filter_check.hpp"
+
+#include <algorithm>
+
+namespace glassay::analysis::cubemap {
+
+FilterCheck checkFilteredColors(const analysis::Image8& actual,
+                                const std::vector<AllowedColor>& allowed, double tolerance) {
+    FilterCheck out;
+    out.errorMap = analysis::Image8(actual.width, actual.height, 3, 0);
+    for (int y = 0; y < actual.height; ++y)
+        for (int x = 0; x < actual.width; ++x) {
+            const AllowedColor& a = allowed[size_t(y) * actual.width + x];
+            if (a.kind == AllowedColor::Unchecked) continue;
+            if (a.kind == AllowedColor::MayBeEmpty && actual.at(x, y, 3) < 128) continue;
+            ++out.checked;
+            double excess = 0;
+            for (int c = 0; c < 4; ++c) {
+                const double v = actual.at(x, y, c);
+                excess = std::max({excess, a.lo[c] - tolerance - v, v - a.hi[c] - tolerance});
+            }
+            const std::uint8_t gray = actual.at(x, y, 0) / 4;
+            for (int c = 0; c < 3; ++c) out.errorMap.at(x, y, c) = gray;
+            if (excess <= 0) continue;
+            if (out.errors++ == 0) out.firstX = x, out.firstY = y;
+            out.worstExcess = std::max(out.worstExcess, excess);
+            out.errorMap.at(x, y, 0) = 255;
+            out.errorMap.at(x, y, 1) = out.errorMap.at(x, y, 2) = 0;
+        }
+    return out;
+}
+
+}  // namespace glassay::analysis::cubemap

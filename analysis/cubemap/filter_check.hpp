@@ -1,0 +1,29 @@
+#pragma once
+// Compares a filtered drawing with a per-pixel interval of allowed colors: the check of the cube
+// edge-filtering cases, where LINEAR blends texels and no single texel can be decoded.
+#include <array>
+#include <cstddef>
+#include <vector>
+
+#include "analysis/image.hpp"
+
+namespace glassay::analysis::cubemap {
+
+struct AllowedColor {
+    enum Kind { Unchecked, Checked, MayBeEmpty } kind = Unchecked;  // MayBeEmpty: or background
+    std::array<double, 4> lo{}, hi{};                               // 8-bit units, before rounding
+};
+
+struct FilterCheck {
+    std::size_t checked = 0, errors = 0;
+    int firstX = -1, firstY = -1;
+    double worstExcess = 0;     // 8-bit units beyond the interval plus tolerance, at worst
+    analysis::Image8 errorMap;  // RGB: red where a pixel lies outside its interval
+};
+
+// A pixel passes when every channel lies within [lo - tolerance, hi + tolerance]; a MayBeEmpty
+// pixel also passes as background (alpha below one half: the harness clears to 0).
+FilterCheck checkFilteredColors(const analysis::Image8& actual,
+                                const std::vector<AllowedColor>& allowed, double tolerance);
+
+}  // namespace glassay::analysis::cubemap

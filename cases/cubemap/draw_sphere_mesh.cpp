@@ -1,0 +1,29 @@
+#include "cases/cubemap/draw_sphere_mesh.hpp"
+
+#include <glm/gtc/type_ptr.hpp>
+
+namespace glassay::cases::cubemap {
+
+void loadSphereView(const gl::Api& gl, const reference::cubemap::SphereView& view) {
+    gl.MatrixMode(GL_PROJECTION);
+    gl.LoadIdentity();
+    gl.Ortho(-view.half, view.half, -view.half, view.half, 0.25, 20);
+    gl.MatrixMode(GL_MODELVIEW);
+    const glm::mat4 mv(view.modelview);
+    gl.LoadMatrixf(glm::value_ptr(mv));
+}
+
+void drawSphereMesh(const gl::Api& gl, const reference::cubemap::SphereMesh& mesh,
+                    std::span<const std::array<int, 3>> drawn, double normalScale) {
+    gl.Begin(GL_TRIANGLES);
+    for (const auto& tri : drawn)
+        for (int k : tri) {
+            const glm::dvec3 n = mesh.normals[k] * normalScale;
+            const glm::dvec3 p = mesh.positions[k];
+            gl.Normal3f(float(n.x), float(n.y), float(n.z));
+            gl.Vertex3f(float(p.x), float(p.y), float(p.z));
+        }
+    gl.End();
+}
+
+}  // namespace glassay::cases::cubemap

@@ -1,0 +1,262 @@
+// Perspective-correct interpolation of what DOT3 bump mapping feeds the combiners: a quad
+// receding from the eye (clip w 1 at its near edge, 4 at its far edge) through a real Frustum
+// projection. The left quad shows its primary color (REPLACE(PRIMARY_COLOR)), the right quad its
+// texture (REPLACE(TEXTURE), NEAREST), so a wrong color and a wrong texture coordinate are told
+// apart. glspec21 3.5.1 equation 3.8 divides every datum by the vertex's clip w; appendix J.5:
+// from 2.1 on this holds for all fragment attributes except depth. Before 2.1 the GL let
+// PERSPECTIVE_CORRECTION_HINT trade it for interpolation linear in window coordinates, so on such
+// a context either reading passes and the one taken is reported as a choice.
+#include <fmt/format.h>
+
+#include "cases/dot3/combine_gl.hpp"
+#include "cases/dot3/groups.hpp"
+#include "cases/dot3/judge.hpp"
+#include "cases/dot3/lattice_textures.hpp"
+#include "cases/dot3/requirements.hpp"
+#include "reference/dot3/expectation.hpp"
+#include "reference/dot3/normal_map.hpp"
+#include "reference/dot3/scene.hpp"
+
+namespace glassay::cases {
+
+namespace {
+
+using namespace dot3;
+
+// Frustum(-0.5, 0.5, -0.5, 0.5, 0.5, 16): x_clip = x_eye, y_clip = y_eye, w_clip = -z_eye, all
+// exact in floating point. The eye coordinates are chosen so that every vertex lands on a whole
+// window pixel (x_eye = ndc * w with ndc dyadic for power-of-two framebuffers; otherwise within a
+// float rounding, far below the rasterizer's subpixel grid): no subpixel snapping moves a vertex
+// away from where the reference puts it.
+constexpr double kNear = 0.5, kFar = 16.0, kFarW = 4.0;
+
+struct PerspectiveQuad {
+    ref::Mesh mesh;  // window positions, clip w, colors, texture coordinates
+    std::vector<std::array<float, 4>> eye;
+};
+
+// The quad over window columns [x0, x0 + pw): its near edge at the bottom, the far edge narrower
+// at the top, as a floor seen from above it.
+PerspectiveQuad quad(int x0, int pw, int w, int h) {
+    PerspectiveQuad q;
+    const int yb = static_cast<int>(std::lround(0.06 * h)),
+              yt = static_cast<int>(std::lround(0.94 * h));
+    const int xs[4] = {x0 + static_cast<int>(std::lround(0.04 * pw)),
+                       x0 + static_cast<int>(std::lround(0.96 * pw)),
+                       x0 + static_cast<int>(std::lround(0.30 * pw)),
+                       x0 + static_cast<int>(std::lround(0.70 * pw))};
+    const int ys[4] = {yb, yb, yt, yt};
+    const double ws[4] = {1, 1, kFarW, kFarW};
+    // Order as gridMesh: (0,0), (1,0), (0,1), (1,1); triangles (0, 1, 3) and (0, 3, 2).
+    q.mesh.colors = {{255, 16, 0, 255}, {0, 255, 32, 64}, {24, 0, 255, 160}, {255, 240, 8, 0}};
+    q.mesh.texcoords = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}};
+    q.mesh.triangles = {{0, 1, 3}, {0, 3, 2}};
+    for (int v = 0; v < 4; ++v) {
+        q.mesh.positions.push_back({static_cast<double>(xs[v]), static_cast<double>(ys[v])});
+        q.mesh.clipW.push_back(ws[v]);
+        const double nx = 2.0 * xs[v] / w - 1.0, ny = 2.0 * ys[v] / h - 1.0;
+        q.eye.push_back({static_cast<float>(nx * ws[v]), static_cast<float>(ny * ws[v]),
+                         static_cast<float>(-ws[v]), 1.f});
+    }
+    return q;
+}
+
+// The texels NEAREST may pick for interpolated coordinates (s, t) with their bounds.
+ref::ColorInterval texelsAt(const analysis::Image8& tex, const std::array<ref::Interval, 3>& st) {
+    ref::ColorInterval out{};
+    bool first = true;
+    for (int ty : ref::nearestTexels(st[1], tex.height))
+        for (int tx : ref::nearestTexels(st[0], tex.width))
+            for (int c = 0; c < 4; ++c) {
+                const auto v = ref::Interval::byte(tex.at(tx, ty, c));
+                out[c] = first ? v : ref::hull(out[c], v);
+                if (c == 3) first = false;
+            }
+    return out;
+}
+
+void frustumProjection(const gl::Api& gl, int w, int h) {
+    gl.Viewport(0, 0, w, h);
+    gl.MatrixMode(GL_PROJECTION);
+    gl.LoadIdentity();
+    gl.Frustum(-kNear, kNear, -kNear, kNear, kNear, kFar);
+    gl.MatrixMode(GL_MODELVIEW);
+    gl.LoadIdentity();
+}
+
+ref::Stage replaceOf(ref::Source src) {
+    ref::Stage s;
+    s.rgb = s.alpha = ref::Function::Replace;
+    s.rgbArgs[0] = {src, ref::Operand::SrcColor};
+    s.alphaArgs[0] = {src, ref::Operand::SrcAlpha};
+    return s;
+}
+
+Verdict perspectiveCase(CaseContext& ctx) {
+    const auto& gl = ctx.gl;
+    const int w = ctx.width(), h = ctx.height();
+    const analysis::Image8 tex = byteLattice(7);
+    const PerspectiveQuad quads[2] = {quad(0, w / 2, w, h), quad(w / 2, w - w / 2, w, h)};
+    const std::vector<ref::Stage> chains[2] = {{replaceOf(ref::Source::PrimaryColor)},
+                                               {replaceOf(ref::Source::Texture)}};
+
+    analysis::Image8 actual;
+    {
+        auto t = ctx.phase(Phase::Render);
+        frustumProjection(gl, w, h);
+        gl::Texture t0 = bindTexture(gl, 0, tex);
+        for (int k = 0; k < 2; ++k) {
+            applyStage(gl, 0, chains[k][0]);
+            drawMesh(gl, quads[k].mesh, {{true, {}}}, quads[k].eye);
+        }
+        actual = ctx.readColor();
+    }
+    auto boundsFor = [&](ref::Interpolation how) {
+        return ref::expectChain(
+            w, h,
+            [&](int x, int y) {
+                ref::PixelSetup p;
+                const int k = x < w / 2 ? 0 : 1;
+                const auto all = ref::locateAll(quads[k].mesh, x, y);
+                if (all.empty()) return p;
+                p.stages = &chains[k];
+                p.fragment.primary = *ref::primaryColorAt(quads[k].mesh, x, y, false, how);
+                p.fragment.textures[0] =
+                    texelsAt(tex, ref::interpolatedTexcoord(quads[k].mesh, all[0], how));
+                for (std::size_t i = 1; i < all.size(); ++i) {
+                    const auto other =
+                        texelsAt(tex, ref::interpolatedTexcoord(quads[k].mesh, all[i], how));
+                    for (int c = 0; c < 4; ++c)
+                        p.fragment.textures[0][c] = ref::hull(p.fragment.textures[0][c], other[c]);
+                }
+                return p;
+            },
+            {});
+    };
+    analysis::dot3::ByteBounds correct, linear;
+    {
+        auto t = ctx.phase(Phase::Reference);
+        correct = boundsFor(ref::Interpolation::PerspectiveCorrect);
+        linear = boundsFor(ref::Interpolation::ScreenLinear);
+    }
+    // Before GL 2.1 the screen-linear reading is allowed too (see the top of the file).
+    const bool linearAllowed = !ctx.glInfo.atLeast(2, 1);
+    bool useLinear = false;
+    if (linearAllowed) {
+        auto t = ctx.phase(Phase::Analysis);
+        useLinear = analysis::dot3::checkBounds(actual, linear).failing <
+                    analysis::dot3::checkBounds(actual, correct).failing;
+    }
+    Judgement j;
+    j.rule = linearAllowed
+                 ? "under a perspective projection the primary color (left quad) and texture "
+                   "coordinates (right quad) interpolate per equation 3.8 or, before GL 2.1, "
+                   "linearly in window coordinates"
+                 : "under a perspective projection the primary color (left quad) and the texture "
+                   "coordinates (right quad) interpolate perspective-correctly";
+    j.section =
+        "glspec21 3.5.1 equation 3.8 (each datum divided by its vertex's clip w); appendix J.5 "
+        "(required for all attributes but depth from 2.1); 3.8.8 (NEAREST)";
+    j.drawnAt = [&](int x, int) {
+        return x < w / 2 ? std::string("left quad, REPLACE(PRIMARY_COLOR): the interpolated color")
+                         : std::string(
+                               "right quad, REPLACE(TEXTURE): the texel at the "
+                               "interpolated texture coordinates");
+    };
+    Verdict v = judge(ctx, actual, useLinear ? linear : correct, j);
+    // How many pixels tell the two readings apart: the case's power to see the difference.
+    v.metrics["pixels_where_screen_linear_is_outside"] = static_cast<double>(
+        analysis::dot3::checkBounds(analysis::dot3::exactImage(linear), correct).failing);
+    if (linearAllowed)
+        v.info["choice.color_interpolation"] =
+            useLinear ? "linear in window coordinates (allowed before GL 2.1)"
+                      : "perspective-correct (equation 3.8)";
+    return v;
+}
+
+// The seed's two stages on the receding quad: per-vertex light vectors (the tilted quad's, light
+// at one position on its circle), normal map and base texture, all perspective-correct.
+Verdict perspectivePipeline(CaseContext& ctx) {
+    const auto& gl = ctx.gl;
+    const int w = ctx.width(), h = ctx.height();
+    constexpr int kTextureSize = 64;
+    const analysis::Image8 normals =
+        ref::normalMapFromHeights(ref::bumpyHeights(kTextureSize, kTextureSize), 0.3);
+    const analysis::Image8 base = ref::checkerBase(kTextureSize, kTextureSize, 4);
+    PerspectiveQuad q = quad(0, w, w, h);
+    const ref::BumpScene scene = ref::tiltedQuad();
+    q.mesh.colors = ref::vertexLightColors(scene, ref::circlingLight(scene, 0.9), 1);
+    ref::Stage bump;
+    bump.rgb = ref::Function::Dot3Rgb;
+    bump.rgbArgs[0] = {ref::Source::PrimaryColor, ref::Operand::SrcColor};
+    bump.rgbArgs[1] = {ref::Source::Texture, ref::Operand::SrcColor};
+    bump.alpha = ref::Function::Replace;
+    bump.alphaArgs[0] = {ref::Source::PrimaryColor, ref::Operand::SrcAlpha};
+    const std::vector<ref::Stage> stages = {bump,
+                                            ref::Stage{}};  // then MODULATE(TEXTURE, PREVIOUS)
+
+    analysis::Image8 actual;
+    {
+        auto t = ctx.phase(Phase::Render);
+        frustumProjection(gl, w, h);
+        gl::Texture t0 = bindTexture(gl, 0, normals), t1 = bindTexture(gl, 1, base);
+        applyStage(gl, 0, stages[0]);
+        applyStage(gl, 1, stages[1]);
+        drawMesh(gl, q.mesh, {{true, {}}, {true, {}}}, q.eye);
+        actual = ctx.readColor();
+    }
+    analysis::dot3::ByteBounds bounds;
+    {
+        auto t = ctx.phase(Phase::Reference);
+        bounds = ref::expectChain(
+            w, h,
+            [&](int x, int y) {
+                ref::PixelSetup p;
+                const auto all = ref::locateAll(q.mesh, x, y);
+                if (all.empty()) return p;
+                p.stages = &stages;
+                p.fragment.primary = *ref::primaryColorAt(q.mesh, x, y, false);
+                for (int u = 0; u < 2; ++u) {
+                    const analysis::Image8& tex = u ? base : normals;
+                    p.fragment.textures[u] =
+                        texelsAt(tex, ref::interpolatedTexcoord(q.mesh, all[0]));
+                    for (std::size_t i = 1; i < all.size(); ++i) {
+                        const auto other = texelsAt(tex, ref::interpolatedTexcoord(q.mesh, all[i]));
+                        for (int c = 0; c < 4; ++c)
+                            p.fragment.textures[u][c] =
+                                ref::hull(p.fragment.textures[u][c], other[c]);
+                    }
+                }
+                return p;
+            },
+            {});
+    }
+    Judgement j;
+    j.rule =
+        "bump mapping of a receding quad under Frustum (stage 0 DOT3_RGB(PRIMARY_COLOR light "
+        "vector, TEXTURE normal map), stage 1 MODULATE(TEXTURE base, PREVIOUS)), light vectors "
+        "and texture coordinates interpolated perspective-correctly";
+    j.section =
+        "glspec21 3.5.1 equation 3.8 and appendix J.5; 3.8.13 tables 3.23-3.24 (DOT3_RGB, "
+        "MODULATE, PREVIOUS)";
+    return judge(ctx, actual, bounds, j);
+}
+
+}  // namespace
+
+void addDot3Perspective(Registry& r) {
+    r.add({"dot3.pipeline.perspective_quad",
+           "Two-stage DOT3 bump mapping of a quad receding under Frustum: light vectors and both "
+           "units' texture coordinates perspective-correct, per pixel",
+           // GL 2.1: before it the light vectors could interpolate linearly in window coordinates
+           // (dot3.interpolation.perspective accepts and reports that on older contexts).
+           {{{2, 1}, {}}}},
+          [](CaseContext& ctx) { return perspectivePipeline(ctx); });
+    r.add({"dot3.interpolation.perspective",
+           "A quad receding under Frustum: primary color and texture coordinates interpolated "
+           "perspective-correctly (equation 3.8), per pixel",
+           combineDot3Requirements()},
+          [](CaseContext& ctx) { return perspectiveCase(ctx); });
+}
+
+}  // namespace glassay::cases

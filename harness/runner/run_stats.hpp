@@ -1,0 +1,48 @@
+#pragma once
+// Where a run's time goes outside the cases' own phases: worker start-up, the harness's work
+// around each case body, and the runner's bookkeeping. `glassay bench` reads it; `glassay run`
+// passes none and pays nothing for it.
+#include <string>
+#include <vector>
+
+#include "harness/runner/execute_case.hpp"
+
+namespace glassay::runner {
+
+// How workers come to life. Fork: a copy of the runner, which has every library loaded and
+// relocated already, calls the worker loop directly. Exec: the copy re-executes this binary
+// (`glassay worker ...`), paying dynamic linking and static initialisation again.
+enum class WorkerSpawn { Fork, Exec };
+
+struct WorkerStartup {
+    bool probe = false;        // the first worker, which describes the context before cases run
+    double launch_s = 0;       // fork (and exec) as the runner sees it
+    double to_main_s = 0;      // launch to the worker loop's first line: exec, dynamic linking,
+                               // static initialisers, argument parsing
+    double backend_s = 0;      // backend::open in the worker (OSMesa or the EGL display)
+    double first_reply_s = 0;  // launch to its first answer, whatever it was
+};
+
+struct CaseCost {
+    std::string id;
+    int attempt = 1;
+    double roundtrip_s = 0;    // the runner sent "run <id>" until it had parsed the result
+    double to_worker_s = 0;    // of which: sent until the worker had read the command
+    double to_runner_s = 0;    // the worker wrote its answer until the runner had parsed it
+    HarnessTiming harness;     // the worker's split of the time around the case body
+    double finished_at_s = 0;  // since the run started
+};
+
+struct RunStats {
+    WorkerSpawn spawn = WorkerSpawn::Fork;
+    double probe_s = 0;  // the first worker started, made a context and described it
+    std::vector<WorkerStartup> workers;
+    std::vector<CaseCost> cases;
+    double results_json_s = 0;  // results.json, rewritten after every finished case
+    int results_json_writes = 0;
+    double final_reports_s = 0;   // failures.txt, index.html and junit.xml at the end
+    double wall_s = 0;            // runSuite from start to return
+    long worker_max_rss_kib = 0;  // the largest peak resident set of this run's workers
+};
+
+}  // namespace glassay::runner
