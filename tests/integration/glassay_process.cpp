@@ -77,6 +77,18 @@ nlohmann::json readJson(const std::filesystem::path& file) {
     return nlohmann::json::parse(readText(file));
 }
 
+nlohmann::json runForResults(const std::string& dirName, const std::vector<std::string>& args,
+                             const Env& env) {
+    const auto dir = freshDir(dirName);
+    std::vector<std::string> all = {"run", "--out", dir.string()};
+    all.insert(all.end(), args.begin(), args.end());
+    const Finished f = runGlassay(all, env);
+    if (f.exitCode != 0 && f.exitCode != 1)
+        throw std::runtime_error("glassay run exited " + std::to_string(f.exitCode) +
+                                 " without a verdict: " + f.out + f.err);
+    return readJson(dir / "results.json");
+}
+
 nlohmann::json findCase(const nlohmann::json& results, const std::string& id) {
     for (const auto& c : results["cases"])
         if (c["id"] == id) return c;

@@ -41,6 +41,10 @@ Env withFaults(const std::string& faults);
 std::filesystem::path freshDir(const std::string& name);
 
 nlohmann::json readJson(const std::filesystem::path& file);
+// `glassay run --out DIR ARGS...` into freshDir(dirName), to its end, and its results.json. A
+// run that gives no verdict (exit status other than 0 or 1) throws, naming its status and stderr.
+nlohmann::json runForResults(const std::string& dirName, const std::vector<std::string>& args,
+                             const Env& env = {});
 std::string readText(const std::filesystem::path& file);
 // The case of that id in results.json, or null.
 nlohmann::json findCase(const nlohmann::json& results, const std::string& id);

@@ -57,12 +57,9 @@ const FaultCase kFaults[] = {
 
 std::vector<std::string> run(const std::string& name, const std::vector<std::string>& filters,
                              const Env& env, nlohmann::json* out = nullptr) {
-    const auto dir = freshDir(name);
-    std::vector<std::string> args = {"run", "--out", dir.string(), "--jobs", "2", "--retries", "0"};
+    std::vector<std::string> args = {"--jobs", "2", "--retries", "0"};
     for (const auto& f : filters) args.insert(args.end(), {"--filter", f});
-    const Finished f = runGlassay(args, env);
-    EXPECT_TRUE(f.exitCode == 0 || f.exitCode == 1) << f.out << f.err;
-    const auto j = readJson(dir / "results.json");
+    const auto j = runForResults(name, args, env);
     if (out) *out = j;
     std::vector<std::string> notPassing;
     for (const auto& c : j["cases"])

@@ -95,12 +95,8 @@ std::vector<std::string> filters(const std::vector<std::string>& ids) {
 // `jobs`: one worker for a handful of cases (each worker pays for a context and shader compiles).
 nlohmann::json run(const std::string& name, std::vector<std::string> args, const Env& env,
                    const char* jobs = "2") {
-    const auto dir = freshDir(name);
-    std::vector<std::string> all = {"run", "--out", dir.string(), "--jobs", jobs};
-    all.insert(all.end(), args.begin(), args.end());
-    const Finished f = runGlassay(all, env);
-    EXPECT_TRUE(f.exitCode == 0 || f.exitCode == 1) << f.out << f.err;
-    return readJson(dir / "results.json");
+    args.insert(args.begin(), {"--jobs", jobs});
+    return runForResults(name, args, env);
 }
 
 class StencilFault : public ::testing::TestWithParam<FaultProof> {};
