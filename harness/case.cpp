@@ -25,12 +25,33 @@ void PhaseScope::charge(Clock::time_point now) {
     start_ = now;
 }
 
+std::string_view toString(ImagePolicy p) {
+    switch (p) {
+        case ImagePolicy::All:
+            return "all";
+        case ImagePolicy::Failing:
+            return "failing";
+        case ImagePolicy::None:
+            return "none";
+    }
+    return "all";
+}
+
+std::optional<ImagePolicy> imagePolicyFromString(std::string_view s) {
+    for (ImagePolicy p : {ImagePolicy::All, ImagePolicy::Failing, ImagePolicy::None})
+        if (toString(p) == s) return p;
+    return std::nullopt;
+}
+
 CaseContext::CaseContext(const gl::Api& api, const gl::Info& info, int width, int height,
-                         std::string artifactDir, std::string artifactPrefix)
+                         std::string artifactDir, std::string artifactPrefix, ImagePolicy images,
+                         ReferenceMemo* memo)
     : gl(api),
       glInfo(info),
       width_(width),
       height_(height),
+      images_(images),
+      memo_(memo),
       artifactDir_(std::move(artifactDir)),
       artifactPrefix_(std::move(artifactPrefix)) {}
 
@@ -50,6 +71,9 @@ void CaseContext::addTime(Phase p, double s) {
             break;
         case Phase::Analysis:
             timing_.analysis_s += s;
+            break;
+        case Phase::Artifacts:
+            timing_.artifacts_s += s;
             break;
     }
 }
@@ -71,12 +95,34 @@ analysis::Image8 CaseContext::readStencil() {
 }
 
 void CaseContext::savePng(const std::string& name, const analysis::Image8& img) {
+    auto t = phase(Phase::Artifacts);
+    if (images_ == ImagePolicy::All) writePng(name, img);
+    if (images_ == ImagePolicy::Failing) heldPng_.emplace_back(name, img);
+}
+
+void CaseContext::saveExr(const std::string& name, const analysis::ImageF& img) {
+    auto t = phase(Phase::Artifacts);
+    if (images_ == ImagePolicy::All) writeExr(name, img);
+    if (images_ == ImagePolicy::Failing) heldExr_.emplace_back(name, img);
+}
+
+void CaseContext::keepHeldImages(Status verdict) {
+    auto t = phase(Phase::Artifacts);
+    if (verdict != Status::Pass) {
+        for (const auto& [name, img] : heldPng_) writePng(name, img);
+        for (const auto& [name, img] : heldExr_) writeExr(name, img);
+    }
+    heldPng_.clear();
+    heldExr_.clear();
+}
+
+void CaseContext::writePng(const std::string& name, const analysis::Image8& img) {
     std::filesystem::create_directories(artifactDir_);
     reports::writePng(std::filesystem::path(artifactDir_) / (name + ".png"), img);
     artifacts_[name] = artifactPrefix_ + "/" + name + ".png";
 }
 
-void CaseContext::saveExr(const std::string& name, const analysis::ImageF& img) {
+void CaseContext::writeExr(const std::string& name, const analysis::ImageF& img) {
     std::filesystem::create_directories(artifactDir_);
     reports::writeExr(std::filesystem::path(artifactDir_) / (name + ".exr"), img);
     artifacts_[name] = artifactPrefix_ + "/" + name + ".exr";

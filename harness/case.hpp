@@ -4,12 +4,15 @@
 #include <chrono>
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "analysis/image.hpp"
 #include "harness/gl/api.hpp"
 #include "harness/gl/info.hpp"
+#include "harness/reference_memo.hpp"
 #include "reports/results.hpp"
 
 namespace glassay {
@@ -53,7 +56,15 @@ struct Verdict {
     }
 };
 
-enum class Phase { Setup, Render, Readback, Reference, Analysis };
+// Artifacts: encoding and writing images (savePng, saveExr), which open this phase themselves.
+enum class Phase { Setup, Render, Readback, Reference, Analysis, Artifacts };
+
+// Which cases keep their images. Failing holds a case's images in memory until its verdict and
+// writes them only when it does not pass: a CI gate that looks only at failures skips the
+// encoding, which costs more than drawing them (docs/benchmark.md).
+enum class ImagePolicy { All, Failing, None };
+std::string_view toString(ImagePolicy p);
+std::optional<ImagePolicy> imagePolicyFromString(std::string_view s);
 
 class CaseContext;
 
@@ -82,7 +93,8 @@ class PhaseScope {
 class CaseContext {
   public:
     CaseContext(const gl::Api& api, const gl::Info& info, int width, int height,
-                std::string artifactDir, std::string artifactPrefix);
+                std::string artifactDir, std::string artifactPrefix,
+                ImagePolicy images = ImagePolicy::All, ReferenceMemo* memo = nullptr);
 
     const gl::Api& gl;
     const gl::Info& glInfo;
@@ -91,13 +103,19 @@ class CaseContext {
 
     PhaseScope phase(Phase p) { return PhaseScope(*this, p); }
 
+    // Reference results shared with the other cases this worker runs (see reference_memo.hpp).
+    ReferenceMemo& memo() { return memo_ ? *memo_ : ownMemo_; }
+
     // Read the bound framebuffer: RGBA8 color, or the stencil index as one 8-bit channel.
     analysis::Image8 readColor();
     analysis::Image8 readStencil();
 
-    // Artifacts land in the report as cases/<id>/<name>.png or .exr.
+    // Artifacts land in the report as cases/<id>/<name>.png or .exr, now or (ImagePolicy::Failing)
+    // when keepHeldImages is called.
     void savePng(const std::string& name, const analysis::Image8& img);
     void saveExr(const std::string& name, const analysis::ImageF& img);
+    // Writes the images held back by ImagePolicy::Failing when `verdict` is not a pass.
+    void keepHeldImages(Status verdict);
 
     const reports::Timing& timing() const { return timing_; }
     const std::map<std::string, std::string>& artifacts() const { return artifacts_; }
@@ -106,8 +124,16 @@ class CaseContext {
     friend class PhaseScope;
     void addTime(Phase p, double seconds);
 
+    void writePng(const std::string& name, const analysis::Image8& img);
+    void writeExr(const std::string& name, const analysis::ImageF& img);
+
     std::vector<PhaseScope*> openPhases_;  // innermost last
     int width_, height_;
+    ImagePolicy images_;
+    ReferenceMemo* memo_;
+    ReferenceMemo ownMemo_{false};  // without a worker's memo: nothing outlives the case
+    std::vector<std::pair<std::string, analysis::Image8>> heldPng_;
+    std::vector<std::pair<std::string, analysis::ImageF>> heldExr_;
     std::string artifactDir_;     // absolute directory for this case's files
     std::string artifactPrefix_;  // the same directory relative to the report root
     reports::Timing timing_;

@@ -90,6 +90,9 @@ void appendSummary(std::string& out, const RunResults& r,
     appendFact(out, "Backend", r.environment.backend);
     appendFact(out, "Renderer", r.environment.gl_renderer);
     appendFact(out, "GL version", r.environment.gl_version);
+    if (r.images == "failing")
+        appendFact(out, "Images", "kept for the cases that did not pass (--images failing)");
+    if (r.images == "none") appendFact(out, "Images", "none kept (--images none)");
     out += "</dl>\n";
 
     std::string failing;

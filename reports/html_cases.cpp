@@ -29,9 +29,10 @@ void appendTable(std::string& out, std::string_view caption, const Map& rows, Fo
 void appendTiming(std::string& out, const Timing& t) {
     fmt::format_to(std::back_inserter(out),
                    "<p class=\"timing\">Timing: setup {} &middot; render {} &middot; readback {} "
-                   "&middot; reference {} &middot; analysis {}</p>\n",
+                   "&middot; reference {} &middot; analysis {} &middot; images {}</p>\n",
                    formatSeconds(t.setup_s), formatSeconds(t.render_s), formatSeconds(t.readback_s),
-                   formatSeconds(t.reference_s), formatSeconds(t.analysis_s));
+                   formatSeconds(t.reference_s), formatSeconds(t.analysis_s),
+                   formatSeconds(t.artifacts_s));
 }
 
 void appendArtifacts(std::string& out, const CaseResult& c, const std::filesystem::path& dir) {

@@ -73,6 +73,10 @@ void writePng(const std::filesystem::path& path, const analysis::Image8& img) {
     // compression was most of the time a case spends outside GL (docs/benchmark.md); the files
     // are lossless either way and only somewhat larger.
     spec.attribute("png:compressionLevel", 1);
+    // One row filter, "Up" (0x20, PNG_FILTER_UP), instead of libpng's per-row trial of all five:
+    // on the suite's images that trial cost more than the compression, and with Up the files
+    // are about 5 % larger (docs/benchmark.md).
+    spec.attribute("png:filter", 0x20);
     const std::vector<std::uint8_t> topFirst = rowsFlipped(img);
     if (!out->open(path.string(), spec) ||
         !out->write_image(OIIO::TypeDesc::UINT8, topFirst.data()))

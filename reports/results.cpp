@@ -138,7 +138,8 @@ json toJson(const CaseResult& c) {
           {"render_s", finiteOrNull(c.timing.render_s)},
           {"readback_s", finiteOrNull(c.timing.readback_s)},
           {"reference_s", finiteOrNull(c.timing.reference_s)},
-          {"analysis_s", finiteOrNull(c.timing.analysis_s)}}},
+          {"analysis_s", finiteOrNull(c.timing.analysis_s)},
+          {"artifacts_s", finiteOrNull(c.timing.artifacts_s)}}},
         {"metrics", std::move(metrics)},
         {"info", stringMapToJson(c.info)},
         {"plots", plotsToJson(c.plots)},
@@ -175,9 +176,9 @@ json toJson(const RunResults& r) {
     json cases = json::array();
     for (const CaseResult& c : r.cases) cases.push_back(toJson(c));
     return {
-        {"schema", kResultsSchema},      {"environment", toJson(r.environment)},
-        {"summary", std::move(summary)}, {"gate", r.gate.is_object() ? r.gate : json::object()},
-        {"cases", std::move(cases)},
+        {"schema", kResultsSchema},        {"environment", toJson(r.environment)},
+        {"summary", std::move(summary)},   {"gate", r.gate.is_object() ? r.gate : json::object()},
+        {"images", toValidUtf8(r.images)}, {"cases", std::move(cases)},
     };
 }
 
@@ -338,6 +339,9 @@ CaseResult parseCase(const json& j, const std::string& path) {
     c.timing.readback_s = numberField(timing, "readback_s", timingPath);
     c.timing.reference_s = numberField(timing, "reference_s", timingPath);
     c.timing.analysis_s = numberField(timing, "analysis_s", timingPath);
+    // Added after the first reports: older results.json files lack it.
+    if (timing.contains("artifacts_s"))
+        c.timing.artifacts_s = numberField(timing, "artifacts_s", timingPath);
 
     const std::string metricsPath = join(path, "metrics");
     for (const auto& [name, value] : objectField(j, "metrics", path).items())
@@ -418,6 +422,12 @@ RunResults resultsFromJson(const json& j) {
     // The summary is derived from the cases, so its stored counts are not read back.
     objectField(j, "summary", "");
     if (j.contains("gate")) r.gate = objectField(j, "gate", "");
+    if (j.contains("images")) {
+        r.images = stringField(j, "images", "");
+        if (r.images != "all" && r.images != "failing" && r.images != "none")
+            fail("images", fmt::format("expected 'all', 'failing' or 'none', got '{}'",
+                                       quoteForMessage(r.images)));
+    }
     const json& cases = member(j, "cases", "");
     if (!cases.is_array())
         fail("cases", fmt::format("expected an array, got {}", cases.type_name()));

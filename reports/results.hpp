@@ -48,6 +48,7 @@ bool isTimeMetric(std::string_view name);
 
 struct Timing {
     double setup_s = 0, render_s = 0, readback_s = 0, reference_s = 0, analysis_s = 0;
+    double artifacts_s = 0;  // encoding and writing the case's images (PNG, EXR)
 };
 
 // One run of a case in a worker process; a case retried after an unexpected failure has several.
@@ -101,6 +102,8 @@ struct RunResults {
     // How the gate was set up, when it was: {"baseline": path, "skips": path, "flakes": path,
     // "retries": n, "shard": "K/N", "stale": ["file:line id", ...]}; an empty object otherwise.
     nlohmann::json gate = nlohmann::json::object();
+    // Which cases kept their images: "all", "failing" (every case that did not pass) or "none".
+    std::string images = "all";
 
     std::map<Status, int> summary() const;  // every status present, zero where none
 };

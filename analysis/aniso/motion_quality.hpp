@@ -35,4 +35,14 @@ std::vector<MotionQuality> motionQuality(const std::vector<Image8>& frames,
                                          const std::vector<ImageF>& ideals, const Image<int>& band,
                                          int bandCount);
 
+// Several bandings of the same pixels (the bands of a case and their pooled union, say) in one
+// pass over the frames: one result per banding, each as motionQuality gives it alone.
+struct Banding {
+    const Image<int>* band;
+    int bandCount;
+};
+std::vector<std::vector<MotionQuality>> motionQuality(const std::vector<Image8>& frames,
+                                                      const std::vector<ImageF>& ideals,
+                                                      const std::vector<Banding>& bandings);
+
 }  // namespace glassay::analysis::aniso

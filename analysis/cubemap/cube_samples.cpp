@@ -4,9 +4,9 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
-#include <functional>
 #include <set>
 #include <tuple>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -40,7 +40,8 @@ struct Tally {
     };
     std::map<K, Entry> byKey;
     std::size_t total = 0;
-    void add(const K& k, int x, int y, const std::function<std::string()>& detail) {
+    template <class Detail>
+    void add(const K& k, int x, int y, Detail detail) {
         Entry& e = byKey[k];
         if (e.count++ == 0) e.x = x, e.y = y, e.detail = detail();
         ++total;
@@ -84,7 +85,14 @@ CubeSampleCheck checkCubeSamples(const analysis::Image8& actual,
     Tally<std::tuple<int, std::string>> wrongTexel;  // (face, hint)
     Tally<std::pair<int, int>> wrongLevel;           // (got, expected)
     Tally<int> empty, invalid;
-    std::set<std::tuple<int, int, int, int>> seen;
+    // One bit per texel id the code can name (face, level, i, j): decodeTexel keeps each field
+    // in range.
+    constexpr int kIndices = rc::kMaxIndex + 1;
+    std::vector<bool> seen(size_t(6) * rc::kLevelsPerFace * kIndices * kIndices, false);
+    std::size_t distinct = 0;
+    // Pixels come in runs of one group: its face counts are looked up once per run.
+    int group = 0;
+    std::map<int, std::size_t>* faces = nullptr;
     for (int y = 0; y < h; ++y) {
         for (int x = 0; x < w; ++x) {
             const rc::PixelExpect& e = expected.at(x, y);
@@ -92,7 +100,11 @@ CubeSampleCheck checkCubeSamples(const analysis::Image8& actual,
             const rc::DecodedTexel d = rc::decodeTexel(&actual.at(x, y, 0));
             if (d.kind == rc::Decoded::Texel) {
                 paint(c.decodedFaces, x, y, kFaceColors[d.id.face]);
-                seen.insert({d.id.face, d.id.level, d.id.i, d.id.j});
+                const size_t bit =
+                    ((size_t(d.id.face) * rc::kLevelsPerFace + d.id.level) * kIndices + d.id.i) *
+                        kIndices +
+                    d.id.j;
+                if (!seen[bit]) seen[bit] = true, ++distinct;
             }
             if (d.kind == rc::Decoded::Invalid) paint(c.decodedFaces, x, y, {255, 0, 255});
             paint(c.expectedFaces, x, y,
@@ -100,7 +112,9 @@ CubeSampleCheck checkCubeSamples(const analysis::Image8& actual,
             if (e.mayBeEmpty && d.kind == rc::Decoded::Background) continue;
             ++c.checked;
             if (e.tie) ++c.ties;
-            c.groupFaces[e.group][d.kind == rc::Decoded::Texel ? d.id.face : -1]++;
+            if (!faces || e.group != group) faces = &c.groupFaces[e.group], group = e.group;
+            (*faces)[d.kind == rc::Decoded::Texel ? d.id.face : -1]++;
+            const rc::AllowedView allowed = expected.allowed(e);
             bool bad = true;
             if (d.kind == rc::Decoded::Background) {
                 empty.add(0, x, y, [] { return std::string(); });
@@ -111,16 +125,16 @@ CubeSampleCheck checkCubeSamples(const analysis::Image8& actual,
                 });
             } else if (d.id.level != e.level) {
                 wrongLevel.add({d.id.level, e.level}, x, y, [] { return std::string(); });
-            } else if (!e.allowed.allowsFace(d.id.face)) {
+            } else if (!allowed.allowsFace(d.id.face)) {
                 wrongFace.add({d.id.face, e.tableFace}, x, y, [&] {
-                    return fmt::format("direction ({:.4f},{:.4f},{:.4f})", e.direction.x,
-                                       e.direction.y, e.direction.z);
+                    const glm::dvec3 r = expected.sample(x, y).direction;
+                    return fmt::format("direction ({:.4f},{:.4f},{:.4f})", r.x, r.y, r.z);
                 });
-            } else if (!e.allowed.contains(d.id.face, d.id.i, d.id.j)) {
+            } else if (!allowed.contains(d.id.face, d.id.i, d.id.j)) {
                 const rc::TexelRange* r = nullptr;
-                for (int k = 0; k < e.allowed.count; ++k)
-                    if (e.allowed.faces[k].face == d.id.face) r = &e.allowed.faces[k];
-                const std::string hint = orientationHint(*r, d.id.i, d.id.j, e.size);
+                for (const rc::TexelRange& f : allowed.faces)
+                    if (f.face == d.id.face) r = &f;
+                const std::string hint = orientationHint(*r, d.id.i, d.id.j, expected.size(e));
                 wrongTexel.add({d.id.face, hint}, x, y, [&] {
                     return fmt::format("texel ({},{}) where i {}, j {} are allowed", d.id.i, d.id.j,
                                        range(r->iMin, r->iMax), range(r->jMin, r->jMax));
@@ -134,7 +148,7 @@ CubeSampleCheck checkCubeSamples(const analysis::Image8& actual,
             }
         }
     }
-    c.distinctTexels = seen.size();
+    c.distinctTexels = distinct;
     const std::size_t n = c.checked;
     struct Line {
         std::size_t count;

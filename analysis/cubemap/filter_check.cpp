@@ -4,13 +4,14 @@
 
 namespace glassay::analysis::cubemap {
 
-FilterCheck checkFilteredColors(const analysis::Image8& actual,
-                                const std::vector<AllowedColor>& allowed, double tolerance) {
-    FilterCheck out;
-    out.errorMap = analysis::Image8(actual.width, actual.height, 3, 0);
-    for (int y = 0; y < actual.height; ++y)
+void checkFilteredRows(const analysis::Image8& actual, int y0, int y1,
+                       std::span<const AllowedColor> allowed, double tolerance, FilterCheck& out) {
+    if (out.errorMap.width != actual.width || out.errorMap.height != actual.height ||
+        out.errorMap.channels != 3)
+        out.errorMap = analysis::Image8(actual.width, actual.height, 3, 0);
+    for (int y = y0; y < y1; ++y)
         for (int x = 0; x < actual.width; ++x) {
-            const AllowedColor& a = allowed[size_t(y) * actual.width + x];
+            const AllowedColor& a = allowed[size_t(y - y0) * actual.width + x];
             if (a.kind == AllowedColor::Unchecked) continue;
             if (a.kind == AllowedColor::MayBeEmpty && actual.at(x, y, 3) < 128) continue;
             ++out.checked;
@@ -27,6 +28,12 @@ FilterCheck checkFilteredColors(const analysis::Image8& actual,
             out.errorMap.at(x, y, 0) = 255;
             out.errorMap.at(x, y, 1) = out.errorMap.at(x, y, 2) = 0;
         }
+}
+
+FilterCheck checkFilteredColors(const analysis::Image8& actual,
+                                const std::vector<AllowedColor>& allowed, double tolerance) {
+    FilterCheck out;
+    checkFilteredRows(actual, 0, actual.height, allowed, tolerance, out);
     return out;
 }
 

@@ -3,6 +3,7 @@
 // edge-filtering cases, where LINEAR blends texels and no single texel can be decoded.
 #include <array>
 #include <cstddef>
+#include <span>
 #include <vector>
 
 #include "analysis/image.hpp"
@@ -25,5 +26,11 @@ struct FilterCheck {
 // pixel also passes as background (alpha below one half: the harness clears to 0).
 FilterCheck checkFilteredColors(const analysis::Image8& actual,
                                 const std::vector<AllowedColor>& allowed, double tolerance);
+
+// The same for rows [y0, y1) only, `allowed` holding those rows (row y0 first), added to
+// `check`: a caller that makes the intervals a band of rows at a time calls this per band, from
+// the bottom row up, and needs no interval buffer the size of the drawing.
+void checkFilteredRows(const analysis::Image8& actual, int y0, int y1,
+                       std::span<const AllowedColor> allowed, double tolerance, FilterCheck& check);
 
 }  // namespace glassay::analysis::cubemap

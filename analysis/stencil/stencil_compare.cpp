@@ -38,27 +38,36 @@ std::string describe(const MaskedDiff& d) {
 }
 
 Image8 falseColor(const Image8& stencil, const Image8* excluded) {
+    // One colour per stencil value, and the two greys of the excluded checkerboard, computed
+    // once: per pixel only a look-up remains.
+    auto to8 = [](double c) { return static_cast<std::uint8_t>(std::lround(c * 255)); };
+    std::uint8_t palette[256][3] = {};
+    for (int v = 1; v < 256; ++v) {
+        double rgb[3] = {1, 1, 1};
+        if (v != 255) {
+            // Golden-angle hues keep neighbouring counts apart.
+            const double h = std::fmod(v * 0.618034, 1.0) * 6;
+            const int i = static_cast<int>(h);
+            const double f = h - i;
+            const double table[6][3] = {{1, f, 0},     {1 - f, 1, 0}, {0, 1, f},
+                                        {0, 1 - f, 1}, {f, 0, 1},     {1, 0, 1 - f}};
+            for (int c = 0; c < 3; ++c) rgb[c] = 0.25 + 0.75 * table[i][c];
+        }
+        for (int c = 0; c < 3; ++c) palette[v][c] = to8(rgb[c]);
+    }
+    const std::uint8_t dark = to8(0.35), light = to8(0.55);
     Image8 out(stencil.width, stencil.height, 3);
     for (int y = 0; y < stencil.height; ++y) {
         for (int x = 0; x < stencil.width; ++x) {
-            const int v = stencil.at(x, y);
-            double rgb[3] = {0, 0, 0};
+            std::uint8_t* o = &out.at(x, y);
             if (excluded && excluded->at(x, y)) {
-                const double g = ((x / 4 + y / 4) % 2) ? 0.35 : 0.55;
-                rgb[0] = rgb[1] = rgb[2] = g;
-            } else if (v == 255) {
-                rgb[0] = rgb[1] = rgb[2] = 1;
-            } else if (v != 0) {
-                // Golden-angle hues keep neighbouring counts apart.
-                const double h = std::fmod(v * 0.618034, 1.0) * 6;
-                const int i = static_cast<int>(h);
-                const double f = h - i;
-                const double table[6][3] = {{1, f, 0},     {1 - f, 1, 0}, {0, 1, f},
-                                            {0, 1 - f, 1}, {f, 0, 1},     {1, 0, 1 - f}};
-                for (int c = 0; c < 3; ++c) rgb[c] = 0.25 + 0.75 * table[i][c];
+                o[0] = o[1] = o[2] = ((x / 4 + y / 4) % 2) ? dark : light;
+            } else {
+                const std::uint8_t* c = palette[stencil.at(x, y)];
+                o[0] = c[0];
+                o[1] = c[1];
+                o[2] = c[2];
             }
-            for (int c = 0; c < 3; ++c)
-                out.at(x, y, c) = static_cast<std::uint8_t>(std::lround(rgb[c] * 255));
         }
     }
     return out;

@@ -31,12 +31,13 @@ FilterExpectation filterExpectation(const ref::MipChain& tex, const ref::Samplin
         if (!b) continue;
         const ref::LambdaRange lambda = ref::lambdaRange(b->map, lambdaSlack);
         const double rho = std::max(glm::length(b->map.dx), glm::length(b->map.dy));
+        const double lambdaExact = std::log2(rho);
         for (int x = 0; x < width; ++x) {
             const glm::dvec2 uv = b->map.at(x + 0.5, y + 0.5);
             const double s = uv.x / baseWidth, t = uv.y / baseHeight;
             const ref::ValueRange r = ref::filterRange(
                 tex, sampling, s, t, coordinateError(uv.x, uv.y, baseWidth), lambda.lo, lambda.hi);
-            const auto exact = ref::filterExact(tex, sampling, s, t, std::log2(rho));
+            const auto exact = ref::filterExact(tex, sampling, s, t, lambdaExact);
             e.bounds.mask.at(x, y) = 255;
             for (int c = 0; c < 4; ++c) {
                 e.bounds.lo.at(x, y, c) = static_cast<std::uint8_t>(lowerBound(r.lo[c], stages));

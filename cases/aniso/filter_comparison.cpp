@@ -155,9 +155,13 @@ Verdict filterComparison(CaseContext& ctx) {
         }
         ms.push_back(fastest);
         v.metrics[run.name + "_render_ms"] = ms.back();
-        auto t = ctx.phase(Phase::Analysis);
-        q.push_back(aq::motionQuality(frames, ideals, band, kBands));
-        all.push_back(aq::motionQuality(frames, ideals, pooled, 1)[0]);
+        {
+            auto t = ctx.phase(Phase::Analysis);
+            // The bands and their pooled union in one pass over the frames.
+            const auto scored = aq::motionQuality(frames, ideals, {{&band, kBands}, {&pooled, 1}});
+            q.push_back(scored[0]);
+            all.push_back(scored[1][0]);
+        }
         for (int b = 0; b < kBands; ++b) {
             const auto& m = q.back()[b];
             const std::string k = fmt::format("{}_ratio{}", run.name, bandName(b));

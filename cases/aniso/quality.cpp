@@ -55,11 +55,6 @@ constexpr double kHelpsBar = 0.02;    // sharpness a higher level must add where
 // filter with another tap count makes, above nothing the readback can add to both alike).
 constexpr double kAlikeBar = 0.5;
 
-reference::aniso::IdealCache& idealCache() {
-    static reference::aniso::IdealCache cache;  // per process: cases in one worker share ideals
-    return cache;
-}
-
 // RMS of channel 0 between two renderings over the judged rows of every band.
 double rmsOver(const analysis::Image8& a, const analysis::Image8& b,
                const std::vector<Band>& bands) {
@@ -92,7 +87,18 @@ Verdict sharpness(CaseContext& ctx) {
         auto t = ctx.phase(Phase::Reference);
         std::vector<ref::IdealBand> ib;
         for (const Band& b : bands) ib.push_back({b.map, b.y0, b.y1});
-        ideal = idealCache().get(chain.levels[0], ib, w, h);
+        // Cases scoring against the same plane share it through the worker's memo.
+        const ref::MipLevel& base = chain.levels[0];
+        const MemoKey key = MemoKey("aniso.idealImage")
+                                .add(base.width)
+                                .add(base.height)
+                                .add(base.rgba)
+                                .add(ib)
+                                .add(w)
+                                .add(h);
+        ideal = ctx.memo().get(
+            key, [&] { return ref::idealImage(base, ib, w, h); },
+            [](const analysis::ImageF& i) { return i.data.size() * sizeof(float); });
     }
     GLfloat max = 1;
     gl.GetFloatv(GL_MAX_TEXTURE_MAX_ANISOTROPY, &max);
@@ -126,15 +132,17 @@ Verdict sharpness(CaseContext& ctx) {
                     .count();
         }
         images.push_back(ctx.readColor());
-        auto t = ctx.phase(Phase::Analysis);
         std::vector<analysis::aniso::BandQuality> row;
+        {
+            auto t = ctx.phase(Phase::Analysis);
+            for (std::size_t b = 0; b < bands.size(); ++b)
+                row.push_back(analysis::aniso::bandQuality(images.back(), *ideal, bands[b].y0 + 2,
+                                                           bands[b].y1 - 2));
+        }
         for (std::size_t b = 0; b < bands.size(); ++b) {
-            const auto bq = analysis::aniso::bandQuality(images.back(), *ideal, bands[b].y0 + 2,
-                                                         bands[b].y1 - 2);
-            row.push_back(bq);
             const std::string name = planeName(kPlanes[b]);
-            v.metrics[fmt::format("sharpness_{}_aniso{}", name, level)] = bq.sharpness;
-            v.metrics[fmt::format("rms_error_{}_aniso{}", name, level)] = bq.rmsError;
+            v.metrics[fmt::format("sharpness_{}_aniso{}", name, level)] = row[b].sharpness;
+            v.metrics[fmt::format("rms_error_{}_aniso{}", name, level)] = row[b].rmsError;
         }
         q.push_back(row);
         ctx.savePng(fmt::format("aniso_{}", level), images.back());

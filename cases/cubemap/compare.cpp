@@ -8,8 +8,12 @@
 // analytic environment as each technique shows it next to the truth.
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <vector>
 
 #include <fmt/format.h>
+
+#include <glm/geometric.hpp>
 
 #include "analysis/cubemap/cube_samples.hpp"
 #include "cases/all_cases.hpp"
@@ -33,6 +37,7 @@ constexpr double kHalf = 1.15;             // glOrtho half extent, as in the tex
 constexpr double kBinDegrees = 5;          // reflection-angle bins of the driver's errors
 constexpr double kErrorWhiteDegrees = 30;  // error images: black at 0, white from this on
 constexpr int kBins = int(180 / kBinDegrees);
+const glm::dvec3 kFront = glm::normalize(glm::dvec3(0, 0, 1));
 
 struct Bubble {
     analysis::Image8 actual;
@@ -91,23 +96,41 @@ Bubble drawBubble(CaseContext& ctx, rc::CubeTexgen mode, int texSize) {
     return out;
 }
 
-// What the driver's texel at each pixel shows: its center direction (none where no texel was
-// decoded), per technique.
-std::vector<std::optional<glm::dvec3>> texelDirections(const analysis::Image8& actual,
-                                                       bool sphereMap, int n) {
-    std::vector<std::optional<glm::dvec3>> out(actual.pixelCount());
-    for (int y = 0; y < actual.height; ++y)
-        for (int x = 0; x < actual.width; ++x) {
-            const auto d = rc::decodeTexel(&actual.data[actual.index(x, y)]);
-            if (d.kind != rc::Decoded::Texel) continue;
-            auto& o = out[size_t(y) * actual.width + x];
-            if (sphereMap)
-                o = rc::sphereMapTexelDirection(d.id.i, d.id.j, n).value_or(glm::dvec3(0, 0, -1));
-            else
-                o = rc::cubeTexelDirection(d.id.face, d.id.i, d.id.j, n);
+// What the driver's texel at pixel k shows: its center direction and the environment there
+// (none where no texel was decoded), per technique. Each texel's are computed once, when first
+// seen: the bubble shows every texel at many pixels.
+class DrawnTexels {
+  public:
+    struct Texel {
+        glm::dvec3 unit, environment;  // the direction normalized, and the environment there
+    };
+    DrawnTexels(const analysis::Image8& actual, bool sphereMap, int n)
+        : actual_(actual), sphereMap_(sphereMap), n_(n), known_(size_t(6) * n * n) {}
+    const Texel* at(size_t k) {
+        const auto d = rc::decodeTexel(&actual_.data[k * actual_.channels]);
+        if (d.kind != rc::Decoded::Texel) return nullptr;
+        if (d.id.i >= n_ || d.id.j >= n_) {  // beyond the texture: a driver's fault
+            beyond_ = texel(d.id);
+            return &beyond_;
         }
-    return out;
-}
+        auto& slot = known_[(size_t(d.id.face) * n_ + d.id.j) * n_ + d.id.i];
+        if (!slot) slot = texel(d.id);
+        return &*slot;
+    }
+
+  private:
+    Texel texel(const rc::TexelId& id) const {
+        const glm::dvec3 d =
+            sphereMap_ ? rc::sphereMapTexelDirection(id.i, id.j, n_).value_or(glm::dvec3(0, 0, -1))
+                       : rc::cubeTexelDirection(id.face, id.i, id.j, n_);
+        return {glm::normalize(d), rc::environment(d)};
+    }
+    const analysis::Image8& actual_;
+    bool sphereMap_;
+    int n_;
+    std::vector<std::optional<Texel>> known_;
+    Texel beyond_{};
+};
 
 void paint(analysis::Image8& img, int x, int y, const glm::dvec3& c) {
     for (int k = 0; k < 3; ++k) img.at(x, y, k) = std::uint8_t(std::clamp(c[k], 0.0, 255.0));
@@ -149,26 +172,30 @@ Verdict sphereVersusCube(CaseContext& ctx) {
     std::size_t pixels = 0;
     {
         auto t = ctx.phase(Phase::Analysis);
-        const auto cubeDirs = texelDirections(cubeDrawn.actual, false, kCubeSize);
-        const auto sphereDirs = texelDirections(sphereDrawn.actual, true, kSphereSize);
+        DrawnTexels cubeTexels(cubeDrawn.actual, false, kCubeSize);
+        DrawnTexels sphereTexels(sphereDrawn.actual, true, kSphereSize);
         for (int y = 0; y < h; ++y)
             for (int x = 0; x < w; ++x) {
                 const size_t k = size_t(y) * w + x;
-                if (!cubeDirs[k] || !sphereDirs[k]) continue;  // both must cover it
+                const DrawnTexels::Texel* cube = cubeTexels.at(k);
+                if (!cube) continue;
+                const DrawnTexels::Texel* sphere = sphereTexels.at(k);
+                if (!sphere) continue;  // both must cover it
                 const double xe = ((x + 0.5) / w * 2 - 1) * kHalf;
                 const double ye = ((y + 0.5) / h * 2 - 1) * kHalf;
                 const auto r = rc::exactReflection(xe, ye, glm::dvec3(0, 0, -3), 1);
                 if (!r) continue;
                 ++pixels;
                 paint(truth, x, y, rc::environment(*r));
-                paint(cubeEnv, x, y, rc::environment(*cubeDirs[k]));
-                paint(sphereEnv, x, y, rc::environment(*sphereDirs[k]));
-                const double ec = rc::angleDegrees(*r, *cubeDirs[k]);
-                const double es = rc::angleDegrees(*r, *sphereDirs[k]);
+                paint(cubeEnv, x, y, cube->environment);
+                paint(sphereEnv, x, y, sphere->environment);
+                const glm::dvec3 ur = glm::normalize(*r);
+                const double ec = rc::unitAngleDegrees(ur, cube->unit);
+                const double es = rc::unitAngleDegrees(ur, sphere->unit);
                 paint(cubeErr, x, y, glm::dvec3(255 * ec / kErrorWhiteDegrees));
                 paint(sphereErr, x, y, glm::dvec3(255 * es / kErrorWhiteDegrees));
                 const int b =
-                    std::min(kBins - 1, int(rc::angleDegrees(*r, {0, 0, 1}) / kBinDegrees));
+                    std::min(kBins - 1, int(rc::unitAngleDegrees(ur, kFront) / kBinDegrees));
                 cubeBins[b].sum += ec, cubeBins[b].max = std::max(cubeBins[b].max, ec);
                 sphereBins[b].sum += es, sphereBins[b].max = std::max(sphereBins[b].max, es);
                 ++cubeBins[b].count, ++sphereBins[b].count;

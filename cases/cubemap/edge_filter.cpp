@@ -5,6 +5,10 @@
 // the wrap modes are ignored and those texels come from the neighbouring face; a constant
 // neighbourhood must then stay constant across the seam, and at a corner where the three texels
 // agree the fourth must agree too.
+#include <algorithm>
+#include <optional>
+#include <span>
+
 #include <fmt/format.h>
 
 #include "analysis/cubemap/filter_check.hpp"
@@ -67,8 +71,32 @@ void uploadCube(const gl::Api& gl, const rc::CubeImages& img, rc::CubeWrap wrap,
 // The explicit scene (six face tiles reaching past every edge and corner, and the tie strip),
 // drawn with `tex` holding `img` under LINEAR and `wrap` (border kRampBorder), seamless
 // filtering on or off; returns what each pixel interpolates.
-rc::PixelExpectations drawScene(CaseContext& ctx, const gl::Texture& tex, const rc::CubeImages& img,
-                                rc::CubeWrap wrap, bool seamless, rc::SamplePrecision& precision) {
+// The seven cases draw the same scene: the worker's memo keeps what it expects for the next one.
+std::shared_ptr<const rc::PixelExpectations> expectScene(CaseContext& ctx,
+                                                         const rc::ExplicitScene& scene,
+                                                         const rc::SamplePrecision& precision) {
+    const MemoKey key = MemoKey("cubemap.expectPixels")
+                            .add(ctx.width())
+                            .add(ctx.height())
+                            .add(scene.triangles)
+                            .add(kFaceSize)
+                            .add(precision);
+    return ctx.memo().get(
+        key,
+        [&] {
+            return rc::expectPixels(ctx.width(), ctx.height(), scene.triangles, kFaceSize,
+                                    precision);
+        },
+        [](const rc::PixelExpectations& e) {
+            return e.pixels.size() * sizeof(e.pixels[0]) + e.ranges.size() * sizeof(e.ranges[0]) +
+                   e.setups.size() * sizeof(e.setups[0]);
+        });
+}
+
+std::shared_ptr<const rc::PixelExpectations> drawScene(CaseContext& ctx, const gl::Texture& tex,
+                                                       const rc::CubeImages& img, rc::CubeWrap wrap,
+                                                       bool seamless,
+                                                       rc::SamplePrecision& precision) {
     const auto& gl = ctx.gl;
     {
         auto t = ctx.phase(Phase::Setup);
@@ -85,7 +113,7 @@ rc::PixelExpectations drawScene(CaseContext& ctx, const gl::Texture& tex, const 
         cases::cubemap::drawExplicitTriangles(gl, scene.triangles);
     }
     auto t = ctx.phase(Phase::Reference);
-    return rc::expectPixels(ctx.width(), ctx.height(), scene.triangles, kFaceSize, precision);
+    return expectScene(ctx, scene, precision);
 }
 
 std::string rgba(const analysis::Image8& img, int x, int y) {
@@ -107,47 +135,78 @@ bool contains(const rc::ColorInterval& c, const analysis::Image8& img, int x, in
     return true;
 }
 
+// Makes the allowed colors a band of rows at a time and checks each band as soon as it is made:
+// the whole drawing's intervals (72 bytes a pixel) would be megabytes of fresh memory per case.
+// make(x, y, expectation, allowed) fills in a covered pixel's interval or leaves it unchecked.
+template <class Make>
+ac::FilterCheck checkInBands(CaseContext& ctx, const analysis::Image8& actual,
+                             const rc::PixelExpectations& px, double tolerance, Make make) {
+    constexpr int kBandRows = 16;
+    const int w = px.width;
+    std::vector<ac::AllowedColor> band(size_t(kBandRows) * w);
+    ac::FilterCheck check;
+    for (int y0 = 0; y0 < px.height; y0 += kBandRows) {
+        const int y1 = std::min(px.height, y0 + kBandRows);
+        {
+            auto t = ctx.phase(Phase::Reference);
+            for (int y = y0; y < y1; ++y)
+                for (int x = 0; x < w; ++x) {
+                    ac::AllowedColor& allowed = band[size_t(y - y0) * w + x];
+                    allowed.kind = ac::AllowedColor::Unchecked;  // lo and hi unread then
+                    const rc::PixelExpect& p = px.at(x, y);
+                    if (p.covered) make(x, y, p, allowed);
+                }
+        }
+        auto t = ctx.phase(Phase::Analysis);
+        ac::checkFilteredRows(actual, y0, y1, std::span(band).first(size_t(y1 - y0) * w), tolerance,
+                              check);
+    }
+    return check;
+}
+
 // Without seamless filtering under `wrap`; or, with `seamless`, exactly as seamless filtering
 // must blend across an edge (CLAMP_TO_BORDER set, to be ignored), corners left out.
 Verdict wrapAtFaceEdges(CaseContext& ctx, rc::CubeWrap wrap, bool seamless = false) {
     const auto& gl = ctx.gl;
-    const int w = ctx.width();
     const rc::CubeImages img = rc::rampCube(kFaceSize);
     gl::Texture tex(gl);
     rc::SamplePrecision precision;
-    const rc::PixelExpectations px = drawScene(ctx, tex, img, wrap, seamless, precision);
-    auto interval = [&](const rc::PixelExpect& p, rc::CubeWrap mode, bool acrossFaces) {
+    const auto expected = drawScene(ctx, tex, img, wrap, seamless, precision);
+    const rc::PixelExpectations& px = *expected;
+    auto interval = [&](const rc::CubeSample& p, rc::CubeWrap mode, bool acrossFaces) {
         return acrossFaces ? rc::linearSeamlessExact(img, p, precision.relative, kWeightSlack)
                            : rc::linearWithoutSeamless(img, mode, rc::kRampBorder, p,
                                                        precision.relative, kWeightSlack);
     };
-    std::vector<ac::AllowedColor> allowed(px.pixels.size());
-    std::vector<rc::ColorInterval> intervals(px.pixels.size());
-    std::size_t edgePixels = 0;
+    const analysis::Image8 actual = ctx.readColor();
+    std::optional<rc::FaceTexels> texels;
     {
         auto t = ctx.phase(Phase::Reference);
-        for (size_t k = 0; k < px.pixels.size(); ++k) {
-            const rc::PixelExpect& p = px.pixels[k];
-            if (!p.covered) continue;
-            intervals[k] = interval(p, wrap, seamless);
-            if (intervals[k].empty) continue;  // a corner under seamless filtering
-            allowed[k].kind =
-                p.mayBeEmpty ? ac::AllowedColor::MayBeEmpty : ac::AllowedColor::Checked;
-            allowed[k].lo = intervals[k].lo, allowed[k].hi = intervals[k].hi;
-        }
+        texels = seamless ? rc::FaceTexels::seamless(img)
+                          : rc::FaceTexels::wrapped(img, wrap, rc::kRampBorder);
     }
-    const analysis::Image8 actual = ctx.readColor();
-    ac::FilterCheck check;
+    const ac::FilterCheck check = checkInBands(
+        ctx, actual, px, kLinearTolerance,
+        [&](int x, int y, const rc::PixelExpect& p, ac::AllowedColor& allowed) {
+            const rc::CubeSample sample = px.sample(x, y);
+            const rc::ColorInterval c =
+                seamless
+                    ? rc::linearSeamlessExact(*texels, sample, precision.relative, kWeightSlack)
+                    : rc::linearWithoutSeamless(*texels, wrap, sample, precision.relative,
+                                                kWeightSlack);
+            if (c.empty) return;  // a corner under seamless filtering
+            allowed.kind = p.mayBeEmpty ? ac::AllowedColor::MayBeEmpty : ac::AllowedColor::Checked;
+            allowed.lo = c.lo, allowed.hi = c.hi;
+        });
+    std::size_t edgePixels = 0;
     {
         auto t = ctx.phase(Phase::Analysis);
-        check = ac::checkFilteredColors(actual, allowed, kLinearTolerance);
         for (size_t k = 0; k < px.pixels.size(); ++k) {
             const rc::PixelExpect& p = px.pixels[k];
             if (!p.covered) continue;
             // A texel beyond the face edge takes part: the NEAREST range touches the edge texel
             // and the sample position lies outside the outer texel centers.
-            for (int f = 0; f < p.allowed.count; ++f) {
-                const auto& r = p.allowed.faces[f];
+            for (const rc::TexelRange& r : px.allowed(p).faces) {
                 if (r.iMin == 0 || r.iMax == kFaceSize - 1 || r.jMin == 0 ||
                     r.jMax == kFaceSize - 1) {
                     ++edgePixels;
@@ -174,13 +233,13 @@ Verdict wrapAtFaceEdges(CaseContext& ctx, rc::CubeWrap wrap, bool seamless = fal
             rule, check.checked, model, edgePixels));
     } else {
         const int x = check.firstX, y = check.firstY;
-        const size_t k = size_t(y) * w + x;
-        const rc::PixelExpect& p = px.pixels[k];
+        const rc::PixelExpect& p = px.at(x, y);
+        const rc::CubeSample sample = px.sample(x, y);
         // Which other rule the first wrong pixel fits: what a driver developer looks for.
         std::string hint;
         for (rc::CubeWrap other : rc::kCubeWraps) {
             if (other == wrap && !seamless) continue;
-            if (contains(interval(p, other, false), actual, x, y, kLinearTolerance)) {
+            if (contains(interval(sample, other, false), actual, x, y, kLinearTolerance)) {
                 hint = fmt::format("; it is what {}WRAP {} gives",
                                    seamless ? "filtering without seamless, " : "",
                                    rc::wrapName(other));
@@ -188,7 +247,7 @@ Verdict wrapAtFaceEdges(CaseContext& ctx, rc::CubeWrap wrap, bool seamless = fal
             }
         }
         if (hint.empty() && !seamless &&
-            contains(interval(p, wrap, true), actual, x, y, kLinearTolerance))
+            contains(interval(sample, wrap, true), actual, x, y, kLinearTolerance))
             hint = "; it is what seamless filtering gives, which is disabled";
         const int blue = actual.at(x, y, 2);
         if (hint.empty() && !seamless && (blue - 20) % 40 > 3 && (blue - 20) % 40 < 37 &&
@@ -202,8 +261,8 @@ Verdict wrapAtFaceEdges(CaseContext& ctx, rc::CubeWrap wrap, bool seamless = fal
             "beyond the {} unit tolerance (first at {},{}, face {}, direction {}: RGBA {}, "
             "allowed {}){}; {}",
             rule, check.errors, check.checked, model, check.worstExcess, kLinearTolerance, x, y,
-            rc::faceName(p.tableFace), rc::formatDirection(p.direction), rgba(actual, x, y),
-            intervalText(intervals[k]), hint, source));
+            rc::faceName(p.tableFace), rc::formatDirection(sample.direction), rgba(actual, x, y),
+            intervalText(interval(sample, wrap, seamless)), hint, source));
     }
     v.metrics["checked_pixels"] = double(check.checked);
     v.metrics["error_pixels"] = double(check.errors);
@@ -214,36 +273,25 @@ Verdict wrapAtFaceEdges(CaseContext& ctx, rc::CubeWrap wrap, bool seamless = fal
 
 Verdict seamlessAtFaceEdges(CaseContext& ctx) {
     const auto& gl = ctx.gl;
-    const int w = ctx.width();
     const rc::CubeImages img = rc::zoneCube(kFaceSize);
     gl::Texture tex(gl);
     rc::SamplePrecision precision;
     // CLAMP_TO_BORDER with a border color no zone has: seamless filtering ignores it.
-    const rc::PixelExpectations px =
-        drawScene(ctx, tex, img, rc::CubeWrap::ClampToBorder, true, precision);
-    std::vector<ac::AllowedColor> allowed(px.pixels.size());
+    const auto expected = drawScene(ctx, tex, img, rc::CubeWrap::ClampToBorder, true, precision);
+    const rc::PixelExpectations& px = *expected;
+    const analysis::Image8 actual = ctx.readColor();
     std::size_t seams = 0, corners = 0;
-    {
-        auto t = ctx.phase(Phase::Reference);
-        for (size_t k = 0; k < px.pixels.size(); ++k) {
-            const rc::PixelExpect& p = px.pixels[k];
-            if (!p.covered) continue;
+    const ac::FilterCheck check = checkInBands(
+        ctx, actual, px, kConstantTolerance,
+        [&](int x, int y, const rc::PixelExpect& p, ac::AllowedColor& allowed) {
             const rc::SeamlessExpect e =
-                rc::linearSeamless(img, p, precision.relative, kWeightSlack);
-            if (!e.checked) continue;
-            allowed[k].kind =
-                p.mayBeEmpty ? ac::AllowedColor::MayBeEmpty : ac::AllowedColor::Checked;
-            for (int c = 0; c < 4; ++c) allowed[k].lo[c] = allowed[k].hi[c] = e.color[c];
+                rc::linearSeamless(img, px.sample(x, y), precision.relative, kWeightSlack);
+            if (!e.checked) return;
+            allowed.kind = p.mayBeEmpty ? ac::AllowedColor::MayBeEmpty : ac::AllowedColor::Checked;
+            for (int c = 0; c < 4; ++c) allowed.lo[c] = allowed.hi[c] = e.color[c];
             seams += e.crossesEdge && !e.crossesCorner;
             corners += e.crossesCorner;
-        }
-    }
-    const analysis::Image8 actual = ctx.readColor();
-    ac::FilterCheck check;
-    {
-        auto t = ctx.phase(Phase::Analysis);
-        check = ac::checkFilteredColors(actual, allowed, kConstantTolerance);
-    }
+        });
     ctx.savePng("actual", actual);
     ctx.savePng("error", check.errorMap);
     Verdict v;
@@ -254,8 +302,10 @@ Verdict seamlessAtFaceEdges(CaseContext& ctx) {
             check.checked, seams, corners));
     } else {
         const int x = check.firstX, y = check.firstY;
-        const rc::PixelExpect& p = px.pixels[size_t(y) * w + x];
-        const rc::SeamlessExpect e = rc::linearSeamless(img, p, precision.relative, kWeightSlack);
+        const rc::PixelExpect& p = px.at(x, y);
+        const rc::CubeSample sample = px.sample(x, y);
+        const rc::SeamlessExpect e =
+            rc::linearSeamless(img, sample, precision.relative, kWeightSlack);
         v = Verdict::fail(fmt::format(
             "LINEAR with TEXTURE_CUBE_MAP_SEAMLESS: {} of {} pixels whose 2x2 footprint lies in "
             "one constant-colored zone{} do not keep its color, by up to {:.1f} units (first at "
@@ -266,9 +316,10 @@ Verdict seamlessAtFaceEdges(CaseContext& ctx) {
             check.errors, check.checked,
             e.crossesCorner ? " (here at a corner, where the fourth texel must equal the three)"
                             : "",
-            check.worstExcess, x, y, rc::faceName(p.tableFace), rc::formatDirection(p.direction),
-            rgba(actual, x, y), e.color[0], e.color[1], e.color[2], e.color[3], rc::kRampBorder[0],
-            rc::kRampBorder[1], rc::kRampBorder[2], rc::kRampBorder[3]));
+            check.worstExcess, x, y, rc::faceName(p.tableFace),
+            rc::formatDirection(sample.direction), rgba(actual, x, y), e.color[0], e.color[1],
+            e.color[2], e.color[3], rc::kRampBorder[0], rc::kRampBorder[1], rc::kRampBorder[2],
+            rc::kRampBorder[3]));
     }
     v.metrics["checked_pixels"] = double(check.checked);
     v.metrics["error_pixels"] = double(check.errors);

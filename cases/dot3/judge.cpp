@@ -11,13 +11,17 @@ Verdict judge(CaseContext& ctx, const analysis::Image8& actual,
         auto t = ctx.phase(Phase::Analysis);
         r = analysis::dot3::checkBounds(actual, bounds);
     }
-    ctx.savePng("actual", actual);
-    ctx.savePng("expected", analysis::dot3::exactImage(bounds));
-    ctx.savePng("error", r.heatMap);
-    analysis::ImageF diff(actual.width, actual.height, 4);
-    for (std::size_t i = 0; i < diff.data.size(); ++i)
-        diff.data[i] = static_cast<float>(actual.data[i]) - bounds.exact.data[i];
-    ctx.saveExr("difference", diff);
+    {
+        // Making the expected and difference images is part of writing them, not of the body.
+        auto t = ctx.phase(Phase::Artifacts);
+        ctx.savePng("actual", actual);
+        ctx.savePng("expected", analysis::dot3::exactImage(bounds));
+        ctx.savePng("error", r.heatMap);
+        analysis::ImageF diff(actual.width, actual.height, 4);
+        for (std::size_t i = 0; i < diff.data.size(); ++i)
+            diff.data[i] = static_cast<float>(actual.data[i]) - bounds.exact.data[i];
+        ctx.saveExr("difference", diff);
+    }
 
     Verdict v;
     if (r.failing == 0) {

@@ -2,6 +2,8 @@
 // so that every function meets every operand, source and scale at least pairwise; inside a tile
 // every pixel has other inputs (two random textures, a random per-vertex primary color, the
 // previous stage's product), so one image checks tens of thousands of input combinations.
+#include <memory>
+
 #include <fmt/format.h>
 
 #include "cases/dot3/combine_gl.hpp"
@@ -128,16 +130,50 @@ std::vector<ref::PlacedStage> placed(const LatticeDraw& d) {
     return kept;
 }
 
+// Every lattice case needs placed() of all three draws and the coverage of their union: the
+// worker's memo computes them once. The key holds every pool placed() reads for the draw.
+MemoKey& addPool(MemoKey& k, const LatticeDraw& d) {
+    return k.add(d.pool).add(d.unit);
+}
+
+std::shared_ptr<const std::vector<ref::PlacedStage>> placedOnce(CaseContext& ctx,
+                                                                const LatticeDraw& d) {
+    MemoKey k("dot3.lattice.placed");
+    addPool(k, d);
+    if (&d == &kUnit0Pool)
+        for (const LatticeDraw* o : {&kCombinePool, &kCrossbarPool, &kUnit0Second}) addPool(k, *o);
+    return ctx.memo().get(
+        k, [&] { return placed(d); },
+        [](const std::vector<ref::PlacedStage>& v) { return v.size() * sizeof(ref::PlacedStage); });
+}
+
+std::shared_ptr<const std::vector<ref::PairCoverage>> familyCoverage(CaseContext& ctx) {
+    MemoKey k("dot3.lattice.family_coverage");
+    for (const LatticeDraw* d : {&kCombinePool, &kCrossbarPool, &kUnit0Pool, &kUnit0Second})
+        addPool(k, *d);
+    return ctx.memo().get(
+        k,
+        [&] {
+            std::vector<ref::PlacedStage> all;
+            for (const LatticeDraw* d : {&kCombinePool, &kCrossbarPool, &kUnit0Pool}) {
+                const auto p = placedOnce(ctx, *d);
+                all.insert(all.end(), p->begin(), p->end());
+            }
+            return ref::pairwiseCoverage(all);
+        },
+        [](const std::vector<ref::PairCoverage>& v) {
+            std::size_t n = 0;
+            for (const auto& c : v) n += sizeof c + c.missing.size() * 64;
+            return n;
+        });
+}
+
 // Which pairs of function, operand, source and scale this draw and the three lattice draws
 // together exercise (the issue asks for every pair at least once across the family).
-reports::Table coverageTable(const LatticeDraw& self, int& missingPairs) {
-    std::vector<ref::PlacedStage> all;
-    for (const LatticeDraw* d : {&kCombinePool, &kCrossbarPool, &kUnit0Pool}) {
-        const auto p = placed(*d);
-        all.insert(all.end(), p.begin(), p.end());
-    }
-    const auto mine = ref::pairwiseCoverage(placed(self));
-    const auto family = ref::pairwiseCoverage(all);
+reports::Table coverageTable(CaseContext& ctx, const LatticeDraw& self, int& missingPairs) {
+    const auto mine = ref::pairwiseCoverage(*placedOnce(ctx, self));
+    const auto familyKept = familyCoverage(ctx);  // held: with the memo off nothing else is
+    const auto& family = *familyKept;
     reports::Table t{
         "Pairwise coverage of the combiner lattice (sources told apart by what they "
         "read: PREVIOUS on unit 0 is the primary color)",
@@ -156,18 +192,39 @@ reports::Table coverageTable(const LatticeDraw& self, int& missingPairs) {
     return t;
 }
 
-Verdict lattice(CaseContext& ctx, const LatticeDraw& draw, const char* what) {
-    const bool onUnit0 = draw.unit == 0;
-    const auto& gl = ctx.gl;
-    const int w = ctx.width(), h = ctx.height();
-    const analysis::Image8 tex0 = byteLattice(3), tex1 = byteLattice(4);
+// The lattice case's inputs, made on the CPU before anything is drawn.
+struct LatticeInputs {
+    analysis::Image8 tex0, tex1;
+    ref::Mesh mesh;
+    std::vector<ref::Stage> tested;
+};
+
+LatticeInputs latticeInputs(CaseContext& ctx, const LatticeDraw& draw, int w, int h) {
+    LatticeInputs in{byteLattice(3), byteLattice(4), {}, {}};
     std::vector<std::array<int, 4>> colors;
     for (int v = 0; v < (kMeshCells + 1) * (kMeshCells + 1); ++v) {
         const std::uint32_t c = reference::lowbias32(static_cast<std::uint32_t>(v + 1000));
         colors.push_back({static_cast<int>(c & 255), static_cast<int>((c >> 8) & 255),
                           static_cast<int>((c >> 16) & 255), static_cast<int>(c >> 24)});
     }
-    const ref::Mesh mesh = ref::gridMesh(0, 0, w, h, kMeshCells, colors);
+    in.mesh = ref::gridMesh(0, 0, w, h, kMeshCells, colors);
+    const auto kept = placedOnce(ctx, draw);
+    for (const auto& p : *kept) in.tested.push_back(p.stage);
+    return in;
+}
+
+Verdict lattice(CaseContext& ctx, const LatticeDraw& draw, const char* what) {
+    const bool onUnit0 = draw.unit == 0;
+    const auto& gl = ctx.gl;
+    const int w = ctx.width(), h = ctx.height();
+    LatticeInputs in;
+    {
+        auto t = ctx.phase(Phase::Setup);
+        in = latticeInputs(ctx, draw, w, h);
+    }
+    const analysis::Image8 &tex0 = in.tex0, &tex1 = in.tex1;
+    const ref::Mesh& mesh = in.mesh;
+    const std::vector<ref::Stage>& tested = in.tested;
     // Unit 0 makes PREVIOUS differ from every other source: texture 0 times the primary color.
     ref::Stage first;
     first.rgbArgs[1] = first.alphaArgs[1] = {ref::Source::PrimaryColor, ref::Operand::SrcColor};
@@ -177,8 +234,6 @@ Verdict lattice(CaseContext& ctx, const LatticeDraw& draw, const char* what) {
     pass.rgb = pass.alpha = ref::Function::Replace;
     pass.rgbArgs[0] = {ref::Source::Previous, ref::Operand::SrcColor};
     pass.alphaArgs[0] = {ref::Source::Previous, ref::Operand::SrcAlpha};
-    std::vector<ref::Stage> tested;
-    for (const auto& p : placed(draw)) tested.push_back(p.stage);
     const int kRows = (static_cast<int>(tested.size()) + kColumns - 1) / kColumns;
     std::vector<std::vector<ref::Stage>> chains;
     for (const auto& s : tested)
@@ -190,12 +245,17 @@ Verdict lattice(CaseContext& ctx, const LatticeDraw& draw, const char* what) {
         return Span{c * w / kColumns, r * h / kRows, (c + 1) * w / kColumns - c * w / kColumns,
                     (r + 1) * h / kRows - r * h / kRows};
     };
-    auto tileAt = [&](int x, int y) {
-        int c = 0, r = 0;
+    // Tile column of each x and row of each y, looked up per pixel instead of divided out.
+    std::vector<int> columnOf(static_cast<std::size_t>(w)), rowOf(static_cast<std::size_t>(h));
+    for (int x = 0, c = 0; x < w; ++x) {
         while (c + 1 < kColumns && x >= (c + 1) * w / kColumns) ++c;
+        columnOf[x] = c;
+    }
+    for (int y = 0, r = 0; y < h; ++y) {
         while (r + 1 < kRows && y >= (r + 1) * h / kRows) ++r;
-        return r * kColumns + c;
-    };
+        rowOf[y] = r;
+    }
+    auto tileAt = [&](int x, int y) { return rowOf[y] * kColumns + columnOf[x]; };
 
     analysis::Image8 actual;
     {
@@ -216,10 +276,11 @@ Verdict lattice(CaseContext& ctx, const LatticeDraw& draw, const char* what) {
     analysis::dot3::ByteBounds bounds;
     {
         auto t = ctx.phase(Phase::Reference);
+        const ref::MeshIndex located(mesh, 0, 0, w, h);
         bounds = ref::expectChain(w, h,
                                   [&](int x, int y) {
                                       ref::PixelSetup p;
-                                      const auto primary = ref::primaryColorAt(mesh, x, y, false);
+                                      const auto primary = located.primaryColorAt(x, y, false);
                                       if (!primary) return p;
                                       const int k = tileAt(x, y);
                                       if (k >= static_cast<int>(chains.size())) return p;
@@ -250,7 +311,10 @@ Verdict lattice(CaseContext& ctx, const LatticeDraw& draw, const char* what) {
     };
     Verdict v = judge(ctx, actual, bounds, j);
     int missing = 0;
-    v.tables.push_back(coverageTable(draw, missing));
+    {
+        auto t = ctx.phase(Phase::Reference);  // what the lattice covers, by construction
+        v.tables.push_back(coverageTable(ctx, draw, missing));
+    }
     // Zero by construction; a change to the lattice that loses a pair shows here.
     v.metrics["lattice_pairs_missing"] = missing;
     return v;

@@ -26,12 +26,16 @@ analysis::Image8 LightVectorView::render(CaseContext& ctx, bool flat,
     return ctx.readColor();
 }
 
+namespace {
+const ref::ColorInterval kWhiteTexel = ref::bytesColor(255, 255, 255, 255);  // not per pixel
+}  // namespace
+
 ref::PixelSetup LightVectorView::pixel(const ref::ColorInterval& primary) const {
     ref::PixelSetup p;
     p.stages = &stages_;
     p.fragment.primary = primary;
     // The white texel bound by render(), as the reference sees it.
-    p.fragment.textures[0] = ref::bytesColor(255, 255, 255, 255);
+    p.fragment.textures[0] = kWhiteTexel;
     return p;
 }
 

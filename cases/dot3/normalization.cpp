@@ -213,13 +213,21 @@ Verdict normalizationCase(CaseContext& ctx, bool cubeMap) {
     analysis::dot3::ByteBounds bounds;
     {
         auto t = ctx.phase(Phase::Reference);
+        std::vector<ref::MeshIndex> located[2];  // each band's mesh over its band
+        for (int half = 0; half < 2; ++half)
+            for (int k = 0; k < kBands; ++k) {
+                const Span s = bandSpan(k, half, w, h);
+                located[half].emplace_back(meshes[half][k], s.x0, s.y0, s.w, s.h);
+            }
+        std::vector<Band> bandOfRow;  // bandAt per row, not per pixel
+        for (int y = 0; y < h; ++y) bandOfRow.push_back(bandAt(y, w, h));
         bounds = ref::expectChain(w, h,
                                   [&](int x, int y) {
                                       ref::PixelSetup p;
-                                      const Band b = bandAt(y, w, h);
+                                      const Band b = bandOfRow[y];
                                       if (b.k < 0) return p;
                                       const ref::Mesh& m = meshes[b.top][b.k];
-                                      const auto at = ref::locate(m, x, y);
+                                      const auto at = located[b.top][b.k].locate(x, y);
                                       if (!at) return p;
                                       p.stages = &chains[b.top];
                                       p.fragment.primary = ref::interpolatedColor(m, *at, false);

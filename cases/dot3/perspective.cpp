@@ -65,8 +65,10 @@ PerspectiveQuad quad(int x0, int pw, int w, int h) {
 ref::ColorInterval texelsAt(const analysis::Image8& tex, const std::array<ref::Interval, 3>& st) {
     ref::ColorInterval out{};
     bool first = true;
-    for (int ty : ref::nearestTexels(st[1], tex.height))
-        for (int tx : ref::nearestTexels(st[0], tex.width))
+    const ref::TexelRange ry = ref::nearestTexelRange(st[1], tex.height),
+                          rx = ref::nearestTexelRange(st[0], tex.width);
+    for (int ty = ry.lo; ty <= ry.hi; ++ty)
+        for (int tx = rx.lo; tx <= rx.hi; ++tx)
             for (int c = 0; c < 4; ++c) {
                 const auto v = ref::Interval::byte(tex.at(tx, ty, c));
                 out[c] = first ? v : ref::hull(out[c], v);
@@ -111,16 +113,21 @@ Verdict perspectiveCase(CaseContext& ctx) {
         }
         actual = ctx.readColor();
     }
-    auto boundsFor = [&](ref::Interpolation how) {
+    // Each quad over its half of the framebuffer (x < w / 2 reads the left quad).
+    auto locateQuads = [&] {
+        return std::array<ref::MeshIndex, 2>{ref::MeshIndex(quads[0].mesh, 0, 0, w / 2, h),
+                                             ref::MeshIndex(quads[1].mesh, w / 2, 0, w - w / 2, h)};
+    };
+    auto boundsFor = [&](ref::Interpolation how, const std::array<ref::MeshIndex, 2>& located) {
         return ref::expectChain(
             w, h,
             [&](int x, int y) {
                 ref::PixelSetup p;
                 const int k = x < w / 2 ? 0 : 1;
-                const auto all = ref::locateAll(quads[k].mesh, x, y);
+                const auto all = located[k].all(x, y);
                 if (all.empty()) return p;
                 p.stages = &chains[k];
-                p.fragment.primary = *ref::primaryColorAt(quads[k].mesh, x, y, false, how);
+                p.fragment.primary = *ref::primaryColorOf(quads[k].mesh, all, false, how);
                 p.fragment.textures[0] =
                     texelsAt(tex, ref::interpolatedTexcoord(quads[k].mesh, all[0], how));
                 for (std::size_t i = 1; i < all.size(); ++i) {
@@ -136,8 +143,9 @@ Verdict perspectiveCase(CaseContext& ctx) {
     analysis::dot3::ByteBounds correct, linear;
     {
         auto t = ctx.phase(Phase::Reference);
-        correct = boundsFor(ref::Interpolation::PerspectiveCorrect);
-        linear = boundsFor(ref::Interpolation::ScreenLinear);
+        const auto located = locateQuads();
+        correct = boundsFor(ref::Interpolation::PerspectiveCorrect, located);
+        linear = boundsFor(ref::Interpolation::ScreenLinear, located);
     }
     // Before GL 2.1 the screen-linear reading is allowed too (see the top of the file).
     const bool linearAllowed = !ctx.glInfo.atLeast(2, 1);
@@ -208,14 +216,15 @@ Verdict perspectivePipeline(CaseContext& ctx) {
     analysis::dot3::ByteBounds bounds;
     {
         auto t = ctx.phase(Phase::Reference);
+        const ref::MeshIndex located(q.mesh, 0, 0, w, h);
         bounds = ref::expectChain(
             w, h,
             [&](int x, int y) {
                 ref::PixelSetup p;
-                const auto all = ref::locateAll(q.mesh, x, y);
+                const auto all = located.all(x, y);
                 if (all.empty()) return p;
                 p.stages = &stages;
-                p.fragment.primary = *ref::primaryColorAt(q.mesh, x, y, false);
+                p.fragment.primary = *ref::primaryColorOf(q.mesh, all, false);
                 for (int u = 0; u < 2; ++u) {
                     const analysis::Image8& tex = u ? base : normals;
                     p.fragment.textures[u] =

@@ -65,6 +65,29 @@ Located locateIn(const Scene& scene, int x, int y, bool flat = false) {
     return {};
 }
 
+// locateIn for every pixel, each quadrant's mesh located once over its own quadrant.
+class SceneIndex {
+  public:
+    explicit SceneIndex(const Scene& scene) : scene_(scene) {
+        for (int q = 0; q < 4; ++q) {
+            const Span& s = scene.spans[q];
+            quadrants_.emplace_back(scene.meshes[q], s.x0, s.y0, s.w, s.h);
+        }
+    }
+    Located at(int x, int y, bool flat = false) const {
+        for (int q = 0; q < 4; ++q) {
+            const Span& s = scene_.spans[q];
+            if (x < s.x0 || x >= s.x0 + s.w || y < s.y0 || y >= s.y0 + s.h) continue;
+            if (auto c = quadrants_[q].primaryColorAt(x, y, flat)) return {q, *c};
+        }
+        return {};
+    }
+
+  private:
+    const Scene& scene_;
+    std::vector<ref::MeshIndex> quadrants_;
+};
+
 Verdict bumpPipeline(CaseContext& ctx, int cells) {
     const auto& gl = ctx.gl;
     const int w = ctx.width(), h = ctx.height();
@@ -95,11 +118,12 @@ Verdict bumpPipeline(CaseContext& ctx, int cells) {
     analysis::dot3::ByteBounds bounds;
     {
         auto t = ctx.phase(Phase::Reference);
+        const SceneIndex located(scene);
         bounds = ref::expectChain(
             w, h,
             [&](int x, int y) {
                 ref::PixelSetup p;
-                const Located l = locateIn(scene, x, y);
+                const Located l = located.at(x, y);
                 if (l.quadrant < 0) return p;
                 p.stages = &stages;
                 p.fragment.primary = l.primary;
@@ -139,10 +163,11 @@ Verdict lightVectors(CaseContext& ctx, bool flat) {
     analysis::dot3::ByteBounds bounds;
     {
         auto t = ctx.phase(Phase::Reference);
+        const SceneIndex located(scene);
         bounds = ref::expectChain(w, h,
                                   [&](int x, int y) {
                                       ref::PixelSetup p;
-                                      const Located l = locateIn(scene, x, y, flat);
+                                      const Located l = located.at(x, y, flat);
                                       if (l.quadrant < 0) return p;
                                       p = view.pixel(l.primary);
                                       return p;

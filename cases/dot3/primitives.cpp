@@ -143,8 +143,8 @@ int panelAt(int x, int y, int w, int h) {
 
 // The primary color a conforming GL may give pixel (x, y) of panel p: the hull over every
 // triangle whose closure holds the center (a shared edge may go to either polygon).
-std::optional<ref::ColorInterval> colorAt(const Panel& p, int x, int y, bool flat, bool polygonal) {
-    const auto all = ref::locateAll(p.mesh, x, y);
+std::optional<ref::ColorInterval> colorAt(const Panel& p, std::span<const ref::Barycentric> all,
+                                          bool flat, bool polygonal) {
     if (all.empty()) return std::nullopt;
     ref::ColorInterval out{};
     for (std::size_t i = 0; i < all.size(); ++i) {
@@ -173,18 +173,33 @@ Verdict primitivesCase(CaseContext& ctx, bool flat) {
     analysis::dot3::ByteBounds bounds;
     {
         auto t = ctx.phase(Phase::Reference);
+        // The panels tile the framebuffer in columns and rows: panelAt from a column and a row
+        // found once per x and per y.
+        std::vector<int> panelColumn(static_cast<std::size_t>(w), -1),
+            panelRow(static_cast<std::size_t>(h), -1);
+        for (int p = 0; p < 6; ++p) {
+            const Span s = panelSpan(p, w, h);
+            for (int x = s.x0; x < s.x0 + s.w; ++x) panelColumn[x] = p % kPanelColumns;
+            for (int y = s.y0; y < s.y0 + s.h; ++y) panelRow[y] = p / kPanelColumns;
+        }
+        std::vector<ref::MeshIndex> located;  // each panel's mesh over its panel
+        for (int k = 0; k < 6; ++k) {
+            const Span s = panelSpan(k, w, h);
+            located.emplace_back(panels[k].mesh, s.x0, s.y0, s.w, s.h);
+        }
         bounds = ref::expectChain(w, h,
                                   [&](int x, int y) {
                                       ref::PixelSetup p;
-                                      const int k = panelAt(x, y, w, h);
+                                      const int k = panelRow[y] * kPanelColumns + panelColumn[x];
                                       if (k < 0) return p;
                                       const bool polygonal = kModes[k] == GL_QUADS ||
                                                              kModes[k] == GL_QUAD_STRIP ||
                                                              kModes[k] == GL_POLYGON;
-                                      const auto c = colorAt(panels[k], x, y, flat, polygonal);
+                                      const auto all = located[k].all(x, y);
+                                      const auto c = colorAt(panels[k], all, flat, polygonal);
                                       if (!c) return p;
                                       p = view.pixel(*c);
-                                      p.mayKeepClear = ref::onOuterEdge(panels[k].mesh, x, y);
+                                      p.mayKeepClear = located[k].onOuterEdge(x, y);
                                       return p;
                                   },
                                   {});

@@ -67,12 +67,13 @@ Verdict tokenSetCase(CaseContext& ctx, ref::TokenSet tokens, ref::Function fn, i
         actual = ctx.readColor();
     }
 
+    const ref::ColorInterval white = ref::bytesColor(255, 255, 255, 255);  // not per pixel
     auto setup = [&](int x, int y) {
         ref::PixelSetup p;
         p.stages = &bands[bandOf(y, h)];
         p.fragment.textures[0] = texelAt(tex0, x, y, {0, 0, w, h});
         p.fragment.textures[1] = texelAt(tex1, x, y, {0, 0, w, h});
-        p.fragment.primary = ref::bytesColor(255, 255, 255, 255);
+        p.fragment.primary = white;
         return p;
     };
     const char* fnName = fn == ref::Function::Dot3Rgb ? "DOT3_RGB" : "DOT3_RGBA";
@@ -108,9 +109,12 @@ Verdict tokenSetCase(CaseContext& ctx, ref::TokenSet tokens, ref::Function fn, i
             auto t = ctx.phase(Phase::Reference);
             alt = ref::expectChain(w, h, setup, unscaled);
         }
-        const auto a = analysis::dot3::checkBounds(actual, bounds);
-        const auto b = analysis::dot3::checkBounds(actual, alt);
-        const bool useAlt = b.failing < a.failing;
+        bool useAlt = false;
+        {
+            auto t = ctx.phase(Phase::Analysis);
+            useAlt = analysis::dot3::checkBounds(actual, alt).failing <
+                     analysis::dot3::checkBounds(actual, bounds).failing;
+        }
         Verdict v = judge(ctx, actual, useAlt ? alt : bounds, j);
         v.info["DOT3_RGB_EXT alpha"] =
             useAlt ? "COMBINE_ALPHA's result is not multiplied by ALPHA_SCALE"

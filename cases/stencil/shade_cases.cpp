@@ -100,8 +100,7 @@ MaskedScene lowLightScene(CaseContext& ctx) {
     auto t = ctx.phase(Phase::Reference);
     MaskedScene s;
     s.geometry = rs::buildShadowScene(spec, {}, w, h);
-    const rs::SceneDepth d = rs::sceneDepth(s.geometry.scene, raster);
-    s.mask = rs::expectedStencil(rs::countCrossings(s.geometry.volumes, d, raster),
+    s.mask = rs::expectedStencil(s.geometry.scene, raster, s.geometry.volumes, raster,
                                  rs::Technique::InvertDepthPass);
     return s;
 }

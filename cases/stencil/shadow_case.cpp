@@ -59,8 +59,7 @@ Verdict runShadowCase(CaseContext& ctx, const ShadowCase& c) {
         const analysis::Image8 sceneImage = ctx.readColor();
         {
             auto t = ctx.phase(Phase::Reference);
-            const rs::SceneDepth d = rs::sceneDepth(geometry.scene, scene);
-            r.expected = rs::expectedStencil(rs::countCrossings(drawn, d, volumes), c.technique,
+            r.expected = rs::expectedStencil(geometry.scene, scene, drawn, volumes, c.technique,
                                              c.layers, c.writeMask);
         }
         {

@@ -99,6 +99,10 @@ CLI::App* addBenchCommand(CLI::App& app, BenchOptions& o) {
                 "Also run at twice the size, with --jobs 1 and 2, and on subsets of the cases");
     b->add_option("--spawn", o.spawn, "How workers start (default: as glassay run)")
         ->check(CLI::IsMember({"fork", "exec"}));
+    b->add_option("--images", o.images,
+                  "Which cases keep their images, as glassay run --images: all, failing, none")
+        ->check(CLI::IsMember({"all", "failing", "none"}))
+        ->capture_default_str();
     return b;
 }
 
@@ -108,6 +112,7 @@ int benchCommand(const BenchOptions& o, const Registry& registry) {
     if (o.device >= 0) b.base.backend.device = o.device;
     b.base.filters = o.filters;
     b.base.timeoutS = o.timeoutS;
+    b.base.images = *imagePolicyFromString(o.images);
     b.base.spawn = runner::chooseSpawn(
         o.spawn.empty() ? std::nullopt
                         : std::optional(o.spawn == "exec" ? runner::WorkerSpawn::Exec

@@ -21,6 +21,7 @@ struct BenchOptions {
     double timeoutS = 60;
     bool scaling = false;
     std::string spawn;  // "fork" or "exec"; empty: as `glassay run` would
+    std::string images = "all";
 };
 
 // Adds the subcommand and its options to `app`.

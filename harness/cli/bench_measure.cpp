@@ -32,6 +32,7 @@ Measured measure(const RunSpec& spec, const Registry& registry) {
     o.settings.outDir = spec.outDir;
     o.settings.width = spec.width;
     o.settings.height = spec.height;
+    o.settings.images = spec.images;
     o.filters = spec.filters;
     o.jobs = spec.jobs;
     o.timeoutS = spec.timeoutS;

@@ -21,6 +21,7 @@ struct RunSpec {
     int jobs = 2;
     double timeoutS = 60;
     runner::WorkerSpawn spawn = runner::WorkerSpawn::Fork;
+    ImagePolicy images = ImagePolicy::All;
     std::optional<gate::Shard> shard;  // a subset with the same mix of families
     std::string outDir;
 };

@@ -21,20 +21,24 @@ Costs costsOf(const reports::CaseResult& r, const CaseCost* cost) {
     c.readback = t.readback_s;
     c.reference = t.reference_s;
     c.analysis = t.analysis_s;
+    c.artifacts = t.artifacts_s;
     c.setup = t.setup_s;
     if (!cost) {
-        c.other = std::max(0.0, r.duration_s - c.setup - c.gl() - c.reference - c.analysis);
+        c.other =
+            std::max(0.0, r.duration_s - c.setup - c.gl() - c.reference - c.analysis - c.artifacts);
         return c;
     }
     const runner::HarnessTiming& h = cost->harness;
     // The harness's framebuffer is timed inside the setup phase too: charge it once, to fbo.
     c.fbo = h.fbo_s;
     c.setup = std::max(0.0, t.setup_s - h.fbo_s);
-    const double phasesInBody = c.setup + c.gl() + c.reference + c.analysis;
+    const double phasesInBody = c.setup + c.gl() + c.reference + c.analysis + c.artifacts;
     c.unphased = std::max(0.0, h.body_s - phasesInBody);
     c.context = h.context_s;
     c.teardown = h.teardown_s;
     c.clean = h.clean_s;
+    c.memo_hits = h.memo_hits;
+    c.memo_misses = h.memo_misses;
     c.other =
         std::max(0.0, r.duration_s - h.clean_s - h.context_s - h.fbo_s - h.body_s - h.teardown_s);
     return c;
@@ -49,20 +53,24 @@ void add(Costs& a, const Costs& b) {
     a.readback += b.readback;
     a.reference += b.reference;
     a.analysis += b.analysis;
+    a.artifacts += b.artifacts;
     a.unphased += b.unphased;
     a.context += b.context;
     a.fbo += b.fbo;
     a.teardown += b.teardown;
     a.clean += b.clean;
     a.other += b.other;
+    a.memo_hits += b.memo_hits;
+    a.memo_misses += b.memo_misses;
 }
 
 // The parts that are not GL work, by name, largest first.
 std::vector<std::pair<std::string, double>> nonGlParts(const Costs& c) {
     std::vector<std::pair<std::string, double>> parts = {
-        {"setup", c.setup},        {"reference", c.reference}, {"analysis", c.analysis},
-        {"artifacts", c.unphased}, {"context", c.context},     {"framebuffer", c.fbo},
-        {"teardown", c.teardown},  {"clean", c.clean},         {"other", c.other}};
+        {"setup", c.setup},         {"reference", c.reference}, {"analysis", c.analysis},
+        {"artifacts", c.artifacts}, {"unscoped", c.unphased},   {"context", c.context},
+        {"framebuffer", c.fbo},     {"teardown", c.teardown},   {"clean", c.clean},
+        {"other", c.other}};
     std::stable_sort(parts.begin(), parts.end(),
                      [](const auto& a, const auto& b) { return a.second > b.second; });
     return parts;
@@ -83,12 +91,15 @@ nlohmann::json toJson(const Costs& c) {
             {"readback_s", c.readback},
             {"reference_s", c.reference},
             {"analysis_s", c.analysis},
-            {"artifacts_s", c.unphased},
+            {"artifacts_s", c.artifacts},
+            {"unscoped_s", c.unphased},
             {"context_s", c.context},
             {"fbo_s", c.fbo},
             {"teardown_s", c.teardown},
             {"clean_s", c.clean},
             {"other_s", c.other},
+            {"memo_hits", c.memo_hits},
+            {"memo_misses", c.memo_misses},
             {"gl_share", c.duration > 0 ? c.gl() / c.duration : 0}};
 }
 
@@ -118,6 +129,7 @@ RunSummary summarize(const Measured& m) {
     s.jobs = m.spec.jobs;
     s.wall = m.stats.wall_s;
     s.spawn = m.stats.spawn == runner::WorkerSpawn::Fork ? "fork" : "exec";
+    s.images = std::string(toString(m.spec.images));
     std::map<std::string, const CaseCost*> costById;
     for (const CaseCost& c : m.stats.cases) costById[c.id] = &c;  // no retries: one each
 
@@ -160,7 +172,8 @@ RunSummary summarize(const Measured& m) {
     s.fixed_per_case = (s.total.harness() + s.runner.probe + s.runner.worker_start +
                         s.runner.roundtrip + s.runner.results_json) /
                        n;
-    const double phases = s.total.setup + s.total.gl() + s.total.reference + s.total.analysis;
+    const double phases =
+        s.total.setup + s.total.gl() + s.total.reference + s.total.analysis + s.total.artifacts;
     s.overhead_per_case = (s.wall * s.jobs - phases) / n;
     s.worker_max_rss_mib = static_cast<double>(m.stats.worker_max_rss_kib) / 1024.0;
     s.runner_max_rss_mib = m.self_max_rss_mib;
@@ -230,6 +243,7 @@ nlohmann::json toJson(const RunSummary& s) {
             {"height", s.height},
             {"jobs", s.jobs},
             {"spawn", s.spawn},
+            {"images", s.images},
             {"wall_s", s.wall},
             {"cases_per_s", s.wall > 0 ? s.total.cases / s.wall : 0},
             {"total", toJson(s.total)},

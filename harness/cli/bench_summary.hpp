@@ -18,11 +18,15 @@ struct Costs {
     double duration = 0;  // the cases' duration_s: everything below adds up to it
     // The cases' own phases (setup without the harness framebuffer, which is `fbo` below).
     double setup = 0, render = 0, readback = 0, reference = 0, analysis = 0;
-    // Inside the body but outside every phase: writing PNG/EXR artifacts, unscoped work.
+    // Encoding and writing the PNG/EXR images (the Artifacts phase).
+    double artifacts = 0;
+    // Inside the body but outside every phase: unscoped work of the case.
     double unphased = 0;
     // The harness around the body: a fresh context, the framebuffer, destroying both, removing
     // old artifacts, and what is left (building the result).
     double context = 0, fbo = 0, teardown = 0, clean = 0, other = 0;
+    // Reference results taken from the worker's memo (computed by an earlier case), and computed.
+    int memo_hits = 0, memo_misses = 0;
 
     double gl() const { return render + readback; }
     double harness() const { return context + fbo + teardown + clean + other; }
@@ -64,6 +68,7 @@ struct RunSummary {
     std::vector<CaseRow> slowest;      // ten, by duration
     std::vector<CaseRow> most_non_gl;  // ten, by duration minus render and readback
     std::string spawn;
+    std::string images;  // which cases kept their images (--images)
 };
 
 RunSummary summarize(const Measured& m);

@@ -37,7 +37,8 @@ std::string phaseTable(const RunSummary& s) {
         {"readback", [](const Costs& c) { return c.readback; }},
         {"reference", [](const Costs& c) { return c.reference; }},
         {"analysis", [](const Costs& c) { return c.analysis; }},
-        {"artifacts, unscoped (body)", [](const Costs& c) { return c.unphased; }},
+        {"artifacts (PNG/EXR images)", [](const Costs& c) { return c.artifacts; }},
+        {"unscoped (body, no phase)", [](const Costs& c) { return c.unphased; }},
         {"context (fresh per case)", [](const Costs& c) { return c.context; }},
         {"framebuffer (harness FBO)", [](const Costs& c) { return c.fbo; }},
         {"teardown, cleaning, other",
@@ -45,10 +46,12 @@ std::string phaseTable(const RunSummary& s) {
         {"= case durations", [](const Costs& c) { return c.duration; }},
         {"cases", [](const Costs& c) { return double(c.cases); }},
         {"artifact files", [](const Costs& c) { return double(c.files); }},
+        {"reference results reused", [](const Costs& c) { return double(c.memo_hits); }},
+        {"reference results computed", [](const Costs& c) { return double(c.memo_misses); }},
     };
     for (const auto& [name, part] : rows) {
-        const bool count =
-            std::string_view(name) == "cases" || std::string_view(name) == "artifact files";
+        const std::string_view n(name);
+        const bool count = n == "cases" || n == "artifact files" || n.starts_with("reference r");
         out += count ? fmt::format("  {:<32}{:>9.0f}{:>7}", name, part(s.total), "")
                      : fmt::format("  {:<32}{:>9.3f}{:>6.1f}%", name, part(s.total),
                                    pct(part(s.total), s.total.duration));
@@ -109,24 +112,25 @@ std::string groupTable(const RunSummary& s) {
         out +=
             fmt::format("  {:<28}{:>6}{:>9.3f}{:>6.0f}%{:>9.3f}{:>9.3f}{:>9.3f}{:>9.3f}{:>9.3f}\n",
                         g, c->cases, c->duration - c->gl(), pct(c->gl(), c->duration), c->setup,
-                        c->reference, c->analysis, c->unphased, c->harness());
+                        c->reference, c->analysis, c->artifacts, c->unphased + c->harness());
     return out;
 }
 
 }  // namespace
 
 std::string benchText(const RunSummary& s, const reports::Environment& e) {
-    std::string out =
-        fmt::format("glassay bench: {} cases on {}, {}, {}; {}x{}, --jobs {}, workers {}\n",
-                    s.total.cases, e.backend, e.gl_renderer, e.gl_version, s.width, s.height,
-                    s.jobs, s.spawn == "fork" ? "forked from the runner" : "exec'd");
+    std::string out = fmt::format(
+        "glassay bench: {} cases on {}, {}, {}; {}x{}, --jobs {}, workers {}, "
+        "--images {}\n",
+        s.total.cases, e.backend, e.gl_renderer, e.gl_version, s.width, s.height, s.jobs,
+        s.spawn == "fork" ? "forked from the runner" : "exec'd", s.images);
     out += fmt::format("load average {:.2f} before, {:.2f} after\n\n", s.load_before, s.load_after);
     out += fmt::format("wall {:.2f} s, {:.1f} cases/s; case durations sum to {:.2f} s\n\n", s.wall,
                        s.wall > 0 ? s.total.cases / s.wall : 0, s.total.duration);
     out += phaseTable(s) + "\n" + runnerTable(s) + "\n";
     out += fmt::format(
         "fixed cost per case: {:.1f} ms (process, context, FBO, bookkeeping, core time)\n"
-        "wall x jobs - case phases, per case: {:.1f} ms (idle cores and artifacts included)\n",
+        "wall x jobs - case phases, per case: {:.1f} ms (idle cores included)\n",
         1e3 * s.fixed_per_case, 1e3 * s.overhead_per_case);
     out += fmt::format(
         "peak memory: largest worker {:.0f} MiB, runner {:.0f} MiB "
@@ -159,7 +163,7 @@ std::string scalingText(const Scaling& s) {
                 "artifacts x{:.2f}, harness x{:.2f}\n",
                 px, a.jobs, ratio(b.wall, a.wall), ratio(b.total.gl(), a.total.gl()),
                 ratio(b.total.reference + b.total.analysis, a.total.reference + a.total.analysis),
-                ratio(b.total.unphased, a.total.unphased),
+                ratio(b.total.artifacts, a.total.artifacts),
                 ratio(b.total.harness(), a.total.harness()));
             std::string fam = "    per family, case durations:";
             for (const std::string& f : familyOrder(a.families)) {

@@ -99,6 +99,12 @@ int main(int argc, char** argv) {
         ->check(CLI::PositiveNumber)
         ->capture_default_str();
     run->add_option("--size", size, "Framebuffer size, WIDTHxHEIGHT")->capture_default_str();
+    std::string images = "all";
+    run->add_option("--images", images,
+                    "Which cases keep their PNG/EXR images: all, or failing (those that do not "
+                    "pass), or none")
+        ->check(CLI::IsMember({"all", "failing", "none"}))
+        ->capture_default_str();
     std::string baselineFile, skipsFile, flakesFile, shard;
     run->add_option("--baseline", baselineFile,
                     "Known failures: lines case-id,Fail|Crash|Timeout|Warn");
@@ -144,6 +150,7 @@ int main(int argc, char** argv) {
     backendFlags.addTo(worker);
     worker->add_option("--out", outDir);
     worker->add_option("--size", size);
+    worker->add_option("--images", images)->check(CLI::IsMember({"all", "failing", "none"}));
 
     const std::set<std::string> commands = {"list",    "info",  "run",    "report",
                                             "compare", "merge", "worker", "bench"};
@@ -194,6 +201,7 @@ int main(int argc, char** argv) {
         if (*worker) {
             workerArgs.backend = backendFlags.options();
             workerArgs.settings.outDir = outDir;
+            workerArgs.settings.images = *imagePolicyFromString(images);
             parseSize(size, workerArgs.settings);
             return runner::workerMain(workerArgs, registry);
         }
@@ -213,6 +221,7 @@ int main(int argc, char** argv) {
         }
         runOpt.shard = gate::chooseShard(shard);
         runOpt.settings.outDir = std::filesystem::absolute(outDir);
+        runOpt.settings.images = *imagePolicyFromString(images);
         parseSize(size, runOpt.settings);
         return runner::runSuite(runOpt, registry);
     } catch (const runner::UsageError& e) {

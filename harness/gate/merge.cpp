@@ -79,7 +79,10 @@ int mergeRuns(const MergeOptions& o, const Registry& registry) {
     merged.environment = shards.front().run.environment;
     merged.gate = shards.front().run.gate;
     merged.gate.erase("shard");
+    merged.images = shards.front().run.images;
     for (const Shard& s : shards) {
+        // Shards that kept different images: the merged report promises only what all kept.
+        if (s.run.images != merged.images) merged.images = "failing";
         const reports::Environment& e = s.run.environment;
         merged.environment.shards.push_back(reports::toJson(e));
         merged.environment.started = std::min(merged.environment.started, e.started);

@@ -62,7 +62,7 @@ std::string unmetRequirement(const CaseInfo& info, const gl::Info& gl) {
 }
 
 reports::CaseResult executeCase(const Case& c, backend::Backend& backend, const CaseSettings& s,
-                                int attempt, HarnessTiming* timing) {
+                                int attempt, HarnessTiming* timing, ReferenceMemo* memo) {
     const auto start = std::chrono::steady_clock::now();
     HarnessTiming unused;
     HarnessTiming& t = timing ? *timing : unused;
@@ -100,7 +100,10 @@ reports::CaseResult executeCase(const Case& c, backend::Backend& backend, const 
         return finish();
     }
 
-    CaseContext ctx(l.api, l.info, s.width, s.height, (s.outDir / prefix).string(), prefix);
+    CaseContext ctx(l.api, l.info, s.width, s.height, (s.outDir / prefix).string(), prefix,
+                    s.images, memo);
+    const int memoHitsBefore = memo ? memo->hits() : 0;
+    const int memoMissesBefore = memo ? memo->misses() : 0;
     std::optional<gl::CaseFramebuffer> fbo;
     {
         auto setup = ctx.phase(Phase::Setup);
@@ -133,7 +136,17 @@ reports::CaseResult executeCase(const Case& c, backend::Backend& backend, const 
         r.status = Status::Fail;
         r.message = std::string("internal error in glassay (not a driver verdict): ") + e.what();
     }
+    try {
+        ctx.keepHeldImages(r.status);
+    } catch (const std::exception& e) {
+        r.status = Status::Fail;
+        r.message = std::string("internal error in glassay (not a driver verdict): ") + e.what();
+    }
     t.body_s = watch.lap();
+    if (memo) {
+        t.memo_hits = memo->hits() - memoHitsBefore;
+        t.memo_misses = memo->misses() - memoMissesBefore;
+    }
     fbo.reset();
     r.timing = ctx.timing();
     r.artifacts = ctx.artifacts();

@@ -219,6 +219,7 @@ class SuiteRun {
     int run(Launcher::Started firstWorker, const nlohmann::json& info, nlohmann::json gate) {
         run_.environment = environmentFrom(info);
         run_.gate = std::move(gate);
+        run_.images = std::string(toString(opt_.settings.images));
         slots_[0].worker = std::move(firstWorker);
         for (std::size_t i = 0; i < cases_.size(); ++i) {
             const auto* skip =
@@ -415,6 +416,8 @@ class SuiteRun {
             c.harness.fbo_s = s.harness.value("fbo_s", 0.0);
             c.harness.body_s = s.harness.value("body_s", 0.0);
             c.harness.teardown_s = s.harness.value("teardown_s", 0.0);
+            c.harness.memo_hits = s.harness.value("memo_hits", 0);
+            c.harness.memo_misses = s.harness.value("memo_misses", 0);
             if (s.harness.contains("received_ns") && s.harness.contains("replied_ns")) {
                 c.to_worker_s = s.harness.value("received_ns", 0.0) * 1e-9 - sent;
                 c.to_runner_s = now - s.harness.value("replied_ns", 0.0) * 1e-9;
@@ -500,9 +503,11 @@ Launcher::Started startProbe(Launcher& launcher, const backend::Options& b, doub
 }  // namespace
 
 std::vector<std::string> workerCommand(const backend::Options& b, const CaseSettings& s) {
-    std::vector<std::string> argv = {
-        selfExe(), "worker",          "--backend", b.name,
-        "--out",   s.outDir.string(), "--size",    fmt::format("{}x{}", s.width, s.height)};
+    std::vector<std::string> argv = {selfExe(),   "worker",
+                                     "--backend", b.name,
+                                     "--out",     s.outDir.string(),
+                                     "--size",    fmt::format("{}x{}", s.width, s.height),
+                                     "--images",  std::string(toString(s.images))};
     if (b.device) {
         argv.push_back("--device");
         argv.push_back(std::to_string(*b.device));

@@ -1,5 +1,6 @@
 #include "harness/runner/worker_main.hpp"
 
+#include <malloc.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -31,17 +32,25 @@ std::int64_t monotonicNs() {
 }
 
 nlohmann::json toJson(const HarnessTiming& t) {
-    return {{"clean_s", t.clean_s},
-            {"context_s", t.context_s},
-            {"fbo_s", t.fbo_s},
-            {"body_s", t.body_s},
-            {"teardown_s", t.teardown_s}};
+    return {{"clean_s", t.clean_s},        {"context_s", t.context_s},   {"fbo_s", t.fbo_s},
+            {"body_s", t.body_s},          {"teardown_s", t.teardown_s}, {"memo_hits", t.memo_hits},
+            {"memo_misses", t.memo_misses}};
+}
+
+// A worker allocates and frees the same image-sized buffers case after case. glibc's defaults
+// hand buffers above 128 KiB back to the kernel (mmap, heap trimming), and every case then pays
+// page faults to map them again (docs/benchmark.md has the counts). Keeping them in the heap
+// costs no more memory than the largest case already needs.
+void keepFreedMemoryForTheNextCase() {
+    mallopt(M_MMAP_THRESHOLD, 64 << 20);
+    mallopt(M_TRIM_THRESHOLD, 256 << 20);
 }
 
 }  // namespace
 
 int workerMain(const WorkerArgs& args, const Registry& registry) {
     const std::int64_t enteredNs = monotonicNs();
+    keepFreedMemoryForTheNextCase();
     // The backend (EGL display, OSMesa library state) lives as long as the worker; contexts are
     // made fresh for each case so that no GL state leaks from one case into the next.
     std::unique_ptr<backend::Backend> backend;
@@ -60,6 +69,7 @@ int workerMain(const WorkerArgs& args, const Registry& registry) {
         writeLine(args.resultFd, j);
     };
 
+    ReferenceMemo memo(referenceMemoEnabledByEnvironment());
     for (std::string line; std::getline(std::cin, line);) {
         if (line == "info") {
             if (!backend) {
@@ -85,7 +95,7 @@ int workerMain(const WorkerArgs& args, const Registry& registry) {
             reports::CaseResult r;
             HarnessTiming harness;
             if (backend) {
-                r = executeCase(*c, *backend, args.settings, attempt, &harness);
+                r = executeCase(*c, *backend, args.settings, attempt, &harness, &memo);
             } else {
                 r.id = c->info.id;
                 r.feature = c->feature();

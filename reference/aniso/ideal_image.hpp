@@ -6,8 +6,6 @@
 // samples lie at most a quarter texel apart along both footprint axes (at least 8 x 8).
 // This is ground truth to score filters against, not a conformance expectation.
 #include <cstdint>
-#include <memory>
-#include <mutex>
 #include <vector>
 
 #include "analysis/image.hpp"
@@ -21,25 +19,10 @@ struct IdealBand {
     int y0 = 0, y1 = 0;  // rows [y0, y1)
 };
 
-// RGBA as floats in texel units (0..255). Rows outside every band stay 0. Threads split rows.
+// RGBA as floats in texel units (0..255). Rows outside every band stay 0. Bands whose footprint
+// is axis-aligned are integrated separably (weights per column and per row), rounding to the
+// same floats as the supersampled definition.
 analysis::ImageF idealImage(const MipLevel& level0, const std::vector<IdealBand>& bands, int width,
                             int height);
-
-// Ideal images by their inputs, for the cases of one process that score against the same plane.
-class IdealCache {
-  public:
-    std::shared_ptr<const analysis::ImageF> get(const MipLevel& level0,
-                                                const std::vector<IdealBand>& bands, int width,
-                                                int height);
-
-  private:
-    struct Entry {
-        std::vector<double> key;
-        std::size_t textureHash;
-        std::shared_ptr<const analysis::ImageF> image;
-    };
-    std::mutex mutex_;
-    std::vector<Entry> entries_;
-};
 
 }  // namespace glassay::reference::aniso

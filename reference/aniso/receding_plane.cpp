@@ -25,9 +25,25 @@ class PeriodicLinear {
     }
 
     // The mean over [a, b]: exact, from the antiderivative.
-    double mean(double a, double b) const {
+    double mean(double a, double b) const { return mean(a, b, integral(a), integral(b)); }
+    // The same, given integral(a) and integral(b): neighbouring pixels share an edge.
+    double mean(double a, double b, double integralA, double integralB) const {
         if (std::abs(b - a) < 1e-6) return at(0.5 * (a + b));
-        return (integral(b) - integral(a)) / (b - a);
+        return (integralB - integralA) / (b - a);
+    }
+
+    // The integral from 0.5 (the first knot) to u.
+    double integral(double u) const {
+        const double t = u - 0.5, k = std::floor(t), a = t - k;
+        const double n = static_cast<double>(v_.size());
+        // k * (1 / n) is k / n exactly where n is a power of two (every texture here), and
+        // cheaper than the division.
+        const double periods = std::floor(powerOfTwo_ ? k * inverseSize_ : k / n);
+        // k - periods * n is k mod n, the index pair() would find, without its integer division.
+        const auto i0 = static_cast<std::size_t>(k - periods * n);
+        const std::size_t i1 = i0 + 1 == v_.size() ? 0 : i0 + 1;
+        return periods * cumulative_.back() + cumulative_[i0] + a * v_[i0] +
+               0.5 * a * a * (v_[i1] - v_[i0]);
     }
 
   private:
@@ -38,19 +54,10 @@ class PeriodicLinear {
         return {static_cast<std::size_t>(i), static_cast<std::size_t>((i + 1) % n)};
     }
 
-    // The integral from 0.5 (the first knot) to u.
-    double integral(double u) const {
-        const double t = u - 0.5, k = std::floor(t), a = t - k;
-        const double n = static_cast<double>(v_.size());
-        const double periods = std::floor(k / n);
-        const auto whole = static_cast<std::size_t>(k - periods * n);
-        const auto [i0, i1] = pair(k);
-        return periods * cumulative_.back() + cumulative_[whole] + a * v_[i0] +
-               0.5 * a * a * (v_[i1] - v_[i0]);
-    }
-
     std::vector<double> v_;
     std::vector<double> cumulative_;  // integral from knot 0 to knot m
+    bool powerOfTwo_ = (v_.size() & (v_.size() - 1)) == 0;
+    double inverseSize_ = 1.0 / static_cast<double>(v_.size());
 };
 
 }  // namespace
@@ -131,7 +138,8 @@ std::vector<analysis::ImageF> idealsOfPlane(const GratingAndRows& t, const Reced
                                             const std::vector<double>& slides) {
     const PeriodicLinear grating(t.grating), rows(t.rows);
     std::vector<analysis::ImageF> out(slides.size(), analysis::ImageF(width, height, 1, 0.0f));
-    std::vector<double> sum(width), left(width + 1), rowPart(slides.size());
+    std::vector<double> sum(width), left(width + 1), leftIntegral(width + 1),
+        rowPart(slides.size());
     for (int y = 0; y < height; ++y) {
         std::fill(sum.begin(), sum.end(), 0.0);
         std::fill(rowPart.begin(), rowPart.end(), 0.0);
@@ -143,8 +151,12 @@ std::vector<analysis::ImageF> idealsOfPlane(const GratingAndRows& t, const Reced
             for (std::size_t s = 0; s < slides.size(); ++s)
                 rowPart[s] += rows.mean(p.at(0, ya, slides[s]).y, p.at(0, yb, slides[s]).y);
             // u is affine along the strip's middle line: exact means between pixel edges.
-            for (int x = 0; x <= width; ++x) left[x] = p.at(x, ym).x;
-            for (int x = 0; x < width; ++x) sum[x] += grating.mean(left[x], left[x + 1]);
+            for (int x = 0; x <= width; ++x) {
+                left[x] = p.at(x, ym).x;
+                leftIntegral[x] = grating.integral(left[x]);
+            }
+            for (int x = 0; x < width; ++x)
+                sum[x] += grating.mean(left[x], left[x + 1], leftIntegral[x], leftIntegral[x + 1]);
         }
         for (std::size_t s = 0; s < slides.size(); ++s)
             for (int x = 0; x < width; ++x)

@@ -1,8 +1,8 @@
 #include "reference/cubemap/edge_filter.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
-#include <set>
 
 #include "reference/cubemap/face_selection.hpp"
 #include "reference/cubemap/sample_bounds.hpp"
@@ -41,13 +41,20 @@ Rgba8 zoneColor(int mask) {
 // a box of positions lie at these grid points. A pixel's box spans a fraction of a texel: a few
 // points, kept on the stack (this runs for every pixel); boxes wider than 14 texels do not occur.
 struct GridPoints {
-    std::array<double, 16> p{};
+    std::array<double, 16> p;  // the first n are set; not zeroed, it is made per pixel
     int n = 0;
 };
+// int(std::floor(x)) for the small sample positions here: std::floor is a libm call on the
+// x86-64 baseline (no SSE4.1), and this runs a dozen times per pixel.
+int floorInt(double x) {
+    const int t = static_cast<int>(x);  // toward zero
+    return t > x ? t - 1 : t;
+}
+
 GridPoints gridPoints(double lo, double hi) {
     GridPoints g;
     g.p[g.n++] = lo;
-    for (double k = std::floor(lo) + 1; k < hi && g.n < 15; ++k) g.p[g.n++] = k;
+    for (double k = floorInt(lo) + 1; k < hi && g.n < 15; ++k) g.p[g.n++] = k;
     g.p[g.n++] = hi;
     return g;
 }
@@ -87,34 +94,55 @@ int wrapIndex(int i, CubeWrap wrap, int size) {
     return -1;
 }
 
-// The bilinear blend at (u, v) of the texels fetch(i, j) gives (glspec21 3.8.8, LINEAR).
-template <class Fetch>
-std::array<double, 4> bilinear(double u, double v, Fetch fetch) {
-    const int i0 = int(std::floor(u)), j0 = int(std::floor(v));
-    const double a = u - i0, b = v - j0;
+// The bilinear blend, with fractions (a, b) inside the cell, of its texels t = (i0, j0),
+// (i0 + 1, j0), (i0, j0 + 1), (i0 + 1, j0 + 1) (glspec21 3.8.8, LINEAR).
+using Texels = std::array<std::array<double, 4>, 4>;
+std::array<double, 4> bilinear(double a, double b, const Texels& t) {
     std::array<double, 4> out{};
     for (int dj = 0; dj < 2; ++dj)
         for (int di = 0; di < 2; ++di) {
             const double w = (di ? a : 1 - a) * (dj ? b : 1 - b);
-            const Rgba8 t = fetch(i0 + di, j0 + dj);
-            for (int c = 0; c < 4; ++c) out[c] += w * t[c];
+            const std::array<double, 4>& texel = t[dj * 2 + di];
+            for (int c = 0; c < 4; ++c) out[c] += w * texel[c];
         }
     return out;
 }
 
-// The extremes of the bilinear blend over the box u x v of sample positions.
+// The extremes of the bilinear blend over the box u x v of sample positions, with the texels
+// fetch(i, j) gives. A pixel's box spans a fraction of a texel, so its grid points mostly share
+// one cell: the cell's four texels are fetched once for as long as the points stay in it. The
+// extremes are kept in locals so that min and max compile to minsd/maxsd, not branches.
 template <class Fetch>
 ColorInterval blendRange(Range u, Range v, Fetch fetch) {
-    ColorInterval out;
     const GridPoints gu = gridPoints(u.lo, u.hi), gv = gridPoints(v.lo, v.hi);
-    for (int a = 0; a < gu.n; ++a)
+    Texels t{};
+    int ti = 0, tj = 0;
+    auto load = [&](int i0, int j0) {
+        t = {fetch(i0, j0), fetch(i0 + 1, j0), fetch(i0, j0 + 1), fetch(i0 + 1, j0 + 1)};
+        ti = i0, tj = j0;
+    };
+    std::array<double, 4> lo{}, hi{};
+    for (int a = 0; a < gu.n; ++a) {
+        const double pu = gu.p[a];
+        const int i0 = floorInt(pu);
         for (int b = 0; b < gv.n; ++b) {
-            const double pu = gu.p[a], pv = gv.p[b];
-            ColorInterval one;
-            one.lo = one.hi = bilinear(pu, pv, fetch);
-            one.empty = false;
-            out.join(one);
+            const double pv = gv.p[b];
+            const int j0 = floorInt(pv);
+            const bool first = a == 0 && b == 0;
+            if (first || i0 != ti || j0 != tj) load(i0, j0);
+            const std::array<double, 4> value = bilinear(pu - i0, pv - j0, t);
+            if (first) {
+                lo = hi = value;
+                continue;
+            }
+            for (int c = 0; c < 4; ++c) {
+                lo[c] = std::min(lo[c], value[c]);
+                hi[c] = std::max(hi[c], value[c]);
+            }
         }
+    }
+    ColorInterval out;
+    out.lo = lo, out.hi = hi, out.empty = false;
     return out;
 }
 
@@ -137,19 +165,19 @@ Rgba8 seamlessTexel(const CubeImages& img, int face, int i, int j) {
 // One face a pixel's direction may select and the range of its LINEAR sample position (u, v)
 // there, in texels.
 struct FaceSamples {
-    int face = -1;
-    Range u{}, v{};
+    int face;
+    Range u, v;
 };
 struct PixelFaceSamples {
     int count = 0;
-    std::array<FaceSamples, 6> faces{};
+    std::array<FaceSamples, 6> faces;  // the first `count` are set; made per pixel
     const FaceSamples* begin() const { return faces.data(); }
     const FaceSamples* end() const { return faces.data() + count; }
 };
 
 // Every face a direction within px.eps of px.direction can select, with its sample ranges under
 // `wrap`'s clamp on a face `size` texels wide.
-PixelFaceSamples faceSamples(const PixelExpect& px, CubeWrap wrap, int size, double relative,
+PixelFaceSamples faceSamples(const CubeSample& px, CubeWrap wrap, int size, double relative,
                              double weightSlack) {
     const FaceSTRanges st = faceSTRanges(px.direction, px.eps, relative);
     PixelFaceSamples out;
@@ -222,55 +250,90 @@ void ColorInterval::join(const ColorInterval& o) {
     empty = false;
 }
 
-ColorInterval linearWithoutSeamless(const CubeImages& img, CubeWrap wrap, const Rgba8& border,
-                                    const PixelExpect& px, double relative, double weightSlack) {
+FaceTexels::FaceTexels(const CubeImages& img, bool seamless, CubeWrap wrap, const Rgba8& border)
+    : img_(&img), seamless_(seamless), wrap_(wrap), border_(border) {
+    const int side = img.size + 2 * kPad;
+    table_.resize(size_t(kFaceCount) * side * side);
+    for (int f = 0; f < kFaceCount; ++f)
+        for (int j = -kPad; j < img.size + kPad; ++j)
+            for (int i = -kPad; i < img.size + kPad; ++i) {
+                const Rgba8 t = texel(f, i, j);
+                table_[(size_t(f) * side + size_t(j + kPad)) * side + size_t(i + kPad)] = {
+                    double(t[0]), double(t[1]), double(t[2]), double(t[3])};
+            }
+}
+
+FaceTexels FaceTexels::wrapped(const CubeImages& img, CubeWrap wrap, const Rgba8& border) {
+    return FaceTexels(img, false, wrap, border);
+}
+
+FaceTexels FaceTexels::seamless(const CubeImages& img) {
+    return FaceTexels(img, true, CubeWrap::ClampToBorder, {});
+}
+
+Rgba8 FaceTexels::texel(int face, int i, int j) const {
+    if (seamless_) return seamlessTexel(*img_, face, i, j);
+    i = wrapIndex(i, wrap_, img_->size), j = wrapIndex(j, wrap_, img_->size);
+    return i < 0 || j < 0 ? border_ : img_->at(face, i, j);
+}
+
+ColorInterval linearWithoutSeamless(const FaceTexels& texels, CubeWrap wrap, const CubeSample& px,
+                                    double relative, double weightSlack) {
     ColorInterval out;
-    for (const FaceSamples& f : faceSamples(px, wrap, img.size, relative, weightSlack))
-        out.join(blendRange(f.u, f.v, [&](int i, int j) {
-            i = wrapIndex(i, wrap, img.size), j = wrapIndex(j, wrap, img.size);
-            return i < 0 || j < 0 ? border : img.at(f.face, i, j);
-        }));
+    for (const FaceSamples& f : faceSamples(px, wrap, texels.size(), relative, weightSlack))
+        out.join(blendRange(f.u, f.v, [&](int i, int j) { return texels.at(f.face, i, j); }));
     return out;
 }
 
-ColorInterval linearSeamlessExact(const CubeImages& img, const PixelExpect& px, double relative,
+ColorInterval linearWithoutSeamless(const CubeImages& img, CubeWrap wrap, const Rgba8& border,
+                                    const CubeSample& px, double relative, double weightSlack) {
+    return linearWithoutSeamless(FaceTexels::wrapped(img, wrap, border), wrap, px, relative,
+                                 weightSlack);
+}
+
+ColorInterval linearSeamlessExact(const FaceTexels& texels, const CubeSample& px, double relative,
                                   double weightSlack) {
-    const int n = img.size;
+    const int n = texels.size();
     ColorInterval out;
     // Seamless LINEAR first applies CLAMP_TO_BORDER (ARB_seamless_cube_map).
     for (const FaceSamples& f :
          faceSamples(px, CubeWrap::ClampToBorder, n, relative, weightSlack)) {
         const Range &u = f.u, &v = f.v;
-        const bool outU = std::floor(u.lo) < 0 || std::floor(u.hi) + 1 >= n;
-        const bool outV = std::floor(v.lo) < 0 || std::floor(v.hi) + 1 >= n;
+        const bool outU = floorInt(u.lo) < 0 || floorInt(u.hi) + 1 >= n;
+        const bool outV = floorInt(v.lo) < 0 || floorInt(v.hi) + 1 >= n;
         if (outU && outV) return {};  // a corner: the fourth texel is the implementation's
-        out.join(blendRange(u, v, [&](int i, int j) { return seamlessTexel(img, f.face, i, j); }));
+        out.join(blendRange(u, v, [&](int i, int j) { return texels.at(f.face, i, j); }));
     }
     return out;
 }
 
-SeamlessExpect linearSeamless(const CubeImages& zones, const PixelExpect& px, double relative,
+ColorInterval linearSeamlessExact(const CubeImages& img, const CubeSample& px, double relative,
+                                  double weightSlack) {
+    return linearSeamlessExact(FaceTexels::seamless(img), px, relative, weightSlack);
+}
+
+SeamlessExpect linearSeamless(const CubeImages& zones, const CubeSample& px, double relative,
                               double weightSlack) {
     const int n = zones.size;
     SeamlessExpect out;
-    std::set<int> seen;
+    std::uint64_t seen = 0;  // one bit per zone mask (zoneOf gives 6 bits)
     int anyFace = -1, anyI = 0, anyJ = 0;
     // Seamless LINEAR first applies CLAMP_TO_BORDER (ARB_seamless_cube_map).
     for (const FaceSamples& f :
          faceSamples(px, CubeWrap::ClampToBorder, n, relative, weightSlack)) {
         const Range &u = f.u, &v = f.v;
-        for (int i = int(std::floor(u.lo)); i <= int(std::floor(u.hi)) + 1; ++i)
-            for (int j = int(std::floor(v.lo)); j <= int(std::floor(v.hi)) + 1; ++j) {
+        for (int i = floorInt(u.lo); i <= floorInt(u.hi) + 1; ++i)
+            for (int j = floorInt(v.lo); j <= floorInt(v.hi) + 1; ++j) {
                 // A texel beyond the edge comes from the neighbouring face, at the same place
                 // along the shared edge: it lies in the zone of the edge texel it adjoins.
-                seen.insert(zoneOf(f.face, i, j, n));
+                seen |= std::uint64_t(1) << zoneOf(f.face, i, j, n);
                 anyFace = f.face, anyI = i, anyJ = j;
                 const bool outI = i < 0 || i >= n, outJ = j < 0 || j >= n;
                 out.crossesEdge = out.crossesEdge || outI || outJ;
                 out.crossesCorner = out.crossesCorner || (outI && outJ);
             }
     }
-    if (seen.size() == 1) {
+    if (std::popcount(seen) == 1) {
         out.checked = true;
         out.color = zones.at(anyFace, std::clamp(anyI, 0, n - 1), std::clamp(anyJ, 0, n - 1));
     }

@@ -50,10 +50,44 @@ struct ColorInterval {
     void join(const ColorInterval& o);
 };
 
+// The texels LINEAR may read around each face, as doubles, for indices -kPad .. size + kPad - 1:
+// made once per drawing, so that each pixel's blend reads a table instead of applying the wrap
+// mode, or finding the neighbouring face, texel by texel.
+class FaceTexels {
+  public:
+    static constexpr int kPad = 2;  // sample positions reach at most 1 + 1 texel beyond an edge
+    // Without seamless filtering: `wrap` on s and t, `border` where it gives the border.
+    static FaceTexels wrapped(const CubeImages& img, CubeWrap wrap, const Rgba8& border);
+    // With seamless filtering: beyond an edge, the neighbouring face's texel (see below).
+    static FaceTexels seamless(const CubeImages& img);
+
+    int size() const { return img_->size; }
+    std::array<double, 4> at(int face, int i, int j) const {
+        if (i < -kPad || j < -kPad || i >= size() + kPad || j >= size() + kPad) {
+            const Rgba8 t = texel(face, i, j);
+            return {double(t[0]), double(t[1]), double(t[2]), double(t[3])};
+        }
+        const int side = size() + 2 * kPad;
+        return table_[(size_t(face) * side + size_t(j + kPad)) * side + size_t(i + kPad)];
+    }
+
+  private:
+    FaceTexels(const CubeImages& img, bool seamless, CubeWrap wrap, const Rgba8& border);
+    Rgba8 texel(int face, int i, int j) const;
+    const CubeImages* img_;
+    bool seamless_;
+    CubeWrap wrap_;
+    Rgba8 border_;
+    std::vector<std::array<double, 4>> table_;
+};
+
 // Without seamless filtering, under wrap mode `wrap` on s and t. `weightSlack` (in texels)
 // widens the sample position for the fixed-point weights an implementation may use.
 ColorInterval linearWithoutSeamless(const CubeImages& img, CubeWrap wrap, const Rgba8& border,
-                                    const PixelExpect& px, double relative, double weightSlack);
+                                    const CubeSample& px, double relative, double weightSlack);
+// The same with the texels made once: `texels` is FaceTexels::wrapped(img, wrap, border).
+ColorInterval linearWithoutSeamless(const FaceTexels& texels, CubeWrap wrap, const CubeSample& px,
+                                    double relative, double weightSlack);
 
 // With seamless filtering: where every texel of the 2x2 footprint (on every face the direction
 // may select, the footprint taken across the edge into the neighbouring face) lies in one zone,
@@ -69,10 +103,13 @@ struct SeamlessExpect {
 // edge it lands inside the neighbour's edge texel, at the same place along the edge). Empty where
 // the footprint leaves the face in both s and t: the corner's fourth texel is the
 // implementation's choice (constrained only when the three agree: linearSeamless).
-ColorInterval linearSeamlessExact(const CubeImages& img, const PixelExpect& px, double relative,
+ColorInterval linearSeamlessExact(const CubeImages& img, const CubeSample& px, double relative,
+                                  double weightSlack);
+// The same with the texels made once: `texels` is FaceTexels::seamless(img).
+ColorInterval linearSeamlessExact(const FaceTexels& texels, const CubeSample& px, double relative,
                                   double weightSlack);
 
-SeamlessExpect linearSeamless(const CubeImages& zones, const PixelExpect& px, double relative,
+SeamlessExpect linearSeamless(const CubeImages& zones, const CubeSample& px, double relative,
                               double weightSlack);
 
 }  // namespace glassay::reference::cubemap

@@ -44,7 +44,11 @@ glm::dvec3 cubeTexelDirection(int face, int i, int j, int n) {
 }
 
 double angleDegrees(const glm::dvec3& a, const glm::dvec3& b) {
-    const double c = glm::dot(glm::normalize(a), glm::normalize(b));
+    return unitAngleDegrees(glm::normalize(a), glm::normalize(b));
+}
+
+double unitAngleDegrees(const glm::dvec3& ua, const glm::dvec3& ub) {
+    const double c = glm::dot(ua, ub);
     return std::acos(std::clamp(c, -1.0, 1.0)) * 180 / kPi;
 }
 

@@ -39,6 +39,9 @@ std::vector<ErrorAtAngle> lookupErrorByAngle(EnvTechnique t, int n, double angle
 
 // Angle in degrees between two directions.
 double angleDegrees(const glm::dvec3& a, const glm::dvec3& b);
+// The same for directions already normalized (glm::normalize), equal to angleDegrees of the
+// originals: for a loop that normalizes each direction once.
+double unitAngleDegrees(const glm::dvec3& ua, const glm::dvec3& ub);
 
 // How the n x n texel centers of a sphere map divide: reflecting the front hemisphere
 // (rz >= 0), the back one, or outside the disk. Fractions of n^2.

@@ -2,6 +2,7 @@
 // Cube map face selection (glspec21 3.8.6, table 3.19; ARB_texture_cube_map): the major axis of
 // the direction (rx ry rz) picks one of six faces, whose sc, tc and ma give the face's (s t).
 #include <array>
+#include <cmath>
 #include <string_view>
 
 #include <glm/vec3.hpp>
@@ -20,17 +21,39 @@ struct FaceRow {
     int scAxis, scSign;
     int tcAxis, tcSign;
 };
-const FaceRow& faceRow(int face);
-int faceOf(int axis, int sign);
+// Table 3.19, row by row, with x, y, z as axes 0, 1, 2. In the header: every pixel's bound
+// reads it six times.
+inline constexpr std::array<FaceRow, kFaceCount> kFaceTable = {{
+    {0, +1, 2, -1, 1, -1},  // +rx: sc = -rz, tc = -ry
+    {0, -1, 2, +1, 1, -1},  // -rx: sc = +rz, tc = -ry
+    {1, +1, 0, +1, 2, +1},  // +ry: sc = +rx, tc = +rz
+    {1, -1, 0, +1, 2, -1},  // -ry: sc = +rx, tc = -rz
+    {2, +1, 0, +1, 1, -1},  // +rz: sc = +rx, tc = -ry
+    {2, -1, 0, -1, 1, -1},  // -rz: sc = -rx, tc = -ry
+}};
+inline const FaceRow& faceRow(int face) {
+    return kFaceTable[face];
+}
+inline int faceOf(int axis, int sign) {
+    return axis * 2 + (sign < 0 ? 1 : 0);
+}
 
 // The face the table selects where one magnitude is strictly largest; ties (which the spec
 // leaves to the implementation) go to the first tied axis in x, y, z order.
-int selectFace(const glm::dvec3& r);
+inline int selectFace(const glm::dvec3& r) {
+    const double ax = std::abs(r.x), ay = std::abs(r.y), az = std::abs(r.z);
+    if (ax >= ay && ax >= az) return faceOf(0, r.x < 0 ? -1 : 1);
+    if (ay >= az) return faceOf(1, r.y < 0 ? -1 : 1);
+    return faceOf(2, r.z < 0 ? -1 : 1);
+}
 
 struct FaceCoords {
     double sc, tc, ma;
 };
-FaceCoords faceCoords(int face, const glm::dvec3& r);
+inline FaceCoords faceCoords(int face, const glm::dvec3& r) {
+    const FaceRow& row = kFaceTable[face];
+    return {row.scSign * r[row.scAxis], row.tcSign * r[row.tcAxis], r[row.axis]};
+}
 
 // s = (sc/|ma| + 1)/2 and t = (tc/|ma| + 1)/2 of 3.8.6.
 struct FaceST {

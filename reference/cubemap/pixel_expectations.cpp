@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
+#include <cstring>
 #include <utility>
 
 #include "reference/cubemap/face_selection.hpp"
@@ -19,31 +19,18 @@ Key edgeKey(glm::dvec2 a, glm::dvec2 b) {
     return {p, q};
 }
 
-// A triangle's interpolation in window space: barycentrics, and the plane of each attribute.
-struct Setup {
-    const CubeTriangle* tri = nullptr;
-    double area2 = 0;
-    glm::dvec3 dAdx{0}, dAdy{0}, eps{0};
-    // Perspective: the planes of coord / w (dNdx, dNdy) and of 1 / w (dDdx, dDdy).
-    bool perspective = false;
-    glm::dvec3 dNdx{0}, dNdy{0};
-    double dDdx = 0, dDdy = 0;
-    double extent = 0;                // the window's larger side, in pixels
-    std::array<bool, 3> outerEdge{};  // edge k joins vertices k and k + 1
-    std::array<double, 3> edgeLength{};
-};
-
-Setup setUp(const CubeTriangle& t, int width, int height, const SamplePrecision& p,
-            const std::map<Key, int>& edgeUse) {
-    Setup s{};
-    s.tri = &t;
+TriangleSetup setUp(const CubeTriangle& t, int width, int height, const SamplePrecision& p,
+                    const std::vector<Key>& sortedEdges) {
+    TriangleSetup s{};
+    s.tri = t;
     s.area2 = 0;
     s.extent = std::max(width, height);
     const glm::dvec2 a = t.v[0].window, b = t.v[1].window, c = t.v[2].window;
     s.area2 = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
     for (int k = 0; k < 3; ++k) {
         const glm::dvec2 p0 = t.v[k].window, p1 = t.v[(k + 1) % 3].window;
-        s.outerEdge[k] = edgeUse.at(edgeKey(p0, p1)) < 2;
+        const auto same = std::equal_range(sortedEdges.begin(), sortedEdges.end(), edgeKey(p0, p1));
+        s.outerEdge[k] = same.second - same.first < 2;
         s.edgeLength[k] = std::hypot(p1.x - p0.x, p1.y - p0.y);
     }
     if (s.area2 == 0) return s;
@@ -73,67 +60,98 @@ Setup setUp(const CubeTriangle& t, int width, int height, const SamplePrecision&
     return s;
 }
 
-// Barycentric weights of point q (weight k belongs to vertex k).
-glm::dvec3 barycentric(const Setup& s, glm::dvec2 q) {
-    const auto& v = s.tri->v;
-    auto edge = [&](int i, int j) {
-        const glm::dvec2 a = v[i].window, b = v[j].window;
-        return ((b.x - a.x) * (q.y - a.y) - (q.x - a.x) * (b.y - a.y)) / s.area2;
-    };
-    return {edge(1, 2), edge(2, 0), edge(0, 1)};
-}
-
 // Distance in pixels from q to the edge opposite vertex k, from its weight: w * 2A / |edge|.
-double edgeDistance(const Setup& s, const glm::dvec3& w, int opposite) {
+double edgeDistance(const TriangleSetup& s, const glm::dvec3& w, int opposite) {
     const int edge = (opposite + 1) % 3;  // edge (k+1, k+2) is opposite vertex k
     return w[opposite] * std::abs(s.area2) / s.edgeLength[edge];
 }
 
-void fill(PixelExpect& px, const Setup& s, const glm::dvec3& w, int baseSize,
-          const SamplePrecision& p) {
-    const auto& v = s.tri->v;
-    px.covered = true;
-    px.level = s.tri->level;
-    px.group = s.tri->group;
-    px.eps = s.eps;
-    if (!s.perspective) {
-        px.direction = w[0] * v[0].coord + w[1] * v[1].coord + w[2] * v[2].coord;
-    } else {
-        // Equation 3.8: (a fa/wa + b fb/wb + c fc/wc) / (a/wa + b/wb + c/wc). Its gradient at
-        // this pixel, (dN - f dD) / D, replaces the plane's in the snapping bound; the division
-        // costs `relative` once more.
-        const double d = w[0] / v[0].w + w[1] / v[1].w + w[2] / v[2].w;
-        const glm::dvec3 n =
-            w[0] * v[0].coord / v[0].w + w[1] * v[1].coord / v[1].w + w[2] * v[2].coord / v[2].w;
-        px.direction = n / d;
-        for (int comp = 0; comp < 3; ++comp) {
-            const double gx = (s.dNdx[comp] - px.direction[comp] * s.dDdx) / d;
-            const double gy = (s.dNdy[comp] - px.direction[comp] * s.dDdy) / d;
-            const double mag = std::max({std::abs(v[0].coord[comp]), std::abs(v[1].coord[comp]),
-                                         std::abs(v[2].coord[comp])});
-            px.eps[comp] = (std::abs(gx) + std::abs(gy)) * 2 * p.positionQuantum +
-                           2 * p.relative * (mag + (std::abs(gx) + std::abs(gy)) * s.extent);
-        }
+// The pixels of row y, within [xa, xb], that can lie within `margin` of the triangle: a
+// conservative span from each edge's distance as an affine function of x (widened by 0.01 pixel
+// and one pixel each side, far beyond rounding), so that the exact test runs only inside it.
+// False when the row has none.
+bool rowSpan(const TriangleSetup& s, int y, double margin, int& xa, int& xb) {
+    const double qy = y + 0.5, reach = margin + 0.01, sign = s.area2 > 0 ? 1 : -1;
+    double lo = xa, hi = xb;
+    for (int k = 0; k < 3; ++k) {
+        // The weight of vertex k vanishes on the edge through the other two (barycentric).
+        const glm::dvec2 a = s.tri.v[(k + 1) % 3].window, b = s.tri.v[(k + 2) % 3].window;
+        const double length = s.edgeLength[(k + 1) % 3];
+        const double c0 = ((b.x - a.x) * (qy - a.y) + a.x * (b.y - a.y)) * sign / length;
+        const double c1 = -(b.y - a.y) * sign / length;  // distance = c0 + c1 * (x + 0.5)
+        if (c1 > 0) lo = std::max(lo, std::floor((-reach - c0) / c1 - 0.5) - 1);
+        if (c1 < 0) hi = std::min(hi, std::ceil((-reach - c0) / c1 - 0.5) + 1);
+        if (c1 == 0 && c0 < -reach) return false;
     }
-    px.tableFace = selectFace(px.direction);
-    px.size = std::max(1, baseSize >> px.level);
-    px.allowed = allowedSamples(px.direction, s.eps, px.size, p.relative);
-    px.tie = px.allowed.count > 1;
+    if (!(lo <= hi)) return false;
+    xa = static_cast<int>(lo), xb = static_cast<int>(hi);
+    return true;
 }
+
+bool sameBits(const glm::dvec3& a, const glm::dvec3& b) {
+    return std::memcmp(&a, &b, sizeof a) == 0;
+}
+
+// Fills in what a pixel expects from the triangle that decides it. The allowed set is a function
+// of (direction, the triangle's bound, level): the previous pixel's is kept, and reused by a
+// pixel of the same inputs (every pixel of a constant tile).
+class Decider {
+  public:
+    explicit Decider(PixelExpectations& out) : out_(out) {
+        out_.ranges.reserve(out_.pixels.size() + 16);
+    }
+    void decide(PixelExpect& px, const TriangleSetup& s, const glm::dvec3& w) {
+        double d = 1;
+        const glm::dvec3 direction = interpolate(s, w, d);
+        px.level = std::int8_t(s.tri.level);
+        px.group = s.tri.group;
+        px.tableFace = std::int8_t(selectFace(direction));
+        const bool same = last_ && sameBits(direction, lastDirection_) &&
+                          sameBits(s.eps, last_->eps) && s.tri.level == last_->tri.level;
+        if (!same) {
+            first_ = static_cast<int>(out_.ranges.size());
+            count_ = appendAllowedSamples(direction, s.eps, out_.size(px), out_.precision.relative,
+                                          out_.ranges);
+        }
+        px.firstRange = first_;
+        px.rangeCount = std::uint8_t(count_);
+        px.tie = count_ > 1;
+        lastDirection_ = direction;
+        last_ = &s;
+    }
+
+  private:
+    PixelExpectations& out_;
+    const TriangleSetup* last_ = nullptr;
+    glm::dvec3 lastDirection_{0};
+    int first_ = 0, count_ = 0;
+};
 
 }  // namespace
 
 PixelExpectations expectPixels(int width, int height, std::span<const CubeTriangle> triangles,
                                int baseSize, const SamplePrecision& precision) {
-    PixelExpectations out{width, height, std::vector<PixelExpect>(size_t(width) * height)};
-    std::map<Key, int> edgeUse;
+    PixelExpectations out;
+    out.width = width, out.height = height, out.baseSize = baseSize, out.precision = precision;
+    out.pixels.resize(size_t(width) * height);
+    std::vector<Key> edges;
+    edges.reserve(triangles.size() * 3);
     for (const auto& t : triangles)
-        for (int k = 0; k < 3; ++k) ++edgeUse[edgeKey(t.v[k].window, t.v[(k + 1) % 3].window)];
-    // Coverage may differ from the exact triangle by the snapping of its vertices.
+        for (int k = 0; k < 3; ++k)
+            edges.push_back(edgeKey(t.v[k].window, t.v[(k + 1) % 3].window));
+    std::sort(edges.begin(), edges.end());
+    out.setups.reserve(triangles.size());  // stable: the decider keeps a pointer to the last
+    Decider decider(out);
+    // A pixel inside a triangle belongs to the first such triangle, and is decided there. One
+    // just outside every triangle (within the snapping margin, where coverage may differ from the
+    // exact triangle) takes the plane of the first triangle it lies near, extended to it: it is
+    // decided once every triangle has had its chance to claim it.
     const double margin = 2 * precision.positionQuantum;
     std::vector<bool> claimed(out.pixels.size(), false);
     for (const auto& t : triangles) {
-        const Setup s = setUp(t, width, height, precision, edgeUse);
+        const int index = static_cast<int>(out.setups.size());
+        out.setups.push_back(setUp(t, width, height, precision, edges));
+        const TriangleSetup& s = out.setups.back();
         if (s.area2 == 0) continue;
         double x0 = width, x1 = 0, y0 = height, y1 = 0;
         for (const auto& v : t.v) {
@@ -143,10 +161,12 @@ PixelExpectations expectPixels(int width, int height, std::span<const CubeTriang
         const int xa = std::max(0, int(std::floor(x0 - 1))), xb = std::min(width - 1, int(x1 + 1));
         const int ya = std::max(0, int(std::floor(y0 - 1))), yb = std::min(height - 1, int(y1 + 1));
         for (int y = ya; y <= yb; ++y) {
-            for (int x = xa; x <= xb; ++x) {
+            int x0 = xa, x1 = xb;
+            if (!rowSpan(s, y, margin, x0, x1)) continue;
+            for (int x = x0; x <= x1; ++x) {
                 const size_t idx = size_t(y) * width + x;
                 if (claimed[idx]) continue;
-                const glm::dvec3 w = barycentric(s, {x + 0.5, y + 0.5});
+                const glm::dvec3 w = barycentric(s, x, y);
                 bool inside = true, nearOuter = false, withinMargin = true;
                 for (int k = 0; k < 3; ++k) {
                     const double d = edgeDistance(s, w, k);
@@ -158,16 +178,26 @@ PixelExpectations expectPixels(int width, int height, std::span<const CubeTriang
                 PixelExpect& px = out.pixels[idx];
                 if (inside) {
                     claimed[idx] = true;
-                    fill(px, s, w, baseSize, precision);
+                    px.covered = true;
+                    px.triangle = index;
                     px.mayBeEmpty = nearOuter;
+                    decider.decide(px, s, w);
                 } else if (!px.covered) {
-                    // Just outside: the GL may cover it, with the plane extended to it.
-                    fill(px, s, w, baseSize, precision);
+                    px.covered = true;
+                    px.triangle = index;
                     px.mayBeEmpty = true;
                 }
             }
         }
     }
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x) {
+            const size_t idx = size_t(y) * width + x;
+            PixelExpect& px = out.pixels[idx];
+            if (!px.covered || claimed[idx]) continue;
+            const TriangleSetup& s = out.setups[size_t(px.triangle)];
+            decider.decide(px, s, barycentric(s, x, y));
+        }
     return out;
 }
 

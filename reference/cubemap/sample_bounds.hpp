@@ -2,6 +2,9 @@
 // Which faces and texels a conforming GL may sample for a direction known only to within a
 // bound: the per-pixel allowed set the cube cases check against.
 #include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
 
 #include <glm/vec3.hpp>
 
@@ -17,12 +20,29 @@ struct SamplePrecision {
     double relative = 1e-5;
 };
 
-// Texel indices (i along s, j along t) the GL may use on one face, both ends included.
+// Texel indices (i along s, j along t) the GL may use on one face, both ends included. 16 bits
+// (faces up to 32767 texels wide): the pixel expectations keep one or more per pixel.
 struct TexelRange {
-    int face = -1;
-    int iMin = 0, iMax = 0, jMin = 0, jMax = 0;
+    std::int16_t face = -1;
+    std::int16_t iMin = 0, iMax = 0, jMin = 0, jMax = 0;
     bool contains(int f, int i, int j) const {
         return f == face && i >= iMin && i <= iMax && j >= jMin && j <= jMax;
+    }
+};
+
+// The faces and texels allowed at one pixel, in face order.
+struct AllowedView {
+    std::span<const TexelRange> faces;
+    int count() const { return static_cast<int>(faces.size()); }
+    bool contains(int f, int i, int j) const {
+        for (const TexelRange& r : faces)
+            if (r.contains(f, i, j)) return true;
+        return false;
+    }
+    bool allowsFace(int f) const {
+        for (const TexelRange& r : faces)
+            if (r.face == f) return true;
+        return false;
     }
 };
 
@@ -40,17 +60,20 @@ struct AllowedSamples {
             if (faces[k].face == f) return true;
         return false;
     }
+    AllowedView view() const { return {std::span(faces.data(), size_t(count))}; }
 };
 
 // The faces a direction within `eps` (per component) of `r` may select, each with the range of
 // its (s t) = ((sc/|ma| + 1)/2, (tc/|ma| + 1)/2) over that neighbourhood, before any wrap mode.
+// Left uninitialized beyond `count`: this is made for every pixel, and zeroing six entries
+// costs more than filling the one or two in use.
 struct FaceSTRange {
-    int face = -1;
-    double sLo = 0, sHi = 0, tLo = 0, tHi = 0;
+    int face;
+    double sLo, sHi, tLo, tHi;
 };
 struct FaceSTRanges {
     int count = 0;
-    std::array<FaceSTRange, 6> faces{};
+    std::array<FaceSTRange, 6> faces;
 };
 FaceSTRanges faceSTRanges(const glm::dvec3& r, const glm::dvec3& eps, double relative);
 
@@ -58,5 +81,8 @@ FaceSTRanges faceSTRanges(const glm::dvec3& r, const glm::dvec3& eps, double rel
 // texels wide that a direction within `eps` (per component) of `r` can select.
 AllowedSamples allowedSamples(const glm::dvec3& r, const glm::dvec3& eps, int size,
                               double relative);
+// The same, appended to `out`; returns how many faces.
+int appendAllowedSamples(const glm::dvec3& r, const glm::dvec3& eps, int size, double relative,
+                         std::vector<TexelRange>& out);
 
 }  // namespace glassay::reference::cubemap

@@ -1,5 +1,6 @@
 #include "reference/dot3/combiner.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "reference/dot3/precision.hpp"
@@ -8,15 +9,18 @@ namespace glassay::reference::dot3 {
 
 namespace {
 
-const ColorInterval& sourceColor(const Argument& arg, int unit, const Fragment& f,
-                                 const Stage& stage, const ColorInterval& previous) {
+// Table 3.22's sources and tables 3.24/3.25's operands, for intervals (the bounds) and for
+// plain values (the exact chain) alike.
+template <class Color, class Frag>
+const Color& sourceOf(const Argument& arg, int unit, const Frag& f, const Color& constant,
+                      const Color& previous) {
     switch (arg.source) {
         case Source::Texture:
             return f.textures.at(unit);
         case Source::TextureUnit:
             return f.textures.at(arg.unit);
         case Source::Constant:
-            return stage.constant;
+            return constant;
         case Source::PrimaryColor:
             return f.primary;
         case Source::Previous:
@@ -25,10 +29,15 @@ const ColorInterval& sourceColor(const Argument& arg, int unit, const Fragment& 
     throw std::invalid_argument("unknown combiner source");
 }
 
+inline double oneMinus(double v) {
+    return 1.0 - v;
+}
+
 // Table 3.24 (RGB, channel c in 0..2) and table 3.25 (alpha, c == 3).
-Interval argument(const Argument& arg, int c, int unit, const Fragment& f, const Stage& stage,
-                  const ColorInterval& previous) {
-    const ColorInterval& s = sourceColor(arg, unit, f, stage, previous);
+template <class Color, class Frag>
+auto argumentOf(const Argument& arg, int c, int unit, const Frag& f, const Color& constant,
+                const Color& previous) {
+    const Color& s = sourceOf(arg, unit, f, constant, previous);
     switch (arg.operand) {
         case Operand::SrcColor:
             return s[c];
@@ -42,36 +51,119 @@ Interval argument(const Argument& arg, int c, int unit, const Fragment& f, const
     throw std::invalid_argument("unknown combiner operand");
 }
 
-double apply(Function fn, double a0, double a1, double a2) {
+inline Interval argument(const Argument& arg, int c, int unit, const Fragment& f,
+                         const Stage& stage, const ColorInterval& previous) {
+    return argumentOf(arg, c, unit, f, stage.constant, previous);
+}
+
+template <Function F>
+double apply(double a0, double a1, double a2) {
+    if constexpr (F == Function::Replace) return a0;
+    if constexpr (F == Function::Modulate) return a0 * a1;
+    if constexpr (F == Function::Add) return a0 + a1;
+    if constexpr (F == Function::AddSigned) return a0 + a1 - 0.5;
+    if constexpr (F == Function::Interpolate) return a0 * a2 + a1 * (1.0 - a2);
+    if constexpr (F == Function::Subtract) return a0 - a1;
+}
+
+// Every function of table 3.23 but DOT3 is affine in each argument separately, so its range over
+// a box of arguments is the hull of its values at the box's corners. The function is a template
+// argument so that the corner loop has no branch; the corners and their order are those of the
+// exact range, so signed zeros land the same way whatever the function.
+template <Function F>
+Interval perChannelOf(Interval a0, Interval a1, Interval a2) {
+    // Written out rather than looped over initializer lists, which kept the corners on the
+    // stack (store-forwarding stalls in the hottest function of the expectation).
+    double lo = 1e300, hi = -1e300;
+    auto corner = [&](double x, double y, double z) {
+        const double v = apply<F>(x, y, z);
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
+    };
+    corner(a0.lo, a1.lo, a2.lo);
+    corner(a0.lo, a1.lo, a2.hi);
+    corner(a0.lo, a1.hi, a2.lo);
+    corner(a0.lo, a1.hi, a2.hi);
+    corner(a0.hi, a1.lo, a2.lo);
+    corner(a0.hi, a1.lo, a2.hi);
+    corner(a0.hi, a1.hi, a2.lo);
+    corner(a0.hi, a1.hi, a2.hi);
+    return {lo, hi};
+}
+
+// MODULATE reads two arguments: the eight corners are four, each twice in a row, and a repeat
+// never replaces the extreme already held (std::min and std::max keep the first of equals), so
+// the four give the eight's result to the bit.
+Interval modulateRange(Interval a0, Interval a1) {
+    double lo = 1e300, hi = -1e300;
+    auto corner = [&](double x, double y) {
+        const double v = apply<Function::Modulate>(x, y, 0.0);
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
+    };
+    corner(a0.lo, a1.lo);
+    corner(a0.lo, a1.hi);
+    corner(a0.hi, a1.lo);
+    corner(a0.hi, a1.hi);
+    return {lo, hi};
+}
+
+bool ordered(Interval a) {
+    return a.lo <= a.hi;
+}
+
+Interval perChannel(Function fn, Interval a0, Interval a1, Interval a2) {
+    // Floating-point addition and subtraction round monotonically, so REPLACE, ADD, ADD_SIGNED
+    // and SUBTRACT take their extremes at known corners: the same values as the enumeration
+    // (a zero may differ in sign, which no later step can tell from the other).
+    const bool monotone = ordered(a0) && ordered(a1);
     switch (fn) {
         case Function::Replace:
-            return a0;
+            if (monotone) return a0;
+            return perChannelOf<Function::Replace>(a0, a1, a2);
         case Function::Modulate:
-            return a0 * a1;
+            return modulateRange(a0, a1);
         case Function::Add:
-            return a0 + a1;
+            if (monotone)
+                return {apply<Function::Add>(a0.lo, a1.lo, 0),
+                        apply<Function::Add>(a0.hi, a1.hi, 0)};
+            return perChannelOf<Function::Add>(a0, a1, a2);
         case Function::AddSigned:
-            return a0 + a1 - 0.5;
-        case Function::Interpolate:
-            return a0 * a2 + a1 * (1.0 - a2);
+            if (monotone)
+                return {apply<Function::AddSigned>(a0.lo, a1.lo, 0),
+                        apply<Function::AddSigned>(a0.hi, a1.hi, 0)};
+            return perChannelOf<Function::AddSigned>(a0, a1, a2);
         case Function::Subtract:
-            return a0 - a1;
+            if (monotone)
+                return {apply<Function::Subtract>(a0.lo, a1.hi, 0),
+                        apply<Function::Subtract>(a0.hi, a1.lo, 0)};
+            return perChannelOf<Function::Subtract>(a0, a1, a2);
+        case Function::Interpolate:
+            return perChannelOf<Function::Interpolate>(a0, a1, a2);
         default:
             throw std::invalid_argument("DOT3 is not a per-channel function");
     }
 }
 
-// Every function of table 3.23 but DOT3 is affine in each argument separately, so its range over
-// a box of arguments is the hull of its values at the box's corners.
-Interval perChannel(Function fn, Interval a0, Interval a1, Interval a2) {
-    Interval r{1e300, -1e300};
-    for (double x : {a0.lo, a0.hi})
-        for (double y : {a1.lo, a1.hi})
-            for (double z : {a2.lo, a2.hi}) {
-                const double v = apply(fn, x, y, z);
-                r = {std::min(r.lo, v), std::max(r.hi, v)};
-            }
-    return r;
+// The same on exact values: the interval code on degenerate intervals computes these very
+// operations (each corner gives the same value), so the results agree to the bit.
+double pointChannel(Function fn, double a0, double a1, double a2) {
+    switch (fn) {
+        case Function::Replace:
+            return apply<Function::Replace>(a0, a1, a2);
+        case Function::Modulate:
+            return apply<Function::Modulate>(a0, a1, a2);
+        case Function::Add:
+            return apply<Function::Add>(a0, a1, a2);
+        case Function::AddSigned:
+            return apply<Function::AddSigned>(a0, a1, a2);
+        case Function::Interpolate:
+            return apply<Function::Interpolate>(a0, a1, a2);
+        case Function::Subtract:
+            return apply<Function::Subtract>(a0, a1, a2);
+        default:
+            throw std::invalid_argument("DOT3 is not a per-channel function");
+    }
 }
 
 // 4 * sum((Arg0_c - 0.5) * (Arg1_c - 0.5)) (ARB_texture_env_dot3 table 3.20; glspec21 table
@@ -121,11 +213,15 @@ ColorInterval evaluateStage(const Stage& stage, int unit, const Fragment& f,
     return out;
 }
 
-ColorInterval evaluateChain(const std::vector<Stage>& stages, const Fragment& fragment,
-                            const Freedom& freedom) {
-    Fragment f = fragment;
+ColorInterval chainPrimary(const ColorInterval& primary, const Freedom& freedom) {
+    ColorInterval out = primary;
     if (freedom.roundSteps)
-        for (auto& c : f.primary) c = roundToBytes(c);
+        for (auto& c : out) c = roundToBytes(c);
+    return out;
+}
+
+ColorInterval evaluateChainFromRounded(const std::vector<Stage>& stages, const Fragment& f,
+                                       const Freedom& freedom) {
     ColorInterval previous = f.primary;
     for (int unit = 0; unit < static_cast<int>(stages.size()); ++unit) {
         previous = evaluateStage(stages[unit], unit, f, previous, freedom);
@@ -135,29 +231,217 @@ ColorInterval evaluateChain(const std::vector<Stage>& stages, const Fragment& fr
     return previous;
 }
 
+ColorInterval evaluateChain(const std::vector<Stage>& stages, const Fragment& fragment,
+                            const Freedom& freedom) {
+    Fragment f = fragment;
+    f.primary = chainPrimary(fragment.primary, freedom);
+    return evaluateChainFromRounded(stages, f, freedom);
+}
+
+namespace {
+
+using Point = std::array<double, 4>;
+
+// The fragment's midpoints: what exactChain feeds the chain.
+struct PointFragment {
+    std::array<Point, kMaxUnits> textures{};
+    Point primary{};
+};
+
+Point midpoints(const ColorInterval& col) {
+    Point out;
+    for (int c = 0; c < 4; ++c) out[c] = 0.5 * (col[c].lo + col[c].hi);
+    return out;
+}
+
+inline double pointArgument(const Argument& arg, int c, int unit, const PointFragment& f,
+                            const Point& constant, const Point& previous) {
+    return argumentOf(arg, c, unit, f, constant, previous);
+}
+
+double scaled(double v, double k) {
+    return std::clamp(v * k, 0.0, 1.0);
+}
+
+// evaluateStage on exact values, operation for operation (see pointChannel).
+Point pointStage(const Stage& stage, const Point& constant, int unit, const PointFragment& f,
+                 const Point& previous, const Freedom& freedom) {
+    auto rgbArg = [&](int n, int c) {
+        return pointArgument(stage.rgbArgs[n], c, unit, f, constant, previous);
+    };
+    auto alphaArg = [&](int n) {
+        return pointArgument(stage.alphaArgs[n], 3, unit, f, constant, previous);
+    };
+    Point out{};
+    double alpha = pointChannel(stage.alpha, alphaArg(0), alphaArg(1), alphaArg(2));
+    double rgbScale = stage.rgbScale, alphaScale = stage.alphaScale;
+    if (isDot3(stage.rgb)) {
+        double sum = 0.0;
+        for (int c = 0; c < 3; ++c) sum = sum + (rgbArg(0, c) + -0.5) * (rgbArg(1, c) + -0.5);
+        const double d = sum * 4.0;
+        out[0] = out[1] = out[2] = d;
+        if (stage.rgb == Function::Dot3Rgba) alpha = d;
+        if (stage.tokens == TokenSet::Ext) {
+            rgbScale = 1.0;
+            if (stage.rgb == Function::Dot3Rgba || !freedom.extDot3RgbScalesAlpha) alphaScale = 1.0;
+        }
+    } else {
+        for (int c = 0; c < 3; ++c)
+            out[c] = pointChannel(stage.rgb, rgbArg(0, c), rgbArg(1, c), rgbArg(2, c));
+    }
+    out[3] = alpha;
+    for (int c = 0; c < 3; ++c) out[c] = scaled(out[c], rgbScale);
+    out[3] = scaled(out[3], alphaScale);
+    return out;
+}
+
+}  // namespace
+
+// On doubles rather than degenerate intervals: called for every pixel whose inputs differ from
+// its neighbours', so it avoids the corner enumeration; the arithmetic is the interval code's.
 std::array<double, 4> exactChain(const std::vector<Stage>& stages, const Fragment& fragment,
                                  const Freedom& freedom) {
-    Fragment f = fragment;
-    auto mid = [](ColorInterval& col) {
-        for (auto& c : col) c = Interval::exact(0.5 * (c.lo + c.hi));
-    };
-    mid(f.primary);
-    for (auto& t : f.textures) mid(t);
-    Freedom exact = freedom;
-    exact.roundSteps = false;
-    // Constants are exact bytes in every case; copy the stages (per pixel, so only then) when one
-    // is not.
+    PointFragment f;
+    f.primary = midpoints(fragment.primary);
+    for (int u = 0; u < kMaxUnits; ++u) f.textures[u] = midpoints(fragment.textures[u]);
+    // Exact constants are used as they are, others at their midpoints.
     bool exactConstants = true;
     for (const auto& st : stages)
         for (const auto& c : st.constant) exactConstants = exactConstants && c.lo == c.hi;
-    if (exactConstants) {
-        const ColorInterval r = evaluateChain(stages, f, exact);
-        return {r[0].lo, r[1].lo, r[2].lo, r[3].lo};
+    Point previous = f.primary;
+    for (int unit = 0; unit < static_cast<int>(stages.size()); ++unit) {
+        const ColorInterval& k = stages[unit].constant;
+        const Point constant =
+            exactConstants ? Point{k[0].lo, k[1].lo, k[2].lo, k[3].lo} : midpoints(k);
+        previous = pointStage(stages[unit], constant, unit, f, previous, freedom);
     }
-    std::vector<Stage> s = stages;
-    for (auto& st : s) mid(st.constant);
-    const ColorInterval r = evaluateChain(s, f, exact);
-    return {r[0].lo, r[1].lo, r[2].lo, r[3].lo};
+    return previous;
+}
+
+ChainPlan::ChainPlan(const std::vector<Stage>& stages, const Freedom& freedom)
+    : roundSteps_(freedom.roundSteps) {
+    bool exactConstants = true;  // as exactChain decides it, over the whole chain
+    for (const auto& st : stages)
+        for (const auto& c : st.constant) exactConstants = exactConstants && c.lo == c.hi;
+    auto arg = [](const Argument& a, int unit) {
+        Arg out;
+        switch (a.source) {
+            case Source::Texture:
+                out.slot = static_cast<unsigned char>(unit);
+                break;
+            case Source::TextureUnit:
+                if (a.unit < 0 || a.unit >= kMaxUnits)
+                    throw std::out_of_range("combiner source texture unit");
+                out.slot = static_cast<unsigned char>(a.unit);
+                break;
+            case Source::Constant:
+                out.slot = kConstant;
+                break;
+            case Source::PrimaryColor:
+                out.slot = kPrimary;
+                break;
+            case Source::Previous:
+                out.slot = kPrevious;
+                break;
+        }
+        out.alpha = a.operand == Operand::SrcAlpha || a.operand == Operand::OneMinusSrcAlpha;
+        out.invert =
+            a.operand == Operand::OneMinusSrcColor || a.operand == Operand::OneMinusSrcAlpha;
+        return out;
+    };
+    for (int unit = 0; unit < static_cast<int>(stages.size()); ++unit) {
+        if (unit >= kMaxUnits) throw std::out_of_range("more stages than texture units");
+        const Stage& st = stages[unit];
+        Step s;
+        s.rgb = st.rgb;
+        s.alpha = st.alpha;
+        for (int n = 0; n < 3; ++n) {
+            s.rgbArgs[n] = arg(st.rgbArgs[n], unit);
+            s.alphaArgs[n] = arg(st.alphaArgs[n], unit);
+            for (const Arg& a : {s.rgbArgs[n], s.alphaArgs[n]})
+                if (a.slot < kMaxUnits) unitsRead_ |= 1u << a.slot;
+        }
+        s.rgbScale = st.rgbScale;
+        s.alphaScale = st.alphaScale;
+        if (isDot3(st.rgb) && st.tokens == TokenSet::Ext) {
+            s.rgbScale = 1.0;
+            if (st.rgb == Function::Dot3Rgba || !freedom.extDot3RgbScalesAlpha) s.alphaScale = 1.0;
+        }
+        s.constant = st.constant;
+        const ColorInterval& k = st.constant;
+        s.pointConstant = exactConstants ? Point{k[0].lo, k[1].lo, k[2].lo, k[3].lo} : midpoints(k);
+        steps_.push_back(s);
+    }
+}
+
+ColorInterval ChainPlan::fromRounded(const Fragment& f) const {
+    ColorInterval previous = f.primary;
+    std::array<const ColorInterval*, kSlots> slot = {&f.textures[0], &f.textures[1], &f.textures[2],
+                                                     &f.textures[3], nullptr,        &f.primary,
+                                                     &previous};
+    for (const Step& s : steps_) {
+        slot[kConstant] = &s.constant;
+        auto value = [&](const Arg& a, int c) {
+            const Interval v = (*slot[a.slot])[a.alpha ? 3 : c];
+            return a.invert ? oneMinus(v) : v;
+        };
+        ColorInterval out{};
+        Interval alpha = perChannel(s.alpha, value(s.alphaArgs[0], 3), value(s.alphaArgs[1], 3),
+                                    value(s.alphaArgs[2], 3));
+        if (isDot3(s.rgb)) {
+            const Interval d =
+                dot3({value(s.rgbArgs[0], 0), value(s.rgbArgs[0], 1), value(s.rgbArgs[0], 2)},
+                     {value(s.rgbArgs[1], 0), value(s.rgbArgs[1], 1), value(s.rgbArgs[1], 2)});
+            out[0] = out[1] = out[2] = d;
+            if (s.rgb == Function::Dot3Rgba) alpha = d;
+        } else {
+            for (int c = 0; c < 3; ++c)
+                out[c] = perChannel(s.rgb, value(s.rgbArgs[0], c), value(s.rgbArgs[1], c),
+                                    value(s.rgbArgs[2], c));
+        }
+        out[3] = alpha;
+        for (int c = 0; c < 3; ++c) out[c] = clamp01(out[c] * s.rgbScale);
+        out[3] = clamp01(out[3] * s.alphaScale);
+        if (roundSteps_)
+            for (auto& c : out) c = roundToBytes(c);
+        previous = out;
+    }
+    return previous;
+}
+
+std::array<double, 4> ChainPlan::exact(const Fragment& fragment) const {
+    std::array<Point, kSlots> slot;  // units no stage reads stay unset
+    for (int u = 0; u < kMaxUnits; ++u)
+        if (unitsRead_ & (1u << u)) slot[u] = midpoints(fragment.textures[u]);
+    slot[kPrimary] = midpoints(fragment.primary);
+    slot[kPrevious] = slot[kPrimary];
+    for (const Step& s : steps_) {
+        slot[kConstant] = s.pointConstant;
+        auto value = [&](const Arg& a, int c) {
+            const double v = slot[a.slot][a.alpha ? 3 : c];
+            return a.invert ? 1.0 - v : v;
+        };
+        Point out{};
+        double alpha = pointChannel(s.alpha, value(s.alphaArgs[0], 3), value(s.alphaArgs[1], 3),
+                                    value(s.alphaArgs[2], 3));
+        if (isDot3(s.rgb)) {
+            double sum = 0.0;
+            for (int c = 0; c < 3; ++c)
+                sum = sum + (value(s.rgbArgs[0], c) + -0.5) * (value(s.rgbArgs[1], c) + -0.5);
+            const double d = sum * 4.0;
+            out[0] = out[1] = out[2] = d;
+            if (s.rgb == Function::Dot3Rgba) alpha = d;
+        } else {
+            for (int c = 0; c < 3; ++c)
+                out[c] = pointChannel(s.rgb, value(s.rgbArgs[0], c), value(s.rgbArgs[1], c),
+                                      value(s.rgbArgs[2], c));
+        }
+        out[3] = alpha;
+        for (int c = 0; c < 3; ++c) out[c] = scaled(out[c], s.rgbScale);
+        out[3] = scaled(out[3], s.alphaScale);
+        slot[kPrevious] = out;
+    }
+    return slot[kPrevious];
 }
 
 }  // namespace glassay::reference::dot3

@@ -72,8 +72,44 @@ ColorInterval evaluateStage(const Stage& stage, int unit, const Fragment& fragme
 ColorInterval evaluateChain(const std::vector<Stage>& stages, const Fragment& fragment,
                             const Freedom& freedom);
 
+// evaluateChain in two steps, for callers that reuse the second: the primary color as the chain
+// receives it (rounded per `freedom`), then the stages on a fragment whose primary color is that.
+ColorInterval chainPrimary(const ColorInterval& primary, const Freedom& freedom);
+ColorInterval evaluateChainFromRounded(const std::vector<Stage>& stages, const Fragment& fragment,
+                                       const Freedom& freedom);
+
 // The exact value of the chain for exact inputs (interval midpoints), no rounding.
 std::array<double, 4> exactChain(const std::vector<Stage>& stages, const Fragment& fragment,
                                  const Freedom& freedom);
+
+// One chain with what depends only on its stages and the freedom resolved once: each argument's
+// source as a slot, its operand as a channel and an inversion, the scales DOT3 and the token set
+// leave, the exact constants. expectChain evaluates it per pixel; the results are those of
+// evaluateChainFromRounded and exactChain to the bit (the same operations in the same order).
+class ChainPlan {
+  public:
+    ChainPlan(const std::vector<Stage>& stages, const Freedom& freedom);
+    ColorInterval fromRounded(const Fragment& fragment) const;    // evaluateChainFromRounded
+    std::array<double, 4> exact(const Fragment& fragment) const;  // exactChain
+
+  private:
+    // Slots 0..3: the texture units; then the stage's constant, the primary color, previous.
+    enum Slot : unsigned char { kConstant = kMaxUnits, kPrimary, kPrevious, kSlots };
+    struct Arg {
+        unsigned char slot = 0;
+        bool alpha = false;   // reads the source's alpha, not the channel being computed
+        bool invert = false;  // ONE_MINUS_
+    };
+    struct Step {
+        Function rgb = Function::Modulate, alpha = Function::Modulate;
+        std::array<Arg, 3> rgbArgs{}, alphaArgs{};
+        double rgbScale = 1.0, alphaScale = 1.0;
+        ColorInterval constant{};
+        std::array<double, 4> pointConstant{};
+    };
+    std::vector<Step> steps_;
+    bool roundSteps_ = true;
+    unsigned unitsRead_ = 0;  // bit u: some argument reads texture unit u
+};
 
 }  // namespace glassay::reference::dot3

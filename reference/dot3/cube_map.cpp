@@ -94,8 +94,9 @@ ColorInterval cubeNearest(const CubeMap& map, const std::array<Interval, 3>& r) 
                                             : Interval{m.lo, std::min(m.hi, -1e-12)};
         const Interval s = faceCoordinate(r[f.sAxis], f.sSign, ms),
                        t = faceCoordinate(r[f.tAxis], f.tSign, ms);
-        for (int ty : nearestTexels(t, map.size))
-            for (int tx : nearestTexels(s, map.size))
+        const TexelRange rt = nearestTexelRange(t, map.size), rs = nearestTexelRange(s, map.size);
+        for (int ty = rt.lo; ty <= rt.hi; ++ty)
+            for (int tx = rs.lo; tx <= rs.hi; ++tx)
                 for (int c = 0; c < 4; ++c) {
                     const Interval v = Interval::byte(map.faces[face].at(tx, ty, c));
                     out[c] = any ? hull(out[c], v) : v;

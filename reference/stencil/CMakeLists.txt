@@ -4,6 +4,7 @@ target_sources(glassay_reference PRIVATE
   homogeneous_triangle.cpp
   shadow_scene.cpp
   crossings.cpp
+  triangle_scan.cpp
   techniques.cpp
   scenes.cpp
   stencil_ops.cpp

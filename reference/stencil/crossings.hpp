@@ -8,6 +8,7 @@
 //  - depth: a volume fragment's depth lies within the error bound of the scene depth.
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "reference/stencil/homogeneous_triangle.hpp"
@@ -33,7 +34,8 @@ double edgeMarginFor(int subpixelBits);
 // conversion add 2^-20 (16 units of a 24-bit buffer) per unit of depth magnitude.
 double depthTolerance(const HomogeneousTriangle& t, double edgeMargin);
 
-// What the scene pass leaves in the depth buffer, drawn with back faces culled.
+// What the scene pass leaves in the depth buffer, drawn with back faces culled. (A band of
+// crossingsByBand holds `height` rows from its first.)
 struct SceneDepth {
     int width = 0, height = 0;
     std::vector<double> low, high;    // the stored depth lies in [low, high]
@@ -53,5 +55,13 @@ struct Crossings {
 };
 Crossings countCrossings(const ClipTriangles& volumes, const SceneDepth& depth,
                          const RasterSettings& s);
+
+// sceneDepth and countCrossings a band of rows at a time, equal to them pixel for pixel: calls
+// band(c, y0) with the crossings of rows [y0, y0 + c.height), bottom to top. The per-pixel
+// state then stays a few pages, reused from band to band: fresh pages cost more than the
+// counting itself (about 20 us each on the 2-core CI machine).
+void crossingsByBand(const ClipTriangles& scene, const RasterSettings& sceneSettings,
+                     const ClipTriangles& volumes, const RasterSettings& volumeSettings,
+                     const std::function<void(const Crossings& c, int y0)>& band);
 
 }  // namespace glassay::reference::stencil

@@ -48,15 +48,12 @@ int valueFor(Technique t, long fp, long bp, long ff, long bf, int layers) {
     return 0;
 }
 
-}  // namespace
-
-ExpectedStencil expectedStencil(const Crossings& c, Technique t, int layers,
-                                std::uint8_t writeMask) {
-    ExpectedStencil e{analysis::Image8(c.width, c.height, 1),
-                      analysis::Image8(c.width, c.height, 1), 0, 0};
+// The pixels of c into e from pixel `offset` on (c holds whole rows of e).
+void expectRows(const Crossings& c, Technique t, int layers, std::uint8_t writeMask,
+                ExpectedStencil& e, std::size_t offset) {
     for (std::size_t p = 0; p < c.pixelCount(); ++p) {
         const std::uint8_t flags = c.flags[p];
-        e.excluded.data[p] = flags;
+        e.excluded.data[offset + p] = flags;
         if (flags & kEdge)
             ++e.edgePixels;
         else if (flags & kDepthAmbiguous)
@@ -65,9 +62,29 @@ ExpectedStencil expectedStencil(const Crossings& c, Technique t, int layers,
         // Only INVERT is affected by the write mask here: the others are checked unmasked.
         const int v =
             valueFor(t, c.frontPass[p], c.backPass[p], c.frontFail[p], c.backFail[p], layers);
-        e.stencil.data[p] =
+        e.stencil.data[offset + p] =
             static_cast<std::uint8_t>(t == Technique::InvertDepthPass ? v & writeMask : v);
     }
+}
+
+}  // namespace
+
+ExpectedStencil expectedStencil(const Crossings& c, Technique t, int layers,
+                                std::uint8_t writeMask) {
+    ExpectedStencil e{analysis::Image8(c.width, c.height, 1),
+                      analysis::Image8(c.width, c.height, 1), 0, 0};
+    expectRows(c, t, layers, writeMask, e, 0);
+    return e;
+}
+
+ExpectedStencil expectedStencil(const ClipTriangles& scene, const RasterSettings& sceneSettings,
+                                const ClipTriangles& volumes, const RasterSettings& volumeSettings,
+                                Technique t, int layers, std::uint8_t writeMask) {
+    const int w = sceneSettings.width, h = sceneSettings.height;
+    ExpectedStencil e{analysis::Image8(w, h, 1), analysis::Image8(w, h, 1), 0, 0};
+    crossingsByBand(scene, sceneSettings, volumes, volumeSettings, [&](const Crossings& c, int y0) {
+        expectRows(c, t, layers, writeMask, e, static_cast<std::size_t>(y0) * w);
+    });
     return e;
 }
 

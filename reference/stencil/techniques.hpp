@@ -38,6 +38,11 @@ struct ExpectedStencil {
 
 ExpectedStencil expectedStencil(const Crossings& c, Technique t, int layers = 1,
                                 std::uint8_t writeMask = 0xFF);
+// The same from the geometry: the crossings of `volumes` over the depth `scene` leaves,
+// counted a band of rows at a time (crossingsByBand) instead of for the whole image at once.
+ExpectedStencil expectedStencil(const ClipTriangles& scene, const RasterSettings& sceneSettings,
+                                const ClipTriangles& volumes, const RasterSettings& volumeSettings,
+                                Technique t, int layers = 1, std::uint8_t writeMask = 0xFF);
 
 // Whether the scene point lies inside a shadow volume, from closed (capped) volumes: the
 // crossings behind it, back minus front, are nonzero (valid wherever the eye is).

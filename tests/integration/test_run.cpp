@@ -86,20 +86,65 @@ TEST(Run, WorkersInheritTheEnvironmentThatPicksTheDriver) {
     EXPECT_EQ(j["environment"]["gl_renderer"], "softpipe");
 }
 
-TEST(Run, TheSameDriverGivesTheSameResultsApartFromTimes) {
+// One worker reuses every reference result it can (the memo); two workers without the memo
+// compute each one anew: the results must be the same, which shows the memo's keys hold every
+// input its computations read.
+TEST(Run, TheSameDriverGivesTheSameResultsApartFromTimesWithOrWithoutTheMemo) {
     const auto a = freshDir("det-a"), b = freshDir("det-b");
     const std::string baseline = std::string(GLASSAY_BASELINES) + "/llvmpipe-fails.txt";
-    const Env llvmpipe = {{"GALLIUM_DRIVER", "llvmpipe"}};
-    ASSERT_EQ(
-        runGlassay({"run", "--out", a.string(), "--jobs", "2", "--baseline", baseline}, llvmpipe)
-            .exitCode,
-        0);
-    ASSERT_EQ(
-        runGlassay({"run", "--out", b.string(), "--jobs", "1", "--baseline", baseline}, llvmpipe)
-            .exitCode,
-        0);
+    ASSERT_EQ(runGlassay({"run", "--out", a.string(), "--jobs", "1", "--baseline", baseline},
+                         {{"GALLIUM_DRIVER", "llvmpipe"}})
+                  .exitCode,
+              0);
+    ASSERT_EQ(runGlassay({"run", "--out", b.string(), "--jobs", "2", "--baseline", baseline},
+                         {{"GALLIUM_DRIVER", "llvmpipe"}, {"GLASSAY_REFERENCE_MEMO", "off"}})
+                  .exitCode,
+              0);
     EXPECT_EQ(withoutTimes(readJson(a / "results.json")).dump(2),
               withoutTimes(readJson(b / "results.json")).dump(2));
+}
+
+// --images failing: the verdicts are those of a run that keeps every image; only the cases that
+// do not pass keep theirs, and the report says so.
+TEST(Run, ImagesFailingKeepsOnlyTheImagesOfCasesThatDoNotPass) {
+    const auto all = freshDir("images-all"), failing = freshDir("images-failing");
+    const std::vector<std::string> filter = {
+        "--filter", "cubemap.edge_filter.*", "--filter", "stencil.volume.zpass*", "--jobs", "2"};
+    auto args = [&](const std::filesystem::path& dir, const std::string& images) {
+        std::vector<std::string> a = {"run", "--out", dir.string(), "--images", images};
+        a.insert(a.end(), filter.begin(), filter.end());
+        return a;
+    };
+    const Env llvmpipe = {{"GALLIUM_DRIVER", "llvmpipe"}};
+    ASSERT_EQ(runGlassay(args(all, "all"), llvmpipe).exitCode, 1);  // the wrap findings
+    ASSERT_EQ(runGlassay(args(failing, "failing"), llvmpipe).exitCode, 1);
+    nlohmann::json a = withoutTimes(readJson(all / "results.json"));
+    nlohmann::json f = withoutTimes(readJson(failing / "results.json"));
+    EXPECT_EQ(f["images"], "failing");
+    int kept = 0, dropped = 0;
+    for (std::size_t i = 0; i < a["cases"].size(); ++i) {
+        nlohmann::json& ca = a["cases"][i];
+        nlohmann::json& cf = f["cases"][i];
+        ASSERT_EQ(ca["id"], cf["id"]);
+        EXPECT_FALSE(ca["artifacts"].empty()) << ca["id"];
+        if (ca["status"] == "pass") {
+            EXPECT_TRUE(cf["artifacts"].empty()) << cf["id"];
+            ++dropped;
+        } else {
+            EXPECT_EQ(cf["artifacts"], ca["artifacts"]) << cf["id"];
+            for (const auto& [name, path] : cf["artifacts"].items())
+                EXPECT_TRUE(std::filesystem::exists(failing / path.get<std::string>())) << path;
+            ++kept;
+        }
+        ca.erase("artifacts");
+        cf.erase("artifacts");
+    }
+    EXPECT_GT(kept, 0);
+    EXPECT_GT(dropped, 0);
+    a.erase("images");
+    f.erase("images");
+    EXPECT_EQ(a.dump(2), f.dump(2));
+    EXPECT_NE(readText(failing / "index.html").find("--images failing"), std::string::npos);
 }
 
 TEST(Run, FiltersSelectCasesAndNoMatchIsAUsageError) {

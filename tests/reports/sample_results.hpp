@@ -20,7 +20,7 @@ inline CaseResult makeCase(std::string id, std::string feature, Status status,
     c.status = status;
     c.message = std::move(message);
     c.duration_s = 0.25;
-    c.timing = {0.01, 0.02, 0.03, 0.04, 0.05};
+    c.timing = {0.01, 0.02, 0.03, 0.04, 0.05, 0.06};
     return c;
 }
 

@@ -80,6 +80,24 @@ TEST(ResultsJson, FilesWithoutTheGateFieldsStillRead) {
     EXPECT_EQ(back.cases[0].gate, "");
 }
 
+TEST(ResultsJson, FilesWithoutImagesOrArtifactTimeStillRead) {
+    nlohmann::json j = toJson(testing::makeSampleResults());
+    j.erase("images");
+    for (auto& c : j["cases"]) c["timing"].erase("artifacts_s");
+    const RunResults back = resultsFromJson(j);
+    EXPECT_EQ(back.images, "all");
+    EXPECT_EQ(back.cases[0].timing.artifacts_s, 0.0);
+}
+
+TEST(ResultsJson, ImagesPolicyRoundTripsAndUnknownOnesAreRejected) {
+    RunResults r = testing::makeSampleResults();
+    r.images = "failing";
+    EXPECT_EQ(resultsFromJson(toJson(r)).images, "failing");
+    nlohmann::json j = toJson(r);
+    j["images"] = "some";
+    EXPECT_THROW(resultsFromJson(j), ResultsError);
+}
+
 TEST(ResultsJson, SummaryCountsEveryStatusIncludingZero) {
     RunResults r = makeSampleResults();
     r.cases.push_back(testing::makeCase("extra", "aniso", Status::Fail));
@@ -103,8 +121,10 @@ TEST(ResultsJson, DocumentHasTheSchemaLayout) {
     for (const char* key : {"id", "feature", "description", "status", "message", "duration_s",
                             "timing", "metrics", "info", "artifacts"})
         EXPECT_TRUE(c.contains(key)) << key;
-    for (const char* key : {"setup_s", "render_s", "readback_s", "reference_s", "analysis_s"})
+    for (const char* key :
+         {"setup_s", "render_s", "readback_s", "reference_s", "analysis_s", "artifacts_s"})
         EXPECT_TRUE(c["timing"].contains(key)) << key;
+    EXPECT_EQ(j["images"], "all");
     EXPECT_EQ(c["status"], "pass");
     EXPECT_EQ(c["artifacts"]["actual"], "cases/cubemap.faces/actual.png");
 }
@@ -140,6 +160,7 @@ TEST(ResultsJson, RoundTripKeepsEveryField) {
         EXPECT_DOUBLE_EQ(b.timing.readback_s, a.timing.readback_s);
         EXPECT_DOUBLE_EQ(b.timing.reference_s, a.timing.reference_s);
         EXPECT_DOUBLE_EQ(b.timing.analysis_s, a.timing.analysis_s);
+        EXPECT_DOUBLE_EQ(b.timing.artifacts_s, a.timing.artifacts_s);
         EXPECT_EQ(b.metrics, a.metrics);
         EXPECT_EQ(b.info, a.info);
         EXPECT_EQ(b.artifacts, a.artifacts);

@@ -6,7 +6,9 @@ add_executable(glassay_unit_tests
   test_worker_process.cpp
   test_gate.cpp
   test_phase_timing.cpp
-  test_enum_names.cpp)
+  test_enum_names.cpp
+  test_image_policy.cpp
+  test_reference_memo.cpp)
 target_link_libraries(glassay_unit_tests PRIVATE glassay_cli GTest::gtest_main)
 gtest_discover_tests(glassay_unit_tests TEST_PREFIX "unit.")
 

@@ -10,8 +10,9 @@ const std::string kFilter = "stencil.limits.clear_*";
 
 double sumOfParts(const nlohmann::json& c) {
     double s = 0;
-    for (const char* k : {"setup_s", "render_s", "readback_s", "reference_s", "analysis_s",
-                          "artifacts_s", "context_s", "fbo_s", "teardown_s", "clean_s", "other_s"})
+    for (const char* k :
+         {"setup_s", "render_s", "readback_s", "reference_s", "analysis_s", "artifacts_s",
+          "unscoped_s", "context_s", "fbo_s", "teardown_s", "clean_s", "other_s"})
         s += c.at(k).get<double>();
     return s;
 }
@@ -24,7 +25,8 @@ TEST(Bench, PrintsWhereTheTimeGoesAndWritesBenchJson) {
     for (const char* line :
          {"wall ", "cases/s", "render", "readback", "reference", "analysis",
           "context (fresh per case)", "GL share", "fixed cost per case", "peak memory",
-          "slowest ten cases", "results.json, rewritten", "stencil.limits.clear_"})
+          "slowest ten cases", "results.json, rewritten", "stencil.limits.clear_",
+          "artifacts (PNG/EXR images)", "reference results reused", "--images all"})
         EXPECT_NE(f.out.find(line), std::string::npos) << "no '" << line << "' in:\n" << f.out;
 
     const nlohmann::json j = readJson(dir / "bench.json");

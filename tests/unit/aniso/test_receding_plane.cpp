@@ -101,6 +101,45 @@ TEST(MotionQuality, TheIdealItselfScoresPerfectly) {
     EXPECT_NEAR(q.sharpness, 1.0, 0.01);
 }
 
+TEST(MotionQuality, SeveralBandingsInOnePassScoreAsEachAlone) {
+    const int w = 40, h = 30;
+    const auto t = gratingAndRows(64, 16, 64, 40);
+    const auto p = RecedingPlane::forFramebuffer(w, h, 16, 4);
+    const auto ideals = idealsOfPlane(t, p, w, h, {0.0, 0.5, 1.0, 1.5});
+    std::vector<analysis::Image8> frames;
+    for (int f = 0; f < 4; ++f) {
+        analysis::Image8 a(w, h, 4, 255);
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x)
+                a.at(x, y, 0) = static_cast<std::uint8_t>(
+                    std::lround(0.8 * ideals[f].at(x, y) + (x * 7 + y * 3 + f) % 5));
+        frames.push_back(a);
+    }
+    analysis::Image<int> bands(w, h, 1, -1), pooled(w, h, 1, -1);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            if (y > 2) bands.at(x, y) = (x + y) % 3;
+            if (x % 4 != 0) pooled.at(x, y) = 0;
+        }
+    const auto both = analysis::aniso::motionQuality(frames, ideals, {{&bands, 3}, {&pooled, 1}});
+    const auto alone = {analysis::aniso::motionQuality(frames, ideals, bands, 3),
+                        analysis::aniso::motionQuality(frames, ideals, pooled, 1)};
+    ASSERT_EQ(both.size(), 2u);
+    std::size_t k = 0;
+    for (const auto& one : alone) {
+        ASSERT_EQ(both[k].size(), one.size());
+        for (std::size_t b = 0; b < one.size(); ++b) {
+            EXPECT_EQ(both[k][b].pixels, one[b].pixels);
+            EXPECT_EQ(both[k][b].rmsError, one[b].rmsError);
+            EXPECT_EQ(both[k][b].sharpness, one[b].sharpness);
+            EXPECT_EQ(both[k][b].aliasing, one[b].aliasing);
+            EXPECT_EQ(both[k][b].idealMoving, one[b].idealMoving);
+            EXPECT_EQ(both[k][b].sparkle, one[b].sparkle);
+        }
+        ++k;
+    }
+}
+
 TEST(MotionQuality, SeparatesBlurFromFlicker) {
     // Static part: half the ideal's modulation around 128; moving part: +-20 flipping with the
     // one-texel slide, where the ideal has none.

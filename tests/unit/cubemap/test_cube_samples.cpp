@@ -18,7 +18,7 @@ analysis::Image8 conforming(const rc::PixelExpectations& e) {
         for (int x = 0; x < e.width; ++x) {
             const auto& px = e.at(x, y);
             if (!px.covered) continue;
-            const auto& r = px.allowed.faces[0];
+            const auto& r = e.allowed(px).faces[0];
             const auto c = rc::encodeTexel({r.face, px.level, r.iMin, r.jMin});
             for (int k = 0; k < 4; ++k) img.at(x, y, k) = c[k];
         }
@@ -97,9 +97,8 @@ TEST(CubeSamples, AnInconsistentTieIsAProblem) {
         for (int x = 0; x < e.width && !changed; ++x) {
             const auto& px = e.at(x, y);
             if (px.group != rc::kTieGroupBase) continue;
-            for (int k = 0; k < px.allowed.count; ++k)
-                if (px.allowed.faces[k].face == rc::PosY) {
-                    const auto& r = px.allowed.faces[k];
+            for (const rc::TexelRange& r : e.allowed(px).faces)
+                if (r.face == rc::PosY) {
                     const auto c = rc::encodeTexel({rc::PosY, 0, r.iMin, r.jMin});
                     for (int ch = 0; ch < 4; ++ch) img.at(x, y, ch) = c[ch];
                     changed = true;

@@ -13,13 +13,8 @@ namespace glassay::reference::cubemap {
 namespace {
 
 // A pixel whose direction is known to within 1e-9: the sample position is all but exact.
-PixelExpect pixelAt(const glm::dvec3& d) {
-    PixelExpect p;
-    p.covered = true;
-    p.direction = d;
-    p.eps = glm::dvec3(1e-9);
-    p.tableFace = selectFace(d);
-    return p;
+CubeSample pixelAt(const glm::dvec3& d) {
+    return {d, glm::dvec3(1e-9)};
 }
 
 // +Z with sc = rx: s = (rx + 1) / 2. rx = -0.9 -> s = 0.05 -> u = 0.05 * 8 - 0.5 = -0.1: texel
@@ -113,7 +108,8 @@ TEST(Perspective, PixelsInterpolateWithClipW) {
     t.v[1] = {{64, 0}, {1, 0, 0}, 1};
     t.v[2] = {{0, 64}, {1, 1, 0}, 4};
     const PixelExpectations px = expectPixels(64, 64, std::span(&t, 1), 16, SamplePrecision{});
-    const PixelExpect& p = px.at(0, 31);  // y = 31.5, b = 31.5 / 64
+    ASSERT_TRUE(px.at(0, 31).covered);
+    const CubeSample p = px.sample(0, 31);  // y = 31.5, b = 31.5 / 64
     const double b = 31.5 / 64, a = 1 - b - 0.5 / 64;
     const double expected = (b / 4) / (a + 0.5 / 64 + b / 4);
     EXPECT_NEAR(p.direction.y, expected, 1e-9);

@@ -75,8 +75,8 @@ TEST(PixelExpectations, AFaceTileShowsItsFaceInTheMiddleAndNeighboursAtItsEdges)
 TEST(PixelExpectations, InterpolationIsBarycentricAtPixelCenters) {
     const CubeTriangle t{{{{{0, 0}, {1, 0, 0}}, {{8, 0}, {1, 0.8, 0}}, {{0, 8}, {1, 0, 0.8}}}}};
     const PixelExpectations e = expectPixels(8, 8, std::span(&t, 1), 16, SamplePrecision{});
-    const PixelExpect& p = e.at(2, 3);
-    ASSERT_TRUE(p.covered);
+    ASSERT_TRUE(e.at(2, 3).covered);
+    const CubeSample p = e.sample(2, 3);
     EXPECT_NEAR(p.direction.y, 0.1 * 2.5, 1e-12);
     EXPECT_NEAR(p.direction.z, 0.1 * 3.5, 1e-12);
     EXPECT_FALSE(e.at(7, 7).covered);

@@ -7,7 +7,8 @@ add_executable(glassay_dot3_unit_tests
   test_bounds_check.cpp
   test_cube_map.cpp
   test_coverage.cpp
-  test_vector_quality.cpp)
+  test_vector_quality.cpp
+  test_expectation.cpp)
 target_link_libraries(glassay_dot3_unit_tests PRIVATE glassay_reference glassay_analysis
                       GTest::gtest_main)
 gtest_discover_tests(glassay_dot3_unit_tests TEST_PREFIX "unit.dot3.")

@@ -3,6 +3,7 @@ add_executable(glassay_stencil_unit_tests
   test_meshes.cpp
   test_homogeneous_triangle.cpp
   test_crossings.cpp
+  test_triangle_scan.cpp
   test_techniques.cpp
   test_stencil_compare.cpp
   test_stencil_ops.cpp
