@@ -194,14 +194,7 @@ Verdict perspectivePipeline(CaseContext& ctx) {
     PerspectiveQuad q = quad(0, w, w, h);
     const ref::BumpScene scene = ref::tiltedQuad();
     q.mesh.colors = ref::vertexLightColors(scene, ref::circlingLight(scene, 0.9), 1);
-    ref::Stage bump;
-    bump.rgb = ref::Function::Dot3Rgb;
-    bump.rgbArgs[0] = {ref::Source::PrimaryColor, ref::Operand::SrcColor};
-    bump.rgbArgs[1] = {ref::Source::Texture, ref::Operand::SrcColor};
-    bump.alpha = ref::Function::Replace;
-    bump.alphaArgs[0] = {ref::Source::PrimaryColor, ref::Operand::SrcAlpha};
-    const std::vector<ref::Stage> stages = {bump,
-                                            ref::Stage{}};  // then MODULATE(TEXTURE, PREVIOUS)
+    const std::vector<ref::Stage> stages = ref::bumpThenModulate();
 
     analysis::Image8 actual;
     {

@@ -96,22 +96,15 @@ Verdict bumpPipeline(CaseContext& ctx, int cells) {
     const analysis::Image8 base = ref::checkerBase(kTextureSize, kTextureSize, 4);
     const Scene scene = buildScene(w, h, cells);
 
-    ref::Stage bump;
-    bump.rgb = ref::Function::Dot3Rgb;
-    bump.rgbArgs[0] = {ref::Source::PrimaryColor, ref::Operand::SrcColor};
-    bump.rgbArgs[1] = {ref::Source::Texture, ref::Operand::SrcColor};
-    bump.alpha = ref::Function::Replace;
-    bump.alphaArgs[0] = {ref::Source::PrimaryColor, ref::Operand::SrcAlpha};
-    ref::Stage modulate;  // MODULATE(TEXTURE, PREVIOUS): the initial state
-    const std::vector<ref::Stage> stages = {bump, modulate};
+    const std::vector<ref::Stage> stages = ref::bumpThenModulate();
 
     analysis::Image8 actual;
     {
         auto t = ctx.phase(Phase::Render);
         windowProjection(gl, w, h);
         gl::Texture t0 = bindTexture(gl, 0, normals), t1 = bindTexture(gl, 1, base);
-        applyStage(gl, 0, bump);
-        applyStage(gl, 1, modulate);
+        applyStage(gl, 0, stages[0]);
+        applyStage(gl, 1, stages[1]);
         for (int q = 0; q < 4; ++q) drawMesh(gl, scene.meshes[q], 2, scene.spans[q]);
         actual = ctx.readColor();
     }

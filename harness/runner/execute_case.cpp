@@ -124,6 +124,10 @@ reports::CaseResult executeCase(const Case& c, backend::Backend& backend, const 
         l.api.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
     }
     t.fbo_s = watch.lap();
+    auto internalError = [&](const std::exception& e) {
+        r.status = Status::Fail;
+        r.message = std::string("internal error in glassay (not a driver verdict): ") + e.what();
+    };
     try {
         Verdict v = c.body(ctx);
         r.status = v.status;
@@ -133,14 +137,13 @@ reports::CaseResult executeCase(const Case& c, backend::Backend& backend, const 
         r.plots = std::move(v.plots);
         r.tables = std::move(v.tables);
     } catch (const std::exception& e) {
-        r.status = Status::Fail;
-        r.message = std::string("internal error in glassay (not a driver verdict): ") + e.what();
+        internalError(e);
     }
+    // Apart from the body: a case that threw still keeps the images it saved before.
     try {
         ctx.keepHeldImages(r.status);
     } catch (const std::exception& e) {
-        r.status = Status::Fail;
-        r.message = std::string("internal error in glassay (not a driver verdict): ") + e.what();
+        internalError(e);
     }
     t.body_s = watch.lap();
     if (memo) {

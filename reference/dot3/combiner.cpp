@@ -9,53 +9,6 @@ namespace glassay::reference::dot3 {
 
 namespace {
 
-// Table 3.22's sources and tables 3.24/3.25's operands, for intervals (the bounds) and for
-// plain values (the exact chain) alike.
-template <class Color, class Frag>
-const Color& sourceOf(const Argument& arg, int unit, const Frag& f, const Color& constant,
-                      const Color& previous) {
-    switch (arg.source) {
-        case Source::Texture:
-            return f.textures.at(unit);
-        case Source::TextureUnit:
-            return f.textures.at(arg.unit);
-        case Source::Constant:
-            return constant;
-        case Source::PrimaryColor:
-            return f.primary;
-        case Source::Previous:
-            return previous;
-    }
-    throw std::invalid_argument("unknown combiner source");
-}
-
-inline double oneMinus(double v) {
-    return 1.0 - v;
-}
-
-// Table 3.24 (RGB, channel c in 0..2) and table 3.25 (alpha, c == 3).
-template <class Color, class Frag>
-auto argumentOf(const Argument& arg, int c, int unit, const Frag& f, const Color& constant,
-                const Color& previous) {
-    const Color& s = sourceOf(arg, unit, f, constant, previous);
-    switch (arg.operand) {
-        case Operand::SrcColor:
-            return s[c];
-        case Operand::OneMinusSrcColor:
-            return oneMinus(s[c]);
-        case Operand::SrcAlpha:
-            return s[3];
-        case Operand::OneMinusSrcAlpha:
-            return oneMinus(s[3]);
-    }
-    throw std::invalid_argument("unknown combiner operand");
-}
-
-inline Interval argument(const Argument& arg, int c, int unit, const Fragment& f,
-                         const Stage& stage, const ColorInterval& previous) {
-    return argumentOf(arg, c, unit, f, stage.constant, previous);
-}
-
 template <Function F>
 double apply(double a0, double a1, double a2) {
     if constexpr (F == Function::Replace) return a0;
@@ -180,37 +133,19 @@ bool isDot3(Function f) {
 
 }  // namespace
 
+std::vector<Stage> bumpThenModulate() {
+    Stage bump;
+    bump.rgb = Function::Dot3Rgb;
+    bump.rgbArgs[0] = {Source::PrimaryColor, Operand::SrcColor};
+    bump.rgbArgs[1] = {Source::Texture, Operand::SrcColor};
+    bump.alpha = Function::Replace;
+    bump.alphaArgs[0] = {Source::PrimaryColor, Operand::SrcAlpha};
+    return {bump, Stage{}};
+}
+
 ColorInterval evaluateStage(const Stage& stage, int unit, const Fragment& f,
                             const ColorInterval& previous, const Freedom& freedom) {
-    auto rgbArg = [&](int n, int c) {
-        return argument(stage.rgbArgs[n], c, unit, f, stage, previous);
-    };
-    auto alphaArg = [&](int n) {
-        return argument(stage.alphaArgs[n], 3, unit, f, stage, previous);
-    };
-
-    ColorInterval out{};
-    Interval alpha = perChannel(stage.alpha, alphaArg(0), alphaArg(1), alphaArg(2));
-    double rgbScale = stage.rgbScale, alphaScale = stage.alphaScale;
-    if (isDot3(stage.rgb)) {
-        const Interval d = dot3({rgbArg(0, 0), rgbArg(0, 1), rgbArg(0, 2)},
-                                {rgbArg(1, 0), rgbArg(1, 1), rgbArg(1, 2)});
-        out[0] = out[1] = out[2] = d;
-        // DOT3_RGBA: the dot product goes to alpha too, COMBINE_ALPHA is ignored.
-        if (stage.rgb == Function::Dot3Rgba) alpha = d;
-        if (stage.tokens == TokenSet::Ext) {
-            rgbScale = 1.0;
-            if (stage.rgb == Function::Dot3Rgba || !freedom.extDot3RgbScalesAlpha) alphaScale = 1.0;
-        }
-    } else {
-        for (int c = 0; c < 3; ++c)
-            out[c] = perChannel(stage.rgb, rgbArg(0, c), rgbArg(1, c), rgbArg(2, c));
-    }
-    out[3] = alpha;
-    // "then multiplied by the values of RGB_SCALE and ALPHA_SCALE ... clamped to [0, 1]" (3.8.13).
-    for (int c = 0; c < 3; ++c) out[c] = clamp01(out[c] * rgbScale);
-    out[3] = clamp01(out[3] * alphaScale);
-    return out;
+    return ChainPlan::stage(stage, unit, f, previous, freedom);
 }
 
 ColorInterval chainPrimary(const ColorInterval& primary, const Freedom& freedom) {
@@ -222,13 +157,7 @@ ColorInterval chainPrimary(const ColorInterval& primary, const Freedom& freedom)
 
 ColorInterval evaluateChainFromRounded(const std::vector<Stage>& stages, const Fragment& f,
                                        const Freedom& freedom) {
-    ColorInterval previous = f.primary;
-    for (int unit = 0; unit < static_cast<int>(stages.size()); ++unit) {
-        previous = evaluateStage(stages[unit], unit, f, previous, freedom);
-        if (freedom.roundSteps)
-            for (auto& c : previous) c = roundToBytes(c);
-    }
-    return previous;
+    return ChainPlan(stages, freedom).fromRounded(f);
 }
 
 ColorInterval evaluateChain(const std::vector<Stage>& stages, const Fragment& fragment,
@@ -242,88 +171,33 @@ namespace {
 
 using Point = std::array<double, 4>;
 
-// The fragment's midpoints: what exactChain feeds the chain.
-struct PointFragment {
-    std::array<Point, kMaxUnits> textures{};
-    Point primary{};
-};
-
 Point midpoints(const ColorInterval& col) {
     Point out;
     for (int c = 0; c < 4; ++c) out[c] = 0.5 * (col[c].lo + col[c].hi);
     return out;
 }
 
-inline double pointArgument(const Argument& arg, int c, int unit, const PointFragment& f,
-                            const Point& constant, const Point& previous) {
-    return argumentOf(arg, c, unit, f, constant, previous);
-}
-
 double scaled(double v, double k) {
     return std::clamp(v * k, 0.0, 1.0);
 }
 
-// evaluateStage on exact values, operation for operation (see pointChannel).
-Point pointStage(const Stage& stage, const Point& constant, int unit, const PointFragment& f,
-                 const Point& previous, const Freedom& freedom) {
-    auto rgbArg = [&](int n, int c) {
-        return pointArgument(stage.rgbArgs[n], c, unit, f, constant, previous);
-    };
-    auto alphaArg = [&](int n) {
-        return pointArgument(stage.alphaArgs[n], 3, unit, f, constant, previous);
-    };
-    Point out{};
-    double alpha = pointChannel(stage.alpha, alphaArg(0), alphaArg(1), alphaArg(2));
-    double rgbScale = stage.rgbScale, alphaScale = stage.alphaScale;
-    if (isDot3(stage.rgb)) {
-        double sum = 0.0;
-        for (int c = 0; c < 3; ++c) sum = sum + (rgbArg(0, c) + -0.5) * (rgbArg(1, c) + -0.5);
-        const double d = sum * 4.0;
-        out[0] = out[1] = out[2] = d;
-        if (stage.rgb == Function::Dot3Rgba) alpha = d;
-        if (stage.tokens == TokenSet::Ext) {
-            rgbScale = 1.0;
-            if (stage.rgb == Function::Dot3Rgba || !freedom.extDot3RgbScalesAlpha) alphaScale = 1.0;
-        }
-    } else {
-        for (int c = 0; c < 3; ++c)
-            out[c] = pointChannel(stage.rgb, rgbArg(0, c), rgbArg(1, c), rgbArg(2, c));
-    }
-    out[3] = alpha;
-    for (int c = 0; c < 3; ++c) out[c] = scaled(out[c], rgbScale);
-    out[3] = scaled(out[3], alphaScale);
-    return out;
-}
-
 }  // namespace
 
-// On doubles rather than degenerate intervals: called for every pixel whose inputs differ from
-// its neighbours', so it avoids the corner enumeration; the arithmetic is the interval code's.
+// The exact value on the midpoints of the inputs: the stages' arithmetic on doubles rather than
+// degenerate intervals (every corner would give the same value), for every pixel whose inputs
+// differ from its neighbours'.
 std::array<double, 4> exactChain(const std::vector<Stage>& stages, const Fragment& fragment,
                                  const Freedom& freedom) {
-    PointFragment f;
-    f.primary = midpoints(fragment.primary);
-    for (int u = 0; u < kMaxUnits; ++u) f.textures[u] = midpoints(fragment.textures[u]);
-    // Exact constants are used as they are, others at their midpoints.
-    bool exactConstants = true;
-    for (const auto& st : stages)
-        for (const auto& c : st.constant) exactConstants = exactConstants && c.lo == c.hi;
-    Point previous = f.primary;
-    for (int unit = 0; unit < static_cast<int>(stages.size()); ++unit) {
-        const ColorInterval& k = stages[unit].constant;
-        const Point constant =
-            exactConstants ? Point{k[0].lo, k[1].lo, k[2].lo, k[3].lo} : midpoints(k);
-        previous = pointStage(stages[unit], constant, unit, f, previous, freedom);
-    }
-    return previous;
+    return ChainPlan(stages, freedom).exact(fragment);
 }
 
-ChainPlan::ChainPlan(const std::vector<Stage>& stages, const Freedom& freedom)
-    : roundSteps_(freedom.roundSteps) {
-    bool exactConstants = true;  // as exactChain decides it, over the whole chain
-    for (const auto& st : stages)
-        for (const auto& c : st.constant) exactConstants = exactConstants && c.lo == c.hi;
-    auto arg = [](const Argument& a, int unit) {
+// Resolves what depends only on the stage: each argument's source as a slot (table 3.22), its
+// operand as a channel and an inversion (tables 3.24, 3.25), the scales DOT3 and the token set
+// leave (3.8.13).
+ChainPlan::Step ChainPlan::makeStep(const Stage& st, int unit, const Freedom& freedom,
+                                    bool exactConstants) {
+    if (unit < 0 || unit >= kMaxUnits) throw std::out_of_range("more stages than texture units");
+    auto arg = [unit](const Argument& a) {
         Arg out;
         switch (a.source) {
             case Source::Texture:
@@ -349,29 +223,102 @@ ChainPlan::ChainPlan(const std::vector<Stage>& stages, const Freedom& freedom)
             a.operand == Operand::OneMinusSrcColor || a.operand == Operand::OneMinusSrcAlpha;
         return out;
     };
+    Step s;
+    s.rgb = st.rgb;
+    s.alpha = st.alpha;
+    for (int n = 0; n < 3; ++n) {
+        s.rgbArgs[n] = arg(st.rgbArgs[n]);
+        s.alphaArgs[n] = arg(st.alphaArgs[n]);
+    }
+    s.rgbScale = st.rgbScale;
+    s.alphaScale = st.alphaScale;
+    if (isDot3(st.rgb) && st.tokens == TokenSet::Ext) {
+        // EXT: the dot product is not scaled; DOT3_RGBA's alpha neither, DOT3_RGB's per freedom.
+        s.rgbScale = 1.0;
+        if (st.rgb == Function::Dot3Rgba || !freedom.extDot3RgbScalesAlpha) s.alphaScale = 1.0;
+    }
+    s.constant = st.constant;
+    const ColorInterval& k = st.constant;
+    s.pointConstant = exactConstants ? Point{k[0].lo, k[1].lo, k[2].lo, k[3].lo} : midpoints(k);
+    return s;
+}
+
+// One environment's result on intervals, before rounding: slot[kConstant] and slot[kPrevious]
+// are this stage's constant and the previous result.
+ColorInterval ChainPlan::bounds(const Step& s,
+                                const std::array<const ColorInterval*, kSlots>& slot) {
+    auto value = [&](const Arg& a, int c) {
+        const Interval v = (*slot[a.slot])[a.alpha ? 3 : c];
+        return a.invert ? oneMinus(v) : v;
+    };
+    ColorInterval out{};
+    Interval alpha = perChannel(s.alpha, value(s.alphaArgs[0], 3), value(s.alphaArgs[1], 3),
+                                value(s.alphaArgs[2], 3));
+    if (isDot3(s.rgb)) {
+        const Interval d =
+            dot3({value(s.rgbArgs[0], 0), value(s.rgbArgs[0], 1), value(s.rgbArgs[0], 2)},
+                 {value(s.rgbArgs[1], 0), value(s.rgbArgs[1], 1), value(s.rgbArgs[1], 2)});
+        out[0] = out[1] = out[2] = d;
+        // DOT3_RGBA: the dot product goes to alpha too, COMBINE_ALPHA is ignored.
+        if (s.rgb == Function::Dot3Rgba) alpha = d;
+    } else {
+        for (int c = 0; c < 3; ++c)
+            out[c] = perChannel(s.rgb, value(s.rgbArgs[0], c), value(s.rgbArgs[1], c),
+                                value(s.rgbArgs[2], c));
+    }
+    out[3] = alpha;
+    // "then multiplied by the values of RGB_SCALE and ALPHA_SCALE ... clamped to [0, 1]" (3.8.13).
+    for (int c = 0; c < 3; ++c) out[c] = clamp01(out[c] * s.rgbScale);
+    out[3] = clamp01(out[3] * s.alphaScale);
+    return out;
+}
+
+// The same on exact values, operation for operation (see pointChannel).
+ChainPlan::Point ChainPlan::exactStep(const Step& s, const std::array<Point, kSlots>& slot) {
+    auto value = [&](const Arg& a, int c) {
+        const double v = slot[a.slot][a.alpha ? 3 : c];
+        return a.invert ? 1.0 - v : v;
+    };
+    Point out{};
+    double alpha = pointChannel(s.alpha, value(s.alphaArgs[0], 3), value(s.alphaArgs[1], 3),
+                                value(s.alphaArgs[2], 3));
+    if (isDot3(s.rgb)) {
+        double sum = 0.0;
+        for (int c = 0; c < 3; ++c)
+            sum = sum + (value(s.rgbArgs[0], c) + -0.5) * (value(s.rgbArgs[1], c) + -0.5);
+        const double d = sum * 4.0;
+        out[0] = out[1] = out[2] = d;
+        if (s.rgb == Function::Dot3Rgba) alpha = d;
+    } else {
+        for (int c = 0; c < 3; ++c)
+            out[c] = pointChannel(s.rgb, value(s.rgbArgs[0], c), value(s.rgbArgs[1], c),
+                                  value(s.rgbArgs[2], c));
+    }
+    out[3] = alpha;
+    for (int c = 0; c < 3; ++c) out[c] = scaled(out[c], s.rgbScale);
+    out[3] = scaled(out[3], s.alphaScale);
+    return out;
+}
+
+ChainPlan::ChainPlan(const std::vector<Stage>& stages, const Freedom& freedom)
+    : roundSteps_(freedom.roundSteps) {
+    bool exactConstants = true;  // exact constants are used as they are, others at midpoints
+    for (const auto& st : stages)
+        for (const auto& c : st.constant) exactConstants = exactConstants && c.lo == c.hi;
     for (int unit = 0; unit < static_cast<int>(stages.size()); ++unit) {
-        if (unit >= kMaxUnits) throw std::out_of_range("more stages than texture units");
-        const Stage& st = stages[unit];
-        Step s;
-        s.rgb = st.rgb;
-        s.alpha = st.alpha;
-        for (int n = 0; n < 3; ++n) {
-            s.rgbArgs[n] = arg(st.rgbArgs[n], unit);
-            s.alphaArgs[n] = arg(st.alphaArgs[n], unit);
+        steps_.push_back(makeStep(stages[unit], unit, freedom, exactConstants));
+        const Step& s = steps_.back();
+        for (int n = 0; n < 3; ++n)
             for (const Arg& a : {s.rgbArgs[n], s.alphaArgs[n]})
                 if (a.slot < kMaxUnits) unitsRead_ |= 1u << a.slot;
-        }
-        s.rgbScale = st.rgbScale;
-        s.alphaScale = st.alphaScale;
-        if (isDot3(st.rgb) && st.tokens == TokenSet::Ext) {
-            s.rgbScale = 1.0;
-            if (st.rgb == Function::Dot3Rgba || !freedom.extDot3RgbScalesAlpha) s.alphaScale = 1.0;
-        }
-        s.constant = st.constant;
-        const ColorInterval& k = st.constant;
-        s.pointConstant = exactConstants ? Point{k[0].lo, k[1].lo, k[2].lo, k[3].lo} : midpoints(k);
-        steps_.push_back(s);
     }
+}
+
+ColorInterval ChainPlan::stage(const Stage& stage, int unit, const Fragment& f,
+                               const ColorInterval& previous, const Freedom& freedom) {
+    const Step s = makeStep(stage, unit, freedom, false);
+    return bounds(s, {&f.textures[0], &f.textures[1], &f.textures[2], &f.textures[3], &s.constant,
+                      &f.primary, &previous});
 }
 
 ColorInterval ChainPlan::fromRounded(const Fragment& f) const {
@@ -381,30 +328,9 @@ ColorInterval ChainPlan::fromRounded(const Fragment& f) const {
                                                      &previous};
     for (const Step& s : steps_) {
         slot[kConstant] = &s.constant;
-        auto value = [&](const Arg& a, int c) {
-            const Interval v = (*slot[a.slot])[a.alpha ? 3 : c];
-            return a.invert ? oneMinus(v) : v;
-        };
-        ColorInterval out{};
-        Interval alpha = perChannel(s.alpha, value(s.alphaArgs[0], 3), value(s.alphaArgs[1], 3),
-                                    value(s.alphaArgs[2], 3));
-        if (isDot3(s.rgb)) {
-            const Interval d =
-                dot3({value(s.rgbArgs[0], 0), value(s.rgbArgs[0], 1), value(s.rgbArgs[0], 2)},
-                     {value(s.rgbArgs[1], 0), value(s.rgbArgs[1], 1), value(s.rgbArgs[1], 2)});
-            out[0] = out[1] = out[2] = d;
-            if (s.rgb == Function::Dot3Rgba) alpha = d;
-        } else {
-            for (int c = 0; c < 3; ++c)
-                out[c] = perChannel(s.rgb, value(s.rgbArgs[0], c), value(s.rgbArgs[1], c),
-                                    value(s.rgbArgs[2], c));
-        }
-        out[3] = alpha;
-        for (int c = 0; c < 3; ++c) out[c] = clamp01(out[c] * s.rgbScale);
-        out[3] = clamp01(out[3] * s.alphaScale);
+        previous = bounds(s, slot);
         if (roundSteps_)
-            for (auto& c : out) c = roundToBytes(c);
-        previous = out;
+            for (auto& c : previous) c = roundToBytes(c);
     }
     return previous;
 }
@@ -417,29 +343,7 @@ std::array<double, 4> ChainPlan::exact(const Fragment& fragment) const {
     slot[kPrevious] = slot[kPrimary];
     for (const Step& s : steps_) {
         slot[kConstant] = s.pointConstant;
-        auto value = [&](const Arg& a, int c) {
-            const double v = slot[a.slot][a.alpha ? 3 : c];
-            return a.invert ? 1.0 - v : v;
-        };
-        Point out{};
-        double alpha = pointChannel(s.alpha, value(s.alphaArgs[0], 3), value(s.alphaArgs[1], 3),
-                                    value(s.alphaArgs[2], 3));
-        if (isDot3(s.rgb)) {
-            double sum = 0.0;
-            for (int c = 0; c < 3; ++c)
-                sum = sum + (value(s.rgbArgs[0], c) + -0.5) * (value(s.rgbArgs[1], c) + -0.5);
-            const double d = sum * 4.0;
-            out[0] = out[1] = out[2] = d;
-            if (s.rgb == Function::Dot3Rgba) alpha = d;
-        } else {
-            for (int c = 0; c < 3; ++c)
-                out[c] = pointChannel(s.rgb, value(s.rgbArgs[0], c), value(s.rgbArgs[1], c),
-                                      value(s.rgbArgs[2], c));
-        }
-        out[3] = alpha;
-        for (int c = 0; c < 3; ++c) out[c] = scaled(out[c], s.rgbScale);
-        out[3] = scaled(out[3], s.alphaScale);
-        slot[kPrevious] = out;
+        slot[kPrevious] = exactStep(s, slot);
     }
     return slot[kPrevious];
 }

@@ -62,6 +62,11 @@ struct Freedom {
     bool extDot3RgbScalesAlpha = true;
 };
 
+// The talk's two-stage bump mapping: unit 0 DOT3_RGB(PRIMARY_COLOR light vector, TEXTURE normal
+// map) with alpha REPLACE(PRIMARY_COLOR), unit 1 MODULATE(TEXTURE base, PREVIOUS), the initial
+// state.
+std::vector<Stage> bumpThenModulate();
+
 // One environment: the result (Cv, Av) of `stage` on texture unit `unit` given the previous
 // environment's result, before any rounding.
 ColorInterval evaluateStage(const Stage& stage, int unit, const Fragment& fragment,
@@ -84,15 +89,20 @@ std::array<double, 4> exactChain(const std::vector<Stage>& stages, const Fragmen
 
 // One chain with what depends only on its stages and the freedom resolved once: each argument's
 // source as a slot, its operand as a channel and an inversion, the scales DOT3 and the token set
-// leave, the exact constants. expectChain evaluates it per pixel; the results are those of
-// evaluateChainFromRounded and exactChain to the bit (the same operations in the same order).
+// leave, the exact constants. expectChain evaluates it per pixel; evaluateStage,
+// evaluateChainFromRounded and exactChain are made of it.
 class ChainPlan {
   public:
     ChainPlan(const std::vector<Stage>& stages, const Freedom& freedom);
     ColorInterval fromRounded(const Fragment& fragment) const;    // evaluateChainFromRounded
     std::array<double, 4> exact(const Fragment& fragment) const;  // exactChain
 
+    // One stage at `unit` on intervals, unrounded: what evaluateStage returns.
+    static ColorInterval stage(const Stage& stage, int unit, const Fragment& fragment,
+                               const ColorInterval& previous, const Freedom& freedom);
+
   private:
+    using Point = std::array<double, 4>;
     // Slots 0..3: the texture units; then the stage's constant, the primary color, previous.
     enum Slot : unsigned char { kConstant = kMaxUnits, kPrimary, kPrevious, kSlots };
     struct Arg {
@@ -105,8 +115,13 @@ class ChainPlan {
         std::array<Arg, 3> rgbArgs{}, alphaArgs{};
         double rgbScale = 1.0, alphaScale = 1.0;
         ColorInterval constant{};
-        std::array<double, 4> pointConstant{};
+        Point pointConstant{};
     };
+    static Step makeStep(const Stage& stage, int unit, const Freedom& freedom, bool exactConstants);
+    static ColorInterval bounds(const Step& s,
+                                const std::array<const ColorInterval*, kSlots>& slot);
+    static Point exactStep(const Step& s, const std::array<Point, kSlots>& slot);
+
     std::vector<Step> steps_;
     bool roundSteps_ = true;
     unsigned unitsRead_ = 0;  // bit u: some argument reads texture unit u
