@@ -262,30 +262,4 @@ void drawMesh(const gl::Api& gl, const ref::Mesh& mesh, const std::vector<UnitCo
     gl.DisableClientState(GL_VERTEX_ARRAY);
 }
 
-namespace {
-// b / 255.0 for every byte, the value Interval::byte computes: texelAt runs for two textures of
-// every pixel, and four divisions per texel were most of its time.
-const std::array<double, 256> kByteValues = [] {
-    std::array<double, 256> t{};
-    for (int b = 0; b < 256; ++b) t[b] = ref::Interval::byte(b).lo;
-    return t;
-}();
-}  // namespace
-
-ref::ColorInterval texelAt(const analysis::Image8& tex, int x, int y, Span span) {
-    ref::ColorInterval out{};
-    const ref::TexelRange ry = ref::nearestTexelRange((y + 0.5 - span.y0) / span.h, tex.height),
-                          rx = ref::nearestTexelRange((x + 0.5 - span.x0) / span.w, tex.width);
-    const std::uint8_t* first = &tex.at(rx.lo, ry.lo, 0);
-    for (int c = 0; c < 4; ++c) out[c] = ref::Interval::exact(kByteValues[first[c]]);
-    if (rx.lo == rx.hi && ry.lo == ry.hi) return out;  // the usual single texel
-    for (int ty = ry.lo; ty <= ry.hi; ++ty)
-        for (int tx = rx.lo; tx <= rx.hi; ++tx) {
-            const std::uint8_t* t = &tex.at(tx, ty, 0);
-            for (int c = 0; c < 4; ++c)
-                out[c] = ref::hull(out[c], ref::Interval::exact(kByteValues[t[c]]));
-        }
-    return out;
-}
-
 }  // namespace glassay::cases::dot3

@@ -8,6 +8,7 @@
 #include "harness/gl/objects.hpp"
 #include "reference/dot3/combiner.hpp"
 #include "reference/dot3/raster.hpp"
+#include "reference/dot3/texel_lookup.hpp"
 
 namespace glassay::cases::dot3 {
 
@@ -33,10 +34,8 @@ void setNearestClampToEdge(const gl::Api& gl, GLenum target);
 // Orthographic projection onto the whole w x h framebuffer, window coordinates = object x, y.
 void windowProjection(const gl::Api& gl, int w, int h);
 
-// The window rectangle a texture spans: texture coordinates go from 0 to 1 across it.
-struct Span {
-    int x0, y0, w, h;
-};
+// The window rectangle a texture spans, as the reference names it.
+using Span = ref::WindowSpan;
 
 // Draws `mesh` as GL_TRIANGLES from client arrays: its Color4ub colors, and on each of the first
 // `units` texture units the coordinate ((x - x0) / w, (y - y0) / h).
@@ -53,8 +52,7 @@ struct UnitCoords {
 void drawMesh(const gl::Api& gl, const ref::Mesh& mesh, const std::vector<UnitCoords>& units,
               const std::vector<std::array<float, 4>>& eye = {});
 
-// The texture source color (glspec21 table 3.20, RGBA) of the texels NEAREST may pick at pixel
-// (x, y) when the texture spans `span`: their hull when two are possible.
-ref::ColorInterval texelAt(const analysis::Image8& tex, int x, int y, Span span);
+// What the textures drawn by setNearestClampToEdge give each pixel.
+using ref::texelAt;
 
 }  // namespace glassay::cases::dot3

@@ -101,29 +101,29 @@ class Decider {
         out_.ranges.reserve(out_.pixels.size() + 16);
     }
     void decide(PixelExpect& px, const TriangleSetup& s, const glm::dvec3& w) {
-        double d = 1;
-        const glm::dvec3 direction = interpolate(s, w, d);
+        const CubeSample sample = sampleAt(s, out_.precision, w);
         px.level = std::int8_t(s.tri.level);
         px.group = s.tri.group;
-        px.tableFace = std::int8_t(selectFace(direction));
-        const bool same = last_ && sameBits(direction, lastDirection_) &&
-                          sameBits(s.eps, last_->eps) && s.tri.level == last_->tri.level;
+        px.tableFace = std::int8_t(selectFace(sample.direction));
+        const bool same = last_ && sameBits(sample.direction, lastDirection_) &&
+                          sameBits(sample.eps, lastEps_) && s.tri.level == last_->tri.level;
         if (!same) {
             first_ = static_cast<int>(out_.ranges.size());
-            count_ = appendAllowedSamples(direction, s.eps, out_.size(px), out_.precision.relative,
-                                          out_.ranges);
+            count_ = appendAllowedSamples(sample.direction, sample.eps, out_.size(px),
+                                          out_.precision.relative, out_.ranges);
         }
         px.firstRange = first_;
         px.rangeCount = std::uint8_t(count_);
         px.tie = count_ > 1;
-        lastDirection_ = direction;
+        lastDirection_ = sample.direction;
+        lastEps_ = sample.eps;
         last_ = &s;
     }
 
   private:
     PixelExpectations& out_;
     const TriangleSetup* last_ = nullptr;
-    glm::dvec3 lastDirection_{0};
+    glm::dvec3 lastDirection_{0}, lastEps_{0};
     int first_ = 0, count_ = 0;
 };
 

@@ -105,16 +105,15 @@ inline glm::dvec3 interpolate(const TriangleSetup& s, const glm::dvec3& w, doubl
     return n / d;
 }
 
-inline CubeSample PixelExpectations::sample(int x, int y) const {
-    const TriangleSetup& s = setups[size_t(at(x, y).triangle)];
-    const glm::dvec3 w = barycentric(s, x, y);
+// The direction at barycentric weights w of s and its bound. Under perspective the gradient of
+// equation 3.8 at this pixel, (dN - f dD) / D, replaces the plane's in the snapping bound (the
+// plane's is the triangle's mean gradient, below the local one where the drawing is compressed);
+// the division costs `relative` once more.
+inline CubeSample sampleAt(const TriangleSetup& s, const SamplePrecision& p, const glm::dvec3& w) {
     double d = 1;
     CubeSample out{interpolate(s, w, d), s.eps};
     if (!s.perspective) return out;
-    // The gradient of equation 3.8 at this pixel, (dN - f dD) / D, replaces the plane's in the
-    // snapping bound; the division costs `relative` once more.
     const auto& v = s.tri.v;
-    const SamplePrecision& p = precision;
     for (int comp = 0; comp < 3; ++comp) {
         const double gx = (s.dNdx[comp] - out.direction[comp] * s.dDdx) / d;
         const double gy = (s.dNdy[comp] - out.direction[comp] * s.dDdy) / d;
@@ -124,6 +123,11 @@ inline CubeSample PixelExpectations::sample(int x, int y) const {
                         2 * p.relative * (mag + (std::abs(gx) + std::abs(gy)) * s.extent);
     }
     return out;
+}
+
+inline CubeSample PixelExpectations::sample(int x, int y) const {
+    const TriangleSetup& s = setups[size_t(at(x, y).triangle)];
+    return sampleAt(s, precision, barycentric(s, x, y));
 }
 
 // baseSize: texels on a side of level 0 (level L has max(1, floor(baseSize / 2^L)); glspec21

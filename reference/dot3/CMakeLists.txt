@@ -8,4 +8,5 @@ target_sources(glassay_reference PRIVATE
   expectation.cpp
   scene.cpp
   cube_map.cpp
-  coverage.cpp)
+  coverage.cpp
+  texel_lookup.cpp)

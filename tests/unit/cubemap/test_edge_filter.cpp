@@ -115,6 +115,42 @@ TEST(Perspective, PixelsInterpolateWithClipW) {
     EXPECT_NEAR(p.direction.y, expected, 1e-9);
 }
 
+TEST(Perspective, EachPixelsAllowedTexelsComeFromItsOwnGradient) {
+    // Under perspective the plane's gradient is only the triangle's mean: where the drawing is
+    // compressed (far away) the local one is larger. Every pixel's allowed set must be the one of
+    // its own bound, which is also what sample() reports for the messages.
+    const PerspectiveScene s = perspectiveScene(128, 128);
+    const SamplePrecision precision;
+    const PixelExpectations px = expectPixels(128, 128, s.triangles, 16, precision);
+    int wider = 0, narrower = 0, checked = 0;
+    for (int y = 0; y < 128; ++y)
+        for (int x = 0; x < 128; ++x) {
+            const PixelExpect& p = px.at(x, y);
+            if (!p.covered) continue;
+            const CubeSample sample = px.sample(x, y);
+            std::vector<TexelRange> own;
+            appendAllowedSamples(sample.direction, sample.eps, px.size(p), precision.relative, own);
+            const auto allowed = px.allowed(p).faces;
+            ASSERT_EQ(allowed.size(), own.size()) << x << "," << y;
+            for (size_t k = 0; k < own.size(); ++k) {
+                EXPECT_EQ(allowed[k].face, own[k].face);
+                EXPECT_EQ(allowed[k].iMin, own[k].iMin);
+                EXPECT_EQ(allowed[k].iMax, own[k].iMax);
+                EXPECT_EQ(allowed[k].jMin, own[k].jMin);
+                EXPECT_EQ(allowed[k].jMax, own[k].jMax);
+            }
+            const glm::dvec3 plane = px.setups[size_t(p.triangle)].eps;
+            const int axis = faceRow(p.tableFace).scAxis;
+            wider += sample.eps[axis] > plane[axis];
+            narrower += sample.eps[axis] < plane[axis];
+            ++checked;
+        }
+    EXPECT_GT(checked, 1500);  // the floor covers about an eighth of the window
+    // The far part of the floor needs more than the mean, the near part less.
+    EXPECT_GT(wider, 0);
+    EXPECT_GT(narrower, 0);
+}
+
 TEST(Perspective, TheSceneRecedesAndCoversEveryFace) {
     const PerspectiveScene s = perspectiveScene(256, 256);
     ASSERT_EQ(s.triangles.size(), 12u);

@@ -1,0 +1,19 @@
+#pragma once
+// What a NEAREST, CLAMP_TO_EDGE texture gives a pixel when its coordinates run from 0 to 1
+// across a window rectangle (glspec21 3.8.8): the texture source color of table 3.20.
+#include "analysis/image.hpp"
+#include "reference/dot3/interval.hpp"
+
+namespace glassay::reference::dot3 {
+
+// The window rectangle a texture spans: texture coordinates go from 0 to 1 across it.
+struct WindowSpan {
+    int x0, y0, w, h;
+};
+
+// The texture source color (RGBA) of the texels NEAREST may pick at the center of pixel (x, y):
+// the texel's bytes exactly, or the hull of the two (or four) texels possible within
+// kTexelTolerance of a texel boundary.
+ColorInterval texelAt(const analysis::Image8& tex, int x, int y, WindowSpan span);
+
+}  // namespace glassay::reference::dot3
