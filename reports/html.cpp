@@ -5,9 +5,9 @@
 #include <algorithm>
 #include <random>
 
-#include <OpenImageIO/strutil.h>
 #include <fmt/format.h>
 
+#include "reports/base64.hpp"
 #include "reports/escape.hpp"
 #include "reports/gate_text.hpp"
 #include "reports/html_parts.hpp"
@@ -230,7 +230,7 @@ std::string makeNonce() {
     std::random_device random;
     std::string bytes;
     for (int i = 0; i < 16; ++i) bytes += static_cast<char>(random() & 0xFF);
-    return OIIO::Strutil::base64_encode(bytes);
+    return base64Encode(bytes);
 }
 
 }  // namespace html

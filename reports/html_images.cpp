@@ -5,9 +5,9 @@
 #include <iterator>
 #include <sstream>
 
-#include <OpenImageIO/strutil.h>
 #include <fmt/format.h>
 
+#include "reports/base64.hpp"
 #include "reports/escape.hpp"
 #include "reports/html_parts.hpp"
 
@@ -83,7 +83,7 @@ void appendFigure(std::string& out, const Figure& f, int zoom) {
                    "src=\"data:image/png;base64,{5}\"><figcaption>{0} &middot; {3}&times;{4}"
                    "</figcaption></figure>\n",
                    escapeHtml(f.name), f.png->width * zoom, f.png->height * zoom, f.png->width,
-                   f.png->height, OIIO::Strutil::base64_encode(f.png->bytes));
+                   f.png->height, base64Encode(f.png->bytes));
 }
 
 void appendFigures(std::string& out, const std::vector<Figure>& figures) {

@@ -20,10 +20,14 @@ std::string renderHtml(const RunResults& r, const std::filesystem::path& dir);  
 void writeJunit(const std::filesystem::path& dir, const RunResults& r);         // dir/junit.xml
 void writeHtml(const std::filesystem::path& dir, const RunResults& r);          // dir/index.html
 
-// Images. 8-bit images (1..4 channels) go to PNG through OpenImageIO; float images to EXR through
-// OpenEXR. Row 0 of an Image is the bottom row; files store the top row first.
+// Images. 8-bit images (1..4 channels) go to PNG through OpenImageIO, in a module loaded on the
+// first PNG (png_codec.hpp); float images to EXR through OpenEXR. Row 0 of an Image is the bottom
+// row; files store the top row first. All throw std::runtime_error naming the file.
 void writePng(const std::filesystem::path& path, const analysis::Image8& img);
 void writeExr(const std::filesystem::path& path, const analysis::ImageF& img);
-analysis::Image8 readPng(const std::filesystem::path& path);  // for tests and the HTML embedder
+analysis::Image8 readPng(const std::filesystem::path& path);  // for tests
+// Loads the PNG module now (throws as writePng would): a runner that forks workers which will
+// write PNGs loads it once, before forking, instead of in every worker.
+void loadPngCodec();
 
 }  // namespace glassay::reports

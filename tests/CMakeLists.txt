@@ -7,6 +7,12 @@ add_subdirectory(fault_injector)  # LD_PRELOAD library that injects named driver
 add_subdirectory(browser)         # index.html in headless Chromium
 add_subdirectory(integration)     # the glassay binary end to end, with and without faults
 
-# `cmake --install` gives a glassay that runs from its prefix with nothing else beside it.
+# `cmake --install` gives a glassay that runs from its prefix with nothing else beside it: it
+# writes its PNGs with the module installed there (an installed glassay never loads the build
+# tree's).
 add_test(NAME install.runs_from_its_prefix
-  COMMAND sh -c "prefix=$(mktemp -d) && '${CMAKE_COMMAND}' --install '${CMAKE_BINARY_DIR}' --prefix \"$prefix\" >/dev/null && cd / && \"$prefix/bin/glassay\" run --filter 'stencil.limits.clear_*' --out \"$prefix/report\" && test -s \"$prefix/report/index.html\"; rc=$?; rm -rf \"$prefix\"; exit $rc")
+  COMMAND sh -c "prefix=$(mktemp -d) && '${CMAKE_COMMAND}' --install '${CMAKE_BINARY_DIR}' --prefix \"$prefix\" >/dev/null && cd / && \"$prefix/bin/glassay\" run --filter 'stencil.limits.clear_*' --out \"$prefix/report\" && test -s \"$prefix/report/index.html\" && find \"$prefix/report\" -name '*.png' | grep -q . ; rc=$?; rm -rf \"$prefix\"; exit $rc")
+# glassay itself does not link OpenImageIO (about 0.36 s of loading per process): only the PNG
+# module does (reports/png_codec.hpp).
+add_test(NAME build.glassay_does_not_link_openimageio
+  COMMAND sh -c "! readelf -d '$<TARGET_FILE:glassay>' | grep -i openimageio")

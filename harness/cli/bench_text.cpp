@@ -66,6 +66,27 @@ std::string phaseTable(const RunSummary& s) {
         const Costs& c = s.families.at(f);
         out += fmt::format("{:>9.1f}%", pct(c.gl(), c.duration));
     }
+    // The same without the harness's fixed cost per case (fresh context, FBO, teardown), which
+    // has its own line below: the share of what the cases themselves spend.
+    out += "\n  GL share, harness cost aside  ";
+    out += fmt::format("{:>13.1f}%", pct(s.total.gl(), s.total.duration - s.total.harness()));
+    for (const std::string& f : fams) {
+        const Costs& c = s.families.at(f);
+        out += fmt::format("{:>9.1f}%", pct(c.gl(), c.duration - c.harness()));
+    }
+    // Per framebuffer pixel, what scales with the size: how the reference's cost per pixel
+    // compares with the GL's decides the share at any size.
+    const double pixels = double(s.width) * s.height;
+    auto perPixel = [&](const char* name, auto part) {
+        out += fmt::format("\n  {:<32}", name);
+        auto ns = [&](const Costs& c) { return c.cases ? 1e9 * part(c) / (c.cases * pixels) : 0; };
+        out += fmt::format("{:>9.1f}{:>7}", ns(s.total), "");
+        for (const std::string& f : fams) out += fmt::format("{:>10.1f}", ns(s.families.at(f)));
+    };
+    if (pixels > 0) {
+        perPixel("GL, ns per case and pixel", [](const Costs& c) { return c.gl(); });
+        perPixel("reference, ns per case and pixel", [](const Costs& c) { return c.reference; });
+    }
     return out + "\n";
 }
 

@@ -500,6 +500,17 @@ Launcher::Started startProbe(Launcher& launcher, const backend::Options& b, doub
     return started;
 }
 
+// Forked workers inherit what the runner has loaded: the PNG module is loaded once, here, rather
+// than by every worker (and every retry's fresh one) at its first image. Exec'd workers load it
+// again, but a missing module is one line and exit 2 before any case, not a crash in each.
+void loadPngCodecForWorkers() {
+    try {
+        reports::loadPngCodec();
+    } catch (const std::runtime_error& e) {
+        throw UsageError(std::string(e.what()) + "; --images none runs without it");
+    }
+}
+
 }  // namespace
 
 std::vector<std::string> workerCommand(const backend::Options& b, const CaseSettings& s) {
@@ -549,9 +560,11 @@ int runSuite(const RunOptions& o, const Registry& registry) {
     for (const auto& stale : gate["stale"])
         std::printf("glassay: stale baseline line, no such case: %s\n",
                     stale.get<std::string>().c_str());
+    const WorkerSpawn spawn = chooseSpawn(o.spawn);
+    if (o.settings.images != ImagePolicy::None) loadPngCodecForWorkers();
     InterruptGuard guard;
     nlohmann::json info;
-    Launcher launcher(o.backend, o.settings, registry, chooseSpawn(o.spawn), o.stats);
+    Launcher launcher(o.backend, o.settings, registry, spawn, o.stats);
     const auto probeStart = Clock::now();
     auto first = startProbe(launcher, o.backend, o.timeoutS, info);
     if (o.stats) o.stats->probe_s = secondsSince(probeStart);

@@ -21,7 +21,7 @@ class WorkerProcess {
     // marked close-on-exec, as exec would. The caller must not have touched GL (the copy must
     // start from a clean driver), and no other thread of it may hold a lock the copy needs: the
     // runner's only other threads are log4cplus's idle pool, which a library behind
-    // OpenImageIO (openvdb) starts at load and the copy never uses.
+    // OpenImageIO (openvdb) starts when the PNG module is loaded, and the copy never uses.
     explicit WorkerProcess(const std::function<int()>& main);
     ~WorkerProcess();
     WorkerProcess(const WorkerProcess&) = delete;

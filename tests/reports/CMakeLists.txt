@@ -2,6 +2,7 @@
 # of compare.
 add_executable(glassay_reports_tests
   test_atomic_file.cpp
+  test_base64.cpp
   test_compare.cpp
   test_compare_html.cpp
   test_escape.cpp
