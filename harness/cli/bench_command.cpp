@@ -1,5 +1,6 @@
 #include "harness/cli/bench_command.hpp"
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <thread>
@@ -125,9 +126,20 @@ int benchCommand(const BenchOptions& o, const Registry& registry) {
     std::filesystem::create_directories(b.out, ec);
     if (ec) throw runner::UsageError("--out " + o.out + ": " + ec.message());
 
+    // A process loads the PNG module once (reports/png_codec.hpp): here, before any run, so that
+    // the first run does not pay for all of them; its cost is shown apart.
+    double pngModuleS = 0;
+    if (b.base.images != ImagePolicy::None) {
+        const auto before = std::chrono::steady_clock::now();
+        reports::loadPngCodec();
+        pngModuleS =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - before).count();
+    }
+
     try {
         const Measured main = b.run(sizeLabel(w, h, o.jobs), w, h, o.jobs);
-        const RunSummary summary = summarize(main);
+        RunSummary summary = summarize(main);
+        summary.runner.png_module = pngModuleS;
         std::string text = benchText(summary, main.results.environment);
         nlohmann::json j = {{"schema", "glassay.bench.v1"},
                             {"environment", reports::toJson(main.results.environment)},

@@ -44,6 +44,9 @@ struct RunnerCosts {
     double results_json = 0;    // results.json rewritten after each case
     int results_json_writes = 0;
     double final_reports = 0;  // index.html, junit.xml, failures.txt
+    // The PNG module (OpenImageIO), loaded once per process before the first run, outside every
+    // run's wall time; 0 with --images none.
+    double png_module = 0;
 };
 
 struct CaseRow {

@@ -106,6 +106,9 @@ std::string runnerTable(const RunSummary& s) {
                        r.results_json);
     out +=
         fmt::format("  {:<52}{:>8.3f}\n", "index.html, junit.xml, failures.txt", r.final_reports);
+    if (r.png_module > 0)
+        out += fmt::format("  {:<52}{:>8.3f}  (once per process, before the runs; not in wall)\n",
+                           "PNG module loaded (OpenImageIO)", r.png_module);
     return out;
 }
 

@@ -27,7 +27,8 @@ TEST(Bench, PrintsWhereTheTimeGoesAndWritesBenchJson) {
           "context (fresh per case)", "GL share", "fixed cost per case", "peak memory",
           "slowest ten cases", "results.json, rewritten", "stencil.limits.clear_",
           "artifacts (PNG/EXR images)", "reference results reused", "--images all",
-          "GL share, harness cost aside", "reference, ns per case and pixel"})
+          "GL share, harness cost aside", "reference, ns per case and pixel",
+          "PNG module loaded (OpenImageIO)"})
         EXPECT_NE(f.out.find(line), std::string::npos) << "no '" << line << "' in:\n" << f.out;
 
     const nlohmann::json j = readJson(dir / "bench.json");
