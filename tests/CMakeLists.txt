@@ -8,10 +8,10 @@ add_subdirectory(browser)         # index.html in headless Chromium
 add_subdirectory(integration)     # the glassay binary end to end, with and without faults
 
 # `cmake --install` gives a glassay that runs from its prefix with nothing else beside it: it
-# writes its PNGs with the module installed there (an installed glassay never loads the build
-# tree's).
+# writes its PNGs with the module installed there, and without that module it stops with exit 2
+# (an installed glassay never falls back on the build tree's).
 add_test(NAME install.runs_from_its_prefix
-  COMMAND sh -c "prefix=$(mktemp -d) && '${CMAKE_COMMAND}' --install '${CMAKE_BINARY_DIR}' --prefix \"$prefix\" >/dev/null && cd / && \"$prefix/bin/glassay\" run --filter 'stencil.limits.clear_*' --out \"$prefix/report\" && test -s \"$prefix/report/index.html\" && find \"$prefix/report\" -name '*.png' | grep -q . ; rc=$?; rm -rf \"$prefix\"; exit $rc")
+  COMMAND sh -c "prefix=$(mktemp -d) && '${CMAKE_COMMAND}' --install '${CMAKE_BINARY_DIR}' --prefix \"$prefix\" >/dev/null && cd / && \"$prefix/bin/glassay\" run --filter 'stencil.limits.clear_*' --out \"$prefix/report\" && test -s \"$prefix/report/index.html\" && find \"$prefix/report\" -name '*.png' | grep -q . && find \"$prefix\" -name glassay-png.so -delete && { \"$prefix/bin/glassay\" run --filter 'stencil.limits.clear_*' --out \"$prefix/report2\" 2>\"$prefix/err\"; test $? -eq 2; } && grep -q 'cannot load the PNG module' \"$prefix/err\"; rc=$?; rm -rf \"$prefix\"; exit $rc")
 # glassay itself does not link OpenImageIO (about 0.36 s of loading per process): only the PNG
 # module does (reports/png_codec.hpp).
 add_test(NAME build.glassay_does_not_link_openimageio

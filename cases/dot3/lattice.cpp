@@ -277,6 +277,8 @@ Verdict lattice(CaseContext& ctx, const LatticeDraw& draw, const char* what) {
     {
         auto t = ctx.phase(Phase::Reference);
         const ref::MeshIndex located(mesh, 0, 0, w, h);
+        const ref::NearestTexels texels0(tex0, {0, 0, w, h}, w, h),
+            texels1(tex1, {0, 0, w, h}, w, h);
         bounds = ref::expectChain(w, h,
                                   [&](int x, int y) {
                                       ref::PixelSetup p;
@@ -286,8 +288,8 @@ Verdict lattice(CaseContext& ctx, const LatticeDraw& draw, const char* what) {
                                       if (k >= static_cast<int>(chains.size())) return p;
                                       p.stages = &chains[k];
                                       p.fragment.primary = *primary;
-                                      p.fragment.textures[0] = texelAt(tex0, x, y, {0, 0, w, h});
-                                      p.fragment.textures[1] = texelAt(tex1, x, y, {0, 0, w, h});
+                                      p.fragment.textures[0] = texels0.at(x, y);
+                                      p.fragment.textures[1] = texels1.at(x, y);
                                       return p;
                                   },
                                   {});

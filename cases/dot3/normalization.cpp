@@ -221,6 +221,7 @@ Verdict normalizationCase(CaseContext& ctx, bool cubeMap) {
             }
         std::vector<Band> bandOfRow;  // bandAt per row, not per pixel
         for (int y = 0; y < h; ++y) bandOfRow.push_back(bandAt(y, w, h));
+        const ref::NearestTexels normalTexels(normals, top, w, h);
         bounds = ref::expectChain(w, h,
                                   [&](int x, int y) {
                                       ref::PixelSetup p;
@@ -231,7 +232,7 @@ Verdict normalizationCase(CaseContext& ctx, bool cubeMap) {
                                       if (!at) return p;
                                       p.stages = &chains[b.top];
                                       p.fragment.primary = ref::interpolatedColor(m, *at, false);
-                                      const ref::ColorInterval n = texelAt(normals, x, y, top);
+                                      const ref::ColorInterval n = normalTexels.at(x, y);
                                       if (cubeMap) {
                                           p.fragment.textures[0] = ref::cubeNearest(
                                               cube, ref::interpolatedTexcoord(m, *at));

@@ -112,19 +112,22 @@ Verdict bumpPipeline(CaseContext& ctx, int cells) {
     {
         auto t = ctx.phase(Phase::Reference);
         const SceneIndex located(scene);
-        bounds = ref::expectChain(
-            w, h,
-            [&](int x, int y) {
-                ref::PixelSetup p;
-                const Located l = located.at(x, y);
-                if (l.quadrant < 0) return p;
-                p.stages = &stages;
-                p.fragment.primary = l.primary;
-                p.fragment.textures[0] = texelAt(normals, x, y, scene.spans[l.quadrant]);
-                p.fragment.textures[1] = texelAt(base, x, y, scene.spans[l.quadrant]);
-                return p;
-            },
-            {});
+        std::vector<ref::NearestTexels> normalTexels, baseTexels;  // per quadrant
+        for (const Span& s : scene.spans) {
+            normalTexels.emplace_back(normals, s, w, h);
+            baseTexels.emplace_back(base, s, w, h);
+        }
+        auto setup = [&](int x, int y) {
+            ref::PixelSetup p;
+            const Located l = located.at(x, y);
+            if (l.quadrant < 0) return p;
+            p.stages = &stages;
+            p.fragment.primary = l.primary;
+            p.fragment.textures[0] = normalTexels[size_t(l.quadrant)].at(x, y);
+            p.fragment.textures[1] = baseTexels[size_t(l.quadrant)].at(x, y);
+            return p;
+        };
+        bounds = ref::expectChain(w, h, setup, {});
     }
     Judgement j;
     j.rule = fmt::format(

@@ -68,11 +68,12 @@ Verdict tokenSetCase(CaseContext& ctx, ref::TokenSet tokens, ref::Function fn, i
     }
 
     const ref::ColorInterval white = ref::bytesColor(255, 255, 255, 255);  // not per pixel
+    const ref::NearestTexels texels0(tex0, {0, 0, w, h}, w, h), texels1(tex1, {0, 0, w, h}, w, h);
     auto setup = [&](int x, int y) {
         ref::PixelSetup p;
         p.stages = &bands[bandOf(y, h)];
-        p.fragment.textures[0] = texelAt(tex0, x, y, {0, 0, w, h});
-        p.fragment.textures[1] = texelAt(tex1, x, y, {0, 0, w, h});
+        p.fragment.textures[0] = texels0.at(x, y);
+        p.fragment.textures[1] = texels1.at(x, y);
         p.fragment.primary = white;
         return p;
     };

@@ -3,6 +3,8 @@
 // boundary.
 #include <gtest/gtest.h>
 
+#include <cstring>
+
 #include "reference/dot3/texel_lookup.hpp"
 
 namespace glassay::reference::dot3 {
@@ -56,6 +58,21 @@ TEST(TexelAt, PixelsOutsideTheSpanClampToTheEdgeTexels) {
     expectExact(texelAt(tex, 0, 0, {8, 8, 8, 8}), 0, 0, 0, 255);
     expectExact(texelAt(tex, 100, 3, {8, 8, 8, 8}), 30, 0, 3, 255);
     expectExact(texelAt(tex, 100, 100, {8, 8, 8, 8}), 30, 30, 6, 255);
+}
+
+TEST(NearestTexels, IsTexelAtToTheBitInsideAndOutsideItsWindow) {
+    const analysis::Image8 tex = numbered(7, 5);
+    // Spans that put pixel centers on texel boundaries (7 texels over 14 and 21 pixels, 5 over
+    // 10), and one offset inside the window.
+    for (const WindowSpan span :
+         {WindowSpan{0, 0, 21, 10}, WindowSpan{3, 2, 14, 10}, WindowSpan{0, 0, 40, 30}}) {
+        const NearestTexels texels(tex, span, 40, 30);
+        for (int y = -2; y < 32; ++y)
+            for (int x = -2; x < 42; ++x) {
+                const ColorInterval a = texels.at(x, y), b = texelAt(tex, x, y, span);
+                ASSERT_EQ(std::memcmp(&a, &b, sizeof a), 0) << x << "," << y;
+            }
+    }
 }
 
 }  // namespace
