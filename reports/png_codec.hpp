@@ -2,8 +2,8 @@
 // PNG goes through OpenImageIO, which brings about 260 shared libraries: a process that merely
 // links it spends about 0.36 s loading and relocating them before main. So the codec is a module
 // of its own (glassay-png.so, png_module.cpp), loaded the first time a process writes or reads a
-// PNG; `glassay --help`, gate, compare, a run with --images none and the test programs never pay
-// for it. This is the interface between the two.
+// PNG; `glassay --help`, list, compare, report, merge, a run with --images none and the test
+// programs that write no PNG never pay for it. This is the interface between the two.
 #include <filesystem>
 
 #include "analysis/image.hpp"

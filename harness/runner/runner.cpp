@@ -560,11 +560,10 @@ int runSuite(const RunOptions& o, const Registry& registry) {
     for (const auto& stale : gate["stale"])
         std::printf("glassay: stale baseline line, no such case: %s\n",
                     stale.get<std::string>().c_str());
-    const WorkerSpawn spawn = chooseSpawn(o.spawn);
     if (o.settings.images != ImagePolicy::None) loadPngCodecForWorkers();
     InterruptGuard guard;
     nlohmann::json info;
-    Launcher launcher(o.backend, o.settings, registry, spawn, o.stats);
+    Launcher launcher(o.backend, o.settings, registry, chooseSpawn(o.spawn), o.stats);
     const auto probeStart = Clock::now();
     auto first = startProbe(launcher, o.backend, o.timeoutS, info);
     if (o.stats) o.stats->probe_s = secondsSince(probeStart);
