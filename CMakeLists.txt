@@ -29,8 +29,34 @@ find_package(Threads REQUIRED)
 # Headers are included by their folder: "reports/results.hpp", "harness/case.hpp".
 set(GLASSAY_SOURCE_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
 
-add_subdirectory(analysis)
+# The features, in report order: read from core/features.hpp, the one list C++ reads too.
+file(STRINGS core/features.hpp features_line REGEX "^#define GLASSAY_FEATURES")
+string(REGEX MATCHALL "X\\([a-z0-9_]+\\)" features_calls "${features_line}")
+string(REGEX REPLACE "X\\(([a-z0-9_]+)\\)" "\\1" GLASSAY_FEATURES "${features_calls}")
+if(NOT GLASSAY_FEATURES)
+  message(FATAL_ERROR "core/features.hpp: no GLASSAY_FEATURES line")
+endif()
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS core/features.hpp)
+
+# The layers and their order: core -> reference -> analysis -> cases -> harness, and reports on
+# core alone. A layer's target sees only the folders named here for it and for the layers it
+# links, so an include that breaks the order fails to compile: each target's include root is a
+# folder of links to the allowed source folders, never the source root itself.
+#   glassay_layer(TARGET <target> SCOPE PUBLIC|INTERFACE|PRIVATE PATHS <folder or file>...)
+function(glassay_layer)
+  cmake_parse_arguments(L "" "TARGET;SCOPE" "PATHS" ${ARGN})
+  set(root ${CMAKE_BINARY_DIR}/layers/${L_TARGET}-${L_SCOPE})
+  foreach(path ${L_PATHS})
+    get_filename_component(dir ${root}/${path} DIRECTORY)
+    file(MAKE_DIRECTORY ${dir})
+    file(CREATE_LINK ${GLASSAY_SOURCE_ROOT}/${path} ${root}/${path} SYMBOLIC)
+  endforeach()
+  target_include_directories(${L_TARGET} ${L_SCOPE} ${root})
+endfunction()
+
+add_subdirectory(core)
 add_subdirectory(reference)
+add_subdirectory(analysis)
 add_subdirectory(reports)
 add_subdirectory(harness)
 add_subdirectory(cases)

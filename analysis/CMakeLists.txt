@@ -1,6 +1,8 @@
+# Comparison of actual against reference, metrics, error maps: pure C++, no GL headers. Sees
+# core/ and reference/.
 add_library(glassay_analysis STATIC compare.cpp)
-target_include_directories(glassay_analysis PUBLIC ${GLASSAY_SOURCE_ROOT})
-target_link_libraries(glassay_analysis PUBLIC glm::glm fmt::fmt)
-foreach(feature cubemap aniso dot3 stencil)
+glassay_layer(TARGET glassay_analysis SCOPE PUBLIC PATHS analysis)
+target_link_libraries(glassay_analysis PUBLIC glassay_reference fmt::fmt)
+foreach(feature ${GLASSAY_FEATURES})
   add_subdirectory(${feature})
 endforeach()

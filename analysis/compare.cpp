@@ -6,13 +6,13 @@
 
 namespace glassay::analysis {
 
-ExactDiff compareExact(const Image8& actual, const Image8& expected) {
+ExactDiff compareExact(const core::Image8& actual, const core::Image8& expected) {
     if (!actual.sameShape(expected))
         throw std::invalid_argument(
             fmt::format("image shapes differ: {}x{}x{} vs {}x{}x{}", actual.width, actual.height,
                         actual.channels, expected.width, expected.height, expected.channels));
     ExactDiff d;
-    d.errorMap = Image8(actual.width, actual.height, 1);
+    d.errorMap = core::Image8(actual.width, actual.height, 1);
     d.compared = actual.pixelCount();
     for (int y = 0; y < actual.height; ++y) {
         for (int x = 0; x < actual.width; ++x) {
@@ -32,9 +32,9 @@ ExactDiff compareExact(const Image8& actual, const Image8& expected) {
     return d;
 }
 
-ImageF difference(const Image8& actual, const Image8& expected) {
+core::ImageF difference(const core::Image8& actual, const core::Image8& expected) {
     if (!actual.sameShape(expected)) throw std::invalid_argument("image shapes differ");
-    ImageF d(actual.width, actual.height, actual.channels);
+    core::ImageF d(actual.width, actual.height, actual.channels);
     for (std::size_t i = 0; i < d.data.size(); ++i)
         d.data[i] = static_cast<float>(actual.data[i]) - static_cast<float>(expected.data[i]);
     return d;

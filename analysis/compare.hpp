@@ -4,7 +4,7 @@
 #include <cstddef>
 #include <string>
 
-#include "analysis/image.hpp"
+#include "core/image.hpp"
 
 namespace glassay::analysis {
 
@@ -13,14 +13,14 @@ struct ExactDiff {
     std::size_t compared = 0;
     int firstX = -1, firstY = -1;            // first mismatch in row order from the bottom row
     int firstActual = 0, firstExpected = 0;  // channel 0 values there
-    Image8 errorMap;  // one channel: 255 where any channel differs, 0 elsewhere
+    core::Image8 errorMap;  // one channel: 255 where any channel differs, 0 elsewhere
 };
 
 // Throws std::invalid_argument when the shapes differ.
-ExactDiff compareExact(const Image8& actual, const Image8& expected);
+ExactDiff compareExact(const core::Image8& actual, const core::Image8& expected);
 
 // actual - expected per channel, as floats: the signed error where an 8-bit image cannot hold it.
-ImageF difference(const Image8& actual, const Image8& expected);
+core::ImageF difference(const core::Image8& actual, const core::Image8& expected);
 
 // "412 of 65536 pixels (first at 37,120: got 3, expected 1)"; "none of 65536 pixels".
 std::string describe(const ExactDiff& d);

@@ -1,8 +1,10 @@
 add_library(glassay_cases STATIC
   all_cases.cpp
   common/rules.cpp)
-target_include_directories(glassay_cases PUBLIC ${GLASSAY_SOURCE_ROOT})
-target_link_libraries(glassay_cases PUBLIC glassay_harness_core glassay_reference glassay_analysis)
-foreach(feature cubemap aniso dot3 stencil)
+# The effects: they see core/, reference/, analysis/ and the case API of harness/, never its
+# runner or backends.
+glassay_layer(TARGET glassay_cases SCOPE PUBLIC PATHS cases)
+target_link_libraries(glassay_cases PUBLIC glassay_harness_core glassay_analysis)
+foreach(feature ${GLASSAY_FEATURES})
   add_subdirectory(${feature})
 endforeach()

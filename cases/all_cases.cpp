@@ -3,10 +3,9 @@
 namespace glassay::cases {
 
 void addAll(Registry& r) {
-    addCubemap(r);
-    addAniso(r);
-    addDot3(r);
-    addStencil(r);
+#define GLASSAY_ADD_FEATURE(name) name::addAll(r);
+    GLASSAY_FEATURES(GLASSAY_ADD_FEATURE)
+#undef GLASSAY_ADD_FEATURE
 }
 
 }  // namespace glassay::cases

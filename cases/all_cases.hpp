@@ -1,4 +1,7 @@
 #pragma once
+// Every case of every feature. Each feature of core/features.hpp defines
+// cases::<feature>::addAll in cases/<feature>/register.cpp: its groups, in report order.
+#include "core/features.hpp"
 #include "harness/registry.hpp"
 
 namespace glassay::cases {
@@ -6,16 +9,11 @@ namespace glassay::cases {
 // Every case of every feature, in report order.
 void addAll(Registry& r);
 
-// One per feature, in cases/<feature>/register.cpp: that feature's groups in report order.
-void addCubemap(Registry& r);
-void addAniso(Registry& r);
-void addDot3(Registry& r);
-void addStencil(Registry& r);
-
-// The *.limits.* groups, in cases/<feature>/limits.cpp.
-void addCubemapLimits(Registry& r);
-void addAnisoLimits(Registry& r);
-void addDot3Limits(Registry& r);
-void addStencilLimits(Registry& r);
+#define GLASSAY_DECLARE_FEATURE(name) \
+    namespace name {                  \
+    void addAll(Registry& r);         \
+    }
+GLASSAY_FEATURES(GLASSAY_DECLARE_FEATURE)
+#undef GLASSAY_DECLARE_FEATURE
 
 }  // namespace glassay::cases

@@ -10,13 +10,17 @@ add_library(glassay_harness_core STATIC
   backend/backend.cpp
   backend/osmesa_backend.cpp
   backend/egl_backend.cpp)
-target_include_directories(glassay_harness_core PUBLIC ${GLASSAY_SOURCE_ROOT})
+# The case API is what cases/ may include; the backends stay private to the harness.
+glassay_layer(TARGET glassay_harness_core SCOPE PUBLIC PATHS
+  harness/case.hpp harness/registry.hpp harness/reference_memo.hpp harness/requirements.hpp
+  harness/gl)
+glassay_layer(TARGET glassay_harness_core SCOPE PRIVATE PATHS harness)
 # Prototypes for every entry point, whichever file includes GL/gl.h first: api.hpp takes only their
 # types (decltype), never their addresses.
 target_compile_definitions(glassay_harness_core PUBLIC GLASSAY_VERSION="${PROJECT_VERSION}"
   GL_GLEXT_PROTOTYPES=1)
 target_link_libraries(glassay_harness_core
-  PUBLIC glassay_reports glassay_analysis nlohmann_json::nlohmann_json fmt::fmt
+  PUBLIC glassay_reports glassay_core nlohmann_json::nlohmann_json fmt::fmt
   PRIVATE PkgConfig::OSMESA PkgConfig::EGL)
 
 # Processes, the worker protocol, progress and the command line.
@@ -37,4 +41,5 @@ add_library(glassay_cli STATIC
   cli/bench_measure.cpp
   cli/bench_summary.cpp
   cli/bench_text.cpp)
+glassay_layer(TARGET glassay_cli SCOPE PUBLIC PATHS harness)
 target_link_libraries(glassay_cli PUBLIC glassay_harness_core glassay_cases CLI11::CLI11)

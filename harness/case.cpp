@@ -78,29 +78,29 @@ void CaseContext::addTime(Phase p, double s) {
     }
 }
 
-analysis::Image8 CaseContext::readColor() {
+core::Image8 CaseContext::readColor() {
     auto t = phase(Phase::Readback);
-    analysis::Image8 img(width_, height_, 4);
+    core::Image8 img(width_, height_, 4);
     gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
     gl.ReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, img.data.data());
     return img;
 }
 
-analysis::Image8 CaseContext::readStencil() {
+core::Image8 CaseContext::readStencil() {
     auto t = phase(Phase::Readback);
-    analysis::Image8 img(width_, height_, 1);
+    core::Image8 img(width_, height_, 1);
     gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
     gl.ReadPixels(0, 0, width_, height_, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, img.data.data());
     return img;
 }
 
-void CaseContext::savePng(const std::string& name, const analysis::Image8& img) {
+void CaseContext::savePng(const std::string& name, const core::Image8& img) {
     auto t = phase(Phase::Artifacts);
     if (images_ == ImagePolicy::All) writePng(name, img);
     if (images_ == ImagePolicy::Failing) heldPng_.emplace_back(name, img);
 }
 
-void CaseContext::saveExr(const std::string& name, const analysis::ImageF& img) {
+void CaseContext::saveExr(const std::string& name, const core::ImageF& img) {
     auto t = phase(Phase::Artifacts);
     if (images_ == ImagePolicy::All) writeExr(name, img);
     if (images_ == ImagePolicy::Failing) heldExr_.emplace_back(name, img);
@@ -116,13 +116,13 @@ void CaseContext::keepHeldImages(Status verdict) {
     heldExr_.clear();
 }
 
-void CaseContext::writePng(const std::string& name, const analysis::Image8& img) {
+void CaseContext::writePng(const std::string& name, const core::Image8& img) {
     std::filesystem::create_directories(artifactDir_);
     reports::writePng(std::filesystem::path(artifactDir_) / (name + ".png"), img);
     artifacts_[name] = artifactPrefix_ + "/" + name + ".png";
 }
 
-void CaseContext::writeExr(const std::string& name, const analysis::ImageF& img) {
+void CaseContext::writeExr(const std::string& name, const core::ImageF& img) {
     std::filesystem::create_directories(artifactDir_);
     reports::writeExr(std::filesystem::path(artifactDir_) / (name + ".exr"), img);
     artifacts_[name] = artifactPrefix_ + "/" + name + ".exr";

@@ -9,27 +9,22 @@
 #include <string_view>
 #include <vector>
 
-#include "analysis/image.hpp"
+#include "core/image.hpp"
 #include "harness/gl/api.hpp"
 #include "harness/gl/info.hpp"
 #include "harness/reference_memo.hpp"
+#include "harness/requirements.hpp"
 #include "reports/results.hpp"
 
 namespace glassay {
 
 using reports::Status;
 
-// One way to satisfy a case: at least this GL version and all of these extensions.
-struct Requirement {
-    gl::Version version{1, 0};
-    std::vector<std::string> extensions;
-};
-
 struct CaseInfo {
     std::string id;  // feature.group.variant, e.g. "cubemap.limits.max_size"
     std::string description;
-    // Satisfied when any alternative holds; empty means GL 1.0.
-    std::vector<Requirement> requiresAnyOf;
+    // Satisfied when any alternative holds; empty means GL 1.0 (harness/requirements.hpp).
+    Requirements requiresAnyOf;
 };
 
 struct Verdict {
@@ -107,13 +102,13 @@ class CaseContext {
     ReferenceMemo& memo() { return memo_ ? *memo_ : ownMemo_; }
 
     // Read the bound framebuffer: RGBA8 color, or the stencil index as one 8-bit channel.
-    analysis::Image8 readColor();
-    analysis::Image8 readStencil();
+    core::Image8 readColor();
+    core::Image8 readStencil();
 
     // Artifacts land in the report as cases/<id>/<name>.png or .exr, now or (ImagePolicy::Failing)
     // when keepHeldImages is called.
-    void savePng(const std::string& name, const analysis::Image8& img);
-    void saveExr(const std::string& name, const analysis::ImageF& img);
+    void savePng(const std::string& name, const core::Image8& img);
+    void saveExr(const std::string& name, const core::ImageF& img);
     // Writes the images held back by ImagePolicy::Failing when `verdict` is not a pass.
     void keepHeldImages(Status verdict);
 
@@ -124,16 +119,16 @@ class CaseContext {
     friend class PhaseScope;
     void addTime(Phase p, double seconds);
 
-    void writePng(const std::string& name, const analysis::Image8& img);
-    void writeExr(const std::string& name, const analysis::ImageF& img);
+    void writePng(const std::string& name, const core::Image8& img);
+    void writeExr(const std::string& name, const core::ImageF& img);
 
     std::vector<PhaseScope*> openPhases_;  // innermost last
     int width_, height_;
     ImagePolicy images_;
     ReferenceMemo* memo_;
     ReferenceMemo ownMemo_{false};  // without a worker's memo: nothing outlives the case
-    std::vector<std::pair<std::string, analysis::Image8>> heldPng_;
-    std::vector<std::pair<std::string, analysis::ImageF>> heldExr_;
+    std::vector<std::pair<std::string, core::Image8>> heldPng_;
+    std::vector<std::pair<std::string, core::ImageF>> heldExr_;
     std::string artifactDir_;     // absolute directory for this case's files
     std::string artifactPrefix_;  // the same directory relative to the report root
     reports::Timing timing_;

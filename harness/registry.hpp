@@ -1,16 +1,19 @@
 #pragma once
 // The list of cases, in the order they are reported. Built explicitly at start-up by
 // cases::addAll(registry): no static registration, no globals.
+#include <concepts>
+#include <ranges>
 #include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "core/features.hpp"
 #include "harness/case.hpp"
 
 namespace glassay {
 
-inline constexpr std::string_view kFeatures[] = {"cubemap", "aniso", "dot3", "stencil"};
+using core::kFeatures;  // core/features.hpp
 
 class Registry {
   public:
@@ -25,6 +28,26 @@ class Registry {
   private:
     std::vector<Case> cases_;
 };
+
+// One case per row of a group's parameter table (the VK-GL-CTS way): a row knows its id, its
+// description and what it needs from the GL, and `run(ctx, row)` is the case body.
+//   struct ExplicitParams { int tessellation; ...; std::string id() const; ...; };
+//   constexpr ExplicitParams kExplicit[] = {{64, false}, {16, true}};
+//   addRows(r, kExplicit, explicitCoordinates);
+template <typename Row>
+concept CaseRow = requires(const Row& row) {
+    { row.id() } -> std::convertible_to<std::string>;
+    { row.description() } -> std::convertible_to<std::string>;
+    { row.requirements() } -> std::convertible_to<Requirements>;
+};
+
+template <typename Table, typename Run>
+    requires CaseRow<std::ranges::range_value_t<Table>>
+void addRows(Registry& r, const Table& table, Run run) {
+    for (const auto& row : table)
+        r.add({row.id(), row.description(), row.requirements()},
+              [row, run](CaseContext& ctx) { return run(ctx, row); });
+}
 
 // Shell-style glob over the whole id (fnmatch without FNM_PATHNAME: '*' also crosses dots).
 bool globMatches(std::string_view glob, std::string_view id);

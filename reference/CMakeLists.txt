@@ -1,6 +1,7 @@
+# What a conforming implementation must produce: pure C++ with GLM, no GL headers. Sees core/.
 add_library(glassay_reference STATIC stencil_write.cpp)
-target_include_directories(glassay_reference PUBLIC ${GLASSAY_SOURCE_ROOT})
-target_link_libraries(glassay_reference PUBLIC glm::glm Threads::Threads)
-foreach(feature cubemap aniso dot3 stencil)
+glassay_layer(TARGET glassay_reference SCOPE PUBLIC PATHS reference)
+target_link_libraries(glassay_reference PUBLIC glassay_core glm::glm Threads::Threads)
+foreach(feature ${GLASSAY_FEATURES})
   add_subdirectory(${feature})
 endforeach()

@@ -2,7 +2,7 @@
 
 namespace glassay::reference {
 
-void clearStencil(analysis::Image8& stencil, Rect scissor, std::uint8_t value, std::uint8_t mask) {
+void clearStencil(core::Image8& stencil, core::Rect scissor, std::uint8_t value, std::uint8_t mask) {
     for (int y = 0; y < stencil.height; ++y)
         for (int x = 0; x < stencil.width; ++x)
             if (scissor.contains(x, y))

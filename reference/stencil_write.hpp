@@ -4,7 +4,8 @@
 // scissor).
 #include <cstdint>
 
-#include "analysis/image.hpp"
+#include "core/image.hpp"
+#include "core/rect.hpp"
 
 namespace glassay::reference {
 
@@ -12,14 +13,7 @@ constexpr std::uint8_t maskedStencilWrite(std::uint8_t old, std::uint8_t value, 
     return static_cast<std::uint8_t>((old & ~mask) | (value & mask));
 }
 
-struct Rect {
-    int x, y, width, height;
-    bool contains(int px, int py) const {
-        return px >= x && py >= y && px < x + width && py < y + height;
-    }
-};
-
 // Applies a scissored, masked stencil clear to `stencil` (one channel).
-void clearStencil(analysis::Image8& stencil, Rect scissor, std::uint8_t value, std::uint8_t mask);
+void clearStencil(core::Image8& stencil, core::Rect scissor, std::uint8_t value, std::uint8_t mask);
 
 }  // namespace glassay::reference

@@ -6,8 +6,8 @@
 add_library(glassay_png MODULE png_module.cpp)
 set_target_properties(glassay_png PROPERTIES PREFIX "" OUTPUT_NAME glassay-png
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-target_include_directories(glassay_png PRIVATE ${GLASSAY_SOURCE_ROOT})
-target_link_libraries(glassay_png PRIVATE fmt::fmt PkgConfig::OIIO)
+glassay_layer(TARGET glassay_png SCOPE PRIVATE PATHS reports)
+target_link_libraries(glassay_png PRIVATE glassay_core fmt::fmt PkgConfig::OIIO)
 install(TARGETS glassay_png LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/glassay)
 
 add_library(glassay_reports STATIC
@@ -29,9 +29,10 @@ add_library(glassay_reports STATIC
   results.cpp
   results_file.cpp
 )
-target_include_directories(glassay_reports PUBLIC ${GLASSAY_SOURCE_ROOT})
+# reports/ depends on core/ alone.
+glassay_layer(TARGET glassay_reports SCOPE PUBLIC PATHS reports)
 target_link_libraries(glassay_reports
-  PUBLIC nlohmann_json::nlohmann_json
+  PUBLIC glassay_core nlohmann_json::nlohmann_json
   PRIVATE fmt::fmt PkgConfig::OPENEXR ${CMAKE_DL_LIBS}
 )
 add_dependencies(glassay_reports glassay_png)

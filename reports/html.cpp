@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "core/features.hpp"
 #include "reports/base64.hpp"
 #include "reports/escape.hpp"
 #include "reports/gate_text.hpp"
@@ -17,7 +18,6 @@ namespace glassay::reports {
 namespace {
 
 // Features in the order of the conformance matrix; features not listed follow alphabetically.
-constexpr std::string_view kKnownFeatures[] = {"cubemap", "aniso", "dot3", "stencil"};
 
 std::string orDash(std::string_view s) {
     return s.empty() ? "-" : escapeHtml(s);
@@ -106,7 +106,7 @@ void appendSummary(std::string& out, const RunResults& r,
 }
 
 std::vector<std::string> matrixFeatures(const RunResults& r) {
-    std::vector<std::string> features(std::begin(kKnownFeatures), std::end(kKnownFeatures));
+    std::vector<std::string> features(std::begin(core::kFeatures), std::end(core::kFeatures));
     std::vector<std::string> others;
     for (const CaseResult& c : r.cases) {
         if (std::find(features.begin(), features.end(), c.feature) == features.end() &&

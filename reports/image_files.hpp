@@ -10,7 +10,7 @@
 
 #include <fmt/format.h>
 
-#include "analysis/image.hpp"
+#include "core/image.hpp"
 
 namespace glassay::reports::image_files {
 
@@ -20,7 +20,7 @@ namespace glassay::reports::image_files {
 }
 
 template <typename T>
-std::vector<T> rowsFlipped(const analysis::Image<T>& img) {
+std::vector<T> rowsFlipped(const core::Image<T>& img) {
     const std::size_t rowLength = static_cast<std::size_t>(img.width) * img.channels;
     std::vector<T> out(img.data.size());
     for (int y = 0; y < img.height; ++y) {
@@ -33,7 +33,7 @@ std::vector<T> rowsFlipped(const analysis::Image<T>& img) {
 
 template <typename T>
 void checkShape(std::string_view action, const std::filesystem::path& path,
-                const analysis::Image<T>& img) {
+                const core::Image<T>& img) {
     if (img.width <= 0 || img.height <= 0)
         failImage(action, path, fmt::format("empty image {}x{}", img.width, img.height));
     if (img.channels < 1 || img.channels > 4)

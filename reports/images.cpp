@@ -79,15 +79,15 @@ void loadPngCodec() {
     loadedPngCodec();
 }
 
-void writePng(const std::filesystem::path& path, const analysis::Image8& img) {
+void writePng(const std::filesystem::path& path, const core::Image8& img) {
     loadedPngCodec().write(path, img);
 }
 
-analysis::Image8 readPng(const std::filesystem::path& path) {
+core::Image8 readPng(const std::filesystem::path& path) {
     return loadedPngCodec().read(path);
 }
 
-void writeExr(const std::filesystem::path& path, const analysis::ImageF& img) {
+void writeExr(const std::filesystem::path& path, const core::ImageF& img) {
     checkShape("write", path, img);
     try {
         Imf::Header header(img.width, img.height);

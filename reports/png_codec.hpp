@@ -6,13 +6,13 @@
 // programs that write no PNG never pay for it. This is the interface between the two.
 #include <filesystem>
 
-#include "analysis/image.hpp"
+#include "core/image.hpp"
 
 namespace glassay::reports {
 
 struct PngCodec {
-    void (*write)(const std::filesystem::path& path, const analysis::Image8& img);
-    analysis::Image8 (*read)(const std::filesystem::path& path);
+    void (*write)(const std::filesystem::path& path, const core::Image8& img);
+    core::Image8 (*read)(const std::filesystem::path& path);
 };
 
 inline constexpr const char* kPngCodecSymbol = "glassay_png_codec";

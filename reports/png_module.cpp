@@ -12,7 +12,7 @@ using image_files::checkShape;
 using image_files::failImage;
 using image_files::rowsFlipped;
 
-void write(const std::filesystem::path& path, const analysis::Image8& img) {
+void write(const std::filesystem::path& path, const core::Image8& img) {
     checkShape("write", path, img);
     // By format name, so that the file is a PNG whatever its extension.
     auto out = OIIO::ImageOutput::create("png");
@@ -36,7 +36,7 @@ void write(const std::filesystem::path& path, const analysis::Image8& img) {
     if (!out->close()) failImage("write", path, out->geterror());
 }
 
-analysis::Image8 read(const std::filesystem::path& path) {
+core::Image8 read(const std::filesystem::path& path) {
     // Keep the file's unassociated alpha as is, instead of multiplying colour by alpha.
     OIIO::ImageSpec config;
     config.attribute("oiio:UnassociatedAlpha", 1);
@@ -48,11 +48,11 @@ analysis::Image8 read(const std::filesystem::path& path) {
         failImage("read", path,
                   fmt::format("unsupported image {}x{} with {} channels", spec.width, spec.height,
                               spec.nchannels));
-    analysis::Image8 topFirst(spec.width, spec.height, spec.nchannels);
+    core::Image8 topFirst(spec.width, spec.height, spec.nchannels);
     if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, topFirst.data.data()))
         failImage("read", path, in->geterror());
     in->close();
-    analysis::Image8 img = topFirst;
+    core::Image8 img = topFirst;
     img.data = rowsFlipped(topFirst);
     return img;
 }

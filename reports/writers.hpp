@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <string>
 
-#include "analysis/image.hpp"
+#include "core/image.hpp"
 #include "reports/results.hpp"
 
 namespace glassay::reports {
@@ -23,9 +23,9 @@ void writeHtml(const std::filesystem::path& dir, const RunResults& r);          
 // Images. 8-bit images (1..4 channels) go to PNG through OpenImageIO, in a module loaded on the
 // first PNG (png_codec.hpp); float images to EXR through OpenEXR. Row 0 of an Image is the bottom
 // row; files store the top row first. All throw std::runtime_error naming the file.
-void writePng(const std::filesystem::path& path, const analysis::Image8& img);
-void writeExr(const std::filesystem::path& path, const analysis::ImageF& img);
-analysis::Image8 readPng(const std::filesystem::path& path);  // for tests
+void writePng(const std::filesystem::path& path, const core::Image8& img);
+void writeExr(const std::filesystem::path& path, const core::ImageF& img);
+core::Image8 readPng(const std::filesystem::path& path);  // for tests
 // Loads the PNG module now (throws as writePng would): a runner that forks workers which will
 // write PNGs loads it once, before forking, instead of in every worker.
 void loadPngCodec();

@@ -1,5 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+# Tests may look at every layer.
+include_directories(${GLASSAY_SOURCE_ROOT})
 
 add_subdirectory(unit)            # harness, analysis and reference units
 add_subdirectory(reports)         # writers: schema, escaping, atomic writes, images

@@ -5,7 +5,7 @@
 
 namespace glassay::analysis::aniso {
 
-BandQuality bandQuality(const Image8& actual, const ImageF& ideal, int y0, int y1) {
+BandQuality bandQuality(const core::Image8& actual, const core::ImageF& ideal, int y0, int y1) {
     double n = 0, sa = 0, sa2 = 0, si = 0, si2 = 0, se2 = 0;
     for (int y = y0; y < y1; ++y)
         for (int x = 0; x < actual.width; ++x) {
@@ -24,7 +24,7 @@ BandQuality bandQuality(const Image8& actual, const ImageF& ideal, int y0, int y
     return q;
 }
 
-double meanTemporalVariance(const Image8* frames, int count, int y0, int y1) {
+double meanTemporalVariance(const core::Image8* frames, int count, int y0, int y1) {
     if (count < 2) return 0;
     double total = 0, n = 0;
     for (int y = y0; y < y1; ++y)

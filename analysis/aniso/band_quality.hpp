@@ -2,7 +2,7 @@
 // Quality of one filtered band against the ideal image: error, surviving modulation of a grating
 // (sharpness) and energy the ideal does not have (aliasing). Measured on channel 0, over rows
 // [y0, y1) of both images.
-#include "analysis/image.hpp"
+#include "core/image.hpp"
 
 namespace glassay::analysis::aniso {
 
@@ -14,9 +14,9 @@ struct BandQuality {
     double excessEnergy = 0;     // max(0, variance(actual) - variance(ideal)): aliasing
 };
 
-BandQuality bandQuality(const Image8& actual, const ImageF& ideal, int y0, int y1);
+BandQuality bandQuality(const core::Image8& actual, const core::ImageF& ideal, int y0, int y1);
 
 // Per-pixel variance over frames of the same channel (sparkle): the mean over rows [y0, y1).
-double meanTemporalVariance(const Image8* frames, int count, int y0, int y1);
+double meanTemporalVariance(const core::Image8* frames, int count, int y0, int y1);
 
 }  // namespace glassay::analysis::aniso

@@ -17,7 +17,7 @@ struct PixelTerms {
     double err2, alias2, idealMoving2, variance, as, is;
 };
 
-PixelTerms pixelTerms(const std::vector<Image8>& frames, const std::vector<ImageF>& ideals, int x,
+PixelTerms pixelTerms(const std::vector<core::Image8>& frames, const std::vector<core::ImageF>& ideals, int x,
                       int y) {
     double a[kMotionFrames], i[kMotionFrames], as = 0, is = 0;
     for (int f = 0; f < kMotionFrames; ++f) {
@@ -69,8 +69,8 @@ std::vector<MotionQuality> qualities(const std::vector<Sums>& s) {
 
 }  // namespace
 
-std::vector<std::vector<MotionQuality>> motionQuality(const std::vector<Image8>& frames,
-                                                      const std::vector<ImageF>& ideals,
+std::vector<std::vector<MotionQuality>> motionQuality(const std::vector<core::Image8>& frames,
+                                                      const std::vector<core::ImageF>& ideals,
                                                       const std::vector<Banding>& bandings) {
     std::vector<std::vector<Sums>> s;
     for (const Banding& g : bandings) s.emplace_back(g.bandCount);
@@ -97,8 +97,8 @@ std::vector<std::vector<MotionQuality>> motionQuality(const std::vector<Image8>&
     return out;
 }
 
-std::vector<MotionQuality> motionQuality(const std::vector<Image8>& frames,
-                                         const std::vector<ImageF>& ideals, const Image<int>& band,
+std::vector<MotionQuality> motionQuality(const std::vector<core::Image8>& frames,
+                                         const std::vector<core::ImageF>& ideals, const core::Image<int>& band,
                                          int bandCount) {
     return motionQuality(frames, ideals, std::vector<Banding>{{&band, bandCount}})[0];
 }

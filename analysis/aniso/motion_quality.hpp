@@ -10,7 +10,7 @@
 // Measured on channel 0, in 8-bit units.
 #include <vector>
 
-#include "analysis/image.hpp"
+#include "core/image.hpp"
 
 namespace glassay::analysis::aniso {
 
@@ -31,18 +31,18 @@ struct MotionQuality {
 
 // `band` holds a band index per pixel (width x height, one channel; negative: not judged);
 // the result has one entry per band 0..bandCount-1.
-std::vector<MotionQuality> motionQuality(const std::vector<Image8>& frames,
-                                         const std::vector<ImageF>& ideals, const Image<int>& band,
+std::vector<MotionQuality> motionQuality(const std::vector<core::Image8>& frames,
+                                         const std::vector<core::ImageF>& ideals, const core::Image<int>& band,
                                          int bandCount);
 
 // Several bandings of the same pixels (the bands of a case and their pooled union, say) in one
 // pass over the frames: one result per banding, each as motionQuality gives it alone.
 struct Banding {
-    const Image<int>* band;
+    const core::Image<int>* band;
     int bandCount;
 };
-std::vector<std::vector<MotionQuality>> motionQuality(const std::vector<Image8>& frames,
-                                                      const std::vector<ImageF>& ideals,
+std::vector<std::vector<MotionQuality>> motionQuality(const std::vector<core::Image8>& frames,
+                                                      const std::vector<core::ImageF>& ideals,
                                                       const std::vector<Banding>& bandings);
 
 }  // namespace glassay::analysis::aniso

@@ -7,12 +7,12 @@
 
 namespace glassay::analysis::aniso {
 
-RangeDiff compareRange(const Image8& actual, const Bounds& b) {
+RangeDiff compareRange(const core::Image8& actual, const Bounds& b) {
     if (!actual.sameShape(b.lo) || !actual.sameShape(b.hi) || b.mask.width != actual.width ||
         b.mask.height != actual.height)
         throw std::invalid_argument("compareRange: image and bounds differ in shape");
     RangeDiff d;
-    d.errorMap = Image8(actual.width, actual.height, 4, 0);
+    d.errorMap = core::Image8(actual.width, actual.height, 4, 0);
     for (int y = 0; y < actual.height; ++y)
         for (int x = 0; x < actual.width; ++x) {
             d.errorMap.at(x, y, 3) = 255;

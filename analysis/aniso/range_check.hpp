@@ -4,13 +4,13 @@
 #include <cstddef>
 #include <string>
 
-#include "analysis/image.hpp"
+#include "core/image.hpp"
 
 namespace glassay::analysis::aniso {
 
 struct Bounds {
-    Image8 lo, hi;  // inclusive, same shape as the image they bound
-    Image8 mask;    // one channel: 0 where the pixel is not judged
+    core::Image8 lo, hi;  // inclusive, same shape as the image they bound
+    core::Image8 mask;    // one channel: 0 where the pixel is not judged
 };
 
 struct RangeDiff {
@@ -18,11 +18,11 @@ struct RangeDiff {
     int firstX = -1, firstY = -1, firstChannel = 0;  // first offender, bottom row first
     int firstActual = 0, firstLo = 0, firstHi = 0;
     int worstExcess = 0;  // largest distance outside the bounds, in 8-bit units
-    Image8 errorMap;      // RGBA: red where outside (brighter = further), judged pixels grey
+    core::Image8 errorMap;      // RGBA: red where outside (brighter = further), judged pixels grey
 };
 
 // Throws std::invalid_argument when shapes differ.
-RangeDiff compareRange(const Image8& actual, const Bounds& bounds);
+RangeDiff compareRange(const core::Image8& actual, const Bounds& bounds);
 
 // "412 of 65536 judged pixels outside (first at 37,120 channel 0: got 3, allowed 10..12; worst by
 // 9)"; "none of 65536 judged pixels outside".

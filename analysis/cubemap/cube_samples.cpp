@@ -26,7 +26,7 @@ const char* name(int face) {
 constexpr std::array<std::array<std::uint8_t, 3>, 6> kFaceColors = {
     {{230, 25, 25}, {120, 10, 10}, {25, 200, 25}, {10, 100, 10}, {40, 80, 255}, {15, 30, 120}}};
 
-void paint(analysis::Image8& img, int x, int y, std::array<std::uint8_t, 3> c) {
+void paint(core::Image8& img, int x, int y, std::array<std::uint8_t, 3> c) {
     for (int k = 0; k < 3; ++k) img.at(x, y, k) = c[k];
 }
 
@@ -73,14 +73,14 @@ std::string range(int lo, int hi) {
 
 }  // namespace
 
-CubeSampleCheck checkCubeSamples(const analysis::Image8& actual,
+CubeSampleCheck checkCubeSamples(const core::Image8& actual,
                                  const rc::PixelExpectations& expected,
                                  const std::string& levelRule) {
     const int w = actual.width, h = actual.height;
     CubeSampleCheck c;
-    c.decodedFaces = analysis::Image8(w, h, 3, 0);
-    c.expectedFaces = analysis::Image8(w, h, 3, 0);
-    c.errorMap = analysis::Image8(w, h, 3, 0);
+    c.decodedFaces = core::Image8(w, h, 3, 0);
+    c.expectedFaces = core::Image8(w, h, 3, 0);
+    c.errorMap = core::Image8(w, h, 3, 0);
     Tally<std::pair<int, int>> wrongFace;            // (got, table face)
     Tally<std::tuple<int, std::string>> wrongTexel;  // (face, hint)
     Tally<std::pair<int, int>> wrongLevel;           // (got, expected)

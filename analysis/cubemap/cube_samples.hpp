@@ -8,7 +8,7 @@
 
 #include <glm/vec3.hpp>
 
-#include "analysis/image.hpp"
+#include "core/image.hpp"
 #include "reference/cubemap/pixel_expectations.hpp"
 
 namespace glassay::analysis::cubemap {
@@ -22,11 +22,11 @@ struct CubeSampleCheck {
     std::vector<std::string> problems;
     // Per scene group, how many pixels decoded to each face (-1: no texel).
     std::map<int, std::map<int, std::size_t>> groupFaces;
-    analysis::Image8 decodedFaces, expectedFaces, errorMap;  // RGB
+    core::Image8 decodedFaces, expectedFaces, errorMap;  // RGB
 };
 
 // `levelRule` names what fixes the level in messages ("BASE_LEVEL = MAX_LEVEL").
-CubeSampleCheck checkCubeSamples(const analysis::Image8& actual,
+CubeSampleCheck checkCubeSamples(const core::Image8& actual,
                                  const reference::cubemap::PixelExpectations& expected,
                                  const std::string& levelRule);
 

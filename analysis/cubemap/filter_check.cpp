@@ -4,11 +4,11 @@
 
 namespace glassay::analysis::cubemap {
 
-void checkFilteredRows(const analysis::Image8& actual, int y0, int y1,
+void checkFilteredRows(const core::Image8& actual, int y0, int y1,
                        std::span<const AllowedColor> allowed, double tolerance, FilterCheck& out) {
     if (out.errorMap.width != actual.width || out.errorMap.height != actual.height ||
         out.errorMap.channels != 3)
-        out.errorMap = analysis::Image8(actual.width, actual.height, 3, 0);
+        out.errorMap = core::Image8(actual.width, actual.height, 3, 0);
     for (int y = y0; y < y1; ++y)
         for (int x = 0; x < actual.width; ++x) {
             const AllowedColor& a = allowed[size_t(y - y0) * actual.width + x];
@@ -30,7 +30,7 @@ void checkFilteredRows(const analysis::Image8& actual, int y0, int y1,
         }
 }
 
-FilterCheck checkFilteredColors(const analysis::Image8& actual,
+FilterCheck checkFilteredColors(const core::Image8& actual,
                                 const std::vector<AllowedColor>& allowed, double tolerance) {
     FilterCheck out;
     checkFilteredRows(actual, 0, actual.height, allowed, tolerance, out);

@@ -6,7 +6,7 @@
 #include <span>
 #include <vector>
 
-#include "analysis/image.hpp"
+#include "core/image.hpp"
 
 namespace glassay::analysis::cubemap {
 
@@ -19,18 +19,18 @@ struct FilterCheck {
     std::size_t checked = 0, errors = 0;
     int firstX = -1, firstY = -1;
     double worstExcess = 0;     // 8-bit units beyond the interval plus tolerance, at worst
-    analysis::Image8 errorMap;  // RGB: red where a pixel lies outside its interval
+    core::Image8 errorMap;  // RGB: red where a pixel lies outside its interval
 };
 
 // A pixel passes when every channel lies within [lo - tolerance, hi + tolerance]; a MayBeEmpty
 // pixel also passes as background (alpha below one half: the harness clears to 0).
-FilterCheck checkFilteredColors(const analysis::Image8& actual,
+FilterCheck checkFilteredColors(const core::Image8& actual,
                                 const std::vector<AllowedColor>& allowed, double tolerance);
 
 // The same for rows [y0, y1) only, `allowed` holding those rows (row y0 first), added to
 // `check`: a caller that makes the intervals a band of rows at a time calls this per band, from
 // the bottom row up, and needs no interval buffer the size of the drawing.
-void checkFilteredRows(const analysis::Image8& actual, int y0, int y1,
+void checkFilteredRows(const core::Image8& actual, int y0, int y1,
                        std::span<const AllowedColor> allowed, double tolerance, FilterCheck& check);
 
 }  // namespace glassay::analysis::cubemap

@@ -12,13 +12,13 @@ namespace {
 constexpr const char* kChannels[] = {"red", "green", "blue", "alpha"};
 }
 
-BoundsReport checkBounds(const Image8& actual, const ByteBounds& b) {
+BoundsReport checkBounds(const core::Image8& actual, const core::ByteBounds& b) {
     if (actual.width != b.lo.width || actual.height != b.lo.height || actual.channels != 4 ||
         !b.lo.sameShape(b.hi) || b.exact.width != b.lo.width || b.exact.height != b.lo.height)
         throw std::invalid_argument("image and bounds shapes differ");
     BoundsReport r;
     r.compared = actual.pixelCount();
-    r.heatMap = Image8(actual.width, actual.height, 4, 255);
+    r.heatMap = core::Image8(actual.width, actual.height, 4, 255);
     for (int y = 0; y < actual.height; ++y)
         for (int x = 0; x < actual.width; ++x) {
             double worst = 0, worstExcess = 0;
@@ -68,8 +68,8 @@ std::string describe(const BoundsReport& r) {
         r.hi, r.distance, r.maxExcess);
 }
 
-Image8 exactImage(const ByteBounds& b) {
-    Image8 out(b.exact.width, b.exact.height, 4);
+core::Image8 exactImage(const core::ByteBounds& b) {
+    core::Image8 out(b.exact.width, b.exact.height, 4);
     for (std::size_t i = 0; i < out.data.size(); ++i)
         out.data[i] =
             static_cast<std::uint8_t>(std::lround(std::clamp(b.exact.data[i], 0.f, 255.f)));

@@ -5,17 +5,9 @@
 #include <cstddef>
 #include <string>
 
-#include "analysis/image.hpp"
+#include "core/byte_bounds.hpp"
 
 namespace glassay::analysis::dot3 {
-
-// What the reference allows: lo and hi bytes (4 channels each) and the exact value (0..255 units).
-struct ByteBounds {
-    Image8 lo, hi;
-    ImageF exact;
-    ByteBounds() = default;
-    ByteBounds(int w, int h) : lo(w, h, 4, 0), hi(w, h, 4, 255), exact(w, h, 4, 0.f) {}
-};
 
 struct BoundsReport {
     std::size_t failing = 0;   // pixels with at least one channel outside its interval
@@ -26,17 +18,17 @@ struct BoundsReport {
     double exact = 0, distance = 0;  // distance from the exact value, in ulps
     double maxDistance = 0;          // over all pixels and channels, in ulps
     double maxExcess = 0;            // the farthest any value lies outside its interval, in ulps
-    Image8 heatMap;  // RGB: green ramps with the distance inside the bound, red outside it
+    core::Image8 heatMap;  // RGB: green ramps with the distance inside the bound, red outside it
 };
 
 // Throws std::invalid_argument when the shapes differ.
-BoundsReport checkBounds(const Image8& actual, const ByteBounds& bounds);
+BoundsReport checkBounds(const core::Image8& actual, const core::ByteBounds& bounds);
 
 // "412 of 65536 pixels (first at 37,120: alpha 200, exact 101.2, allowed [100, 103], 98.8 ulp
 // away)"; "none of 65536 pixels".
 std::string describe(const BoundsReport& r);
 
 // The allowed interval as images an engineer can look at: the exact values rounded.
-Image8 exactImage(const ByteBounds& bounds);
+core::Image8 exactImage(const core::ByteBounds& bounds);
 
 }  // namespace glassay::analysis::dot3

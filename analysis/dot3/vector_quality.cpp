@@ -4,7 +4,7 @@
 
 namespace glassay::analysis::dot3 {
 
-double encodedLength(const Image8& img, int x, int y) {
+double encodedLength(const core::Image8& img, int x, int y) {
     double sum = 0;
     for (int c = 0; c < 3; ++c) {
         const double v = 2.0 * img.at(x, y, c) / 255.0 - 1.0;
@@ -13,7 +13,7 @@ double encodedLength(const Image8& img, int x, int y) {
     return std::sqrt(sum);
 }
 
-std::vector<double> columnLengths(const Image8& img, int x0, int x1, int y0, int y1) {
+std::vector<double> columnLengths(const core::Image8& img, int x0, int x1, int y0, int y1) {
     std::vector<double> out;
     for (int x = x0; x < x1; ++x) {
         double sum = 0;
@@ -23,7 +23,7 @@ std::vector<double> columnLengths(const Image8& img, int x0, int x1, int y0, int
     return out;
 }
 
-ErrorStats redError(const Image8& img, const ImageF& ideal, int x0, int x1, int y0, int y1) {
+ErrorStats redError(const core::Image8& img, const core::ImageF& ideal, int x0, int x1, int y0, int y1) {
     ErrorStats s;
     double sum = 0;
     int n = 0;

@@ -12,8 +12,8 @@ double blendBound(double alpha) {
     return 1 + 1 + (1 - alpha);
 }
 
-BlendDiff compareComposite(const Image8& actual, const Image8& base, const Image8& shadow,
-                           const Image8& excluded, std::array<std::uint8_t, 4> shadowColor) {
+BlendDiff compareComposite(const core::Image8& actual, const core::Image8& base, const core::Image8& shadow,
+                           const core::Image8& excluded, std::array<std::uint8_t, 4> shadowColor) {
     if (!actual.sameShape(base) || actual.channels != 4 || shadow.width != actual.width ||
         shadow.height != actual.height || !shadow.sameShape(excluded))
         throw std::invalid_argument("composite images differ in shape");

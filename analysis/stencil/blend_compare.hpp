@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <string>
 
-#include "analysis/image.hpp"
+#include "core/image.hpp"
 
 namespace glassay::analysis::stencil {
 
@@ -15,7 +15,7 @@ struct BlendDiff {
     std::size_t compared = 0, excluded = 0, shadowed = 0, mismatches = 0;
     int firstX = -1, firstY = -1, firstChannel = 0, firstActual = 0;
     double firstExpected = 0, maxError = 0, bound = 0;
-    Image8 errorMap;  // RGB: red over the bound, dark grey excluded
+    core::Image8 errorMap;  // RGB: red over the bound, dark grey excluded
 };
 
 // Bound in 8-bit units: 1 for the GL's conversion of the blend result to fixed point (glspec21
@@ -24,8 +24,8 @@ struct BlendDiff {
 double blendBound(double alpha);
 
 // `shadow` is 0 / nonzero per pixel (one channel); `excluded` nonzero where it is unknown.
-BlendDiff compareComposite(const Image8& actual, const Image8& base, const Image8& shadow,
-                           const Image8& excluded, std::array<std::uint8_t, 4> shadowColor);
+BlendDiff compareComposite(const core::Image8& actual, const core::Image8& base, const core::Image8& shadow,
+                           const core::Image8& excluded, std::array<std::uint8_t, 4> shadowColor);
 
 std::string describe(const BlendDiff& d);
 

@@ -3,14 +3,14 @@
 // ties) are counted and painted dark grey in the error map; the rest go to the comparison.
 #include <cstddef>
 
-#include "analysis/image.hpp"
+#include "core/image.hpp"
 
 namespace glassay::analysis::stencil {
 
 // Row by row over `excluded`'s size, which the caller has checked is the compared images' size;
 // `compare(x, y)` sees only the pixels `excluded` leaves at zero. Returns how many it left out.
 template <class Compare>
-std::size_t forEachIncluded(const Image8& excluded, Image8& errorMap, Compare&& compare) {
+std::size_t forEachIncluded(const core::Image8& excluded, core::Image8& errorMap, Compare&& compare) {
     std::size_t count = 0;
     for (int y = 0; y < excluded.height; ++y) {
         for (int x = 0; x < excluded.width; ++x) {

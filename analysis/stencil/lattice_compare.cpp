@@ -7,7 +7,7 @@ namespace glassay::analysis::stencil {
 
 namespace {
 
-bool near(const Image8& color, int x, int y, std::array<std::uint8_t, 4> c) {
+bool near(const core::Image8& color, int x, int y, std::array<std::uint8_t, 4> c) {
     for (int k = 0; k < 4; ++k)
         if (std::abs(color.at(x, y, k) - c[k]) > kReadbackUnits) return false;
     return true;
@@ -15,8 +15,8 @@ bool near(const Image8& color, int x, int y, std::array<std::uint8_t, 4> c) {
 
 }  // namespace
 
-LatticeDiff compareLattice(const Image8& actualStencil, const Image8& expectedStencil,
-                           const Image8& actualColor, const Image8& expectedWritten,
+LatticeDiff compareLattice(const core::Image8& actualStencil, const core::Image8& expectedStencil,
+                           const core::Image8& actualColor, const core::Image8& expectedWritten,
                            const std::vector<TileRect>& tiles,
                            std::array<std::uint8_t, 4> drawColor,
                            std::array<std::uint8_t, 4> clearColor) {
@@ -25,7 +25,7 @@ LatticeDiff compareLattice(const Image8& actualStencil, const Image8& expectedSt
         actualColor.width != actualStencil.width || actualColor.height != actualStencil.height)
         throw std::invalid_argument("lattice images differ in shape");
     LatticeDiff d;
-    d.errorMap = Image8(actualStencil.width, actualStencil.height, 3);
+    d.errorMap = core::Image8(actualStencil.width, actualStencil.height, 3);
     d.tiles.resize(tiles.size());
     for (std::size_t i = 0; i < tiles.size(); ++i) {
         const TileRect& r = tiles[i];

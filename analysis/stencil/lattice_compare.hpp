@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "analysis/image.hpp"
+#include "core/image.hpp"
 
 namespace glassay::analysis::stencil {
 
@@ -30,7 +30,7 @@ struct TileDiff {
 struct LatticeDiff {
     std::vector<TileDiff> tiles;  // one per rect, in order
     std::size_t stencilMismatches = 0, colorMismatches = 0, compared = 0;
-    Image8 errorMap;  // RGB: red where the stencil differs, blue where only the colour does
+    core::Image8 errorMap;  // RGB: red where the stencil differs, blue where only the colour does
 };
 
 // Colours are exact (0 and 255 convert exactly, glspec21 2.14.9); `readbackUnits` (one unit) is
@@ -38,8 +38,8 @@ struct LatticeDiff {
 // `drawColor`, untouched when within it of `clearColor`; anything else is wrong either way.
 inline constexpr int kReadbackUnits = 1;
 
-LatticeDiff compareLattice(const Image8& actualStencil, const Image8& expectedStencil,
-                           const Image8& actualColor, const Image8& expectedWritten,
+LatticeDiff compareLattice(const core::Image8& actualStencil, const core::Image8& expectedStencil,
+                           const core::Image8& actualColor, const core::Image8& expectedWritten,
                            const std::vector<TileRect>& tiles,
                            std::array<std::uint8_t, 4> drawColor,
                            std::array<std::uint8_t, 4> clearColor);

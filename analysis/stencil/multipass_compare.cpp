@@ -7,8 +7,8 @@
 
 namespace glassay::analysis::stencil {
 
-BlendDiff compareAdditive(const Image8& actual, const Image8& ambient, const Image8& direct,
-                          const Image8& shadow, const Image8& excluded) {
+BlendDiff compareAdditive(const core::Image8& actual, const core::Image8& ambient, const core::Image8& direct,
+                          const core::Image8& shadow, const core::Image8& excluded) {
     if (!actual.sameShape(ambient) || !actual.sameShape(direct) || actual.channels != 4 ||
         shadow.width != actual.width || shadow.height != actual.height ||
         !shadow.sameShape(excluded))
@@ -21,9 +21,9 @@ BlendDiff compareAdditive(const Image8& actual, const Image8& ambient, const Ima
         });
 }
 
-Image8 additiveComposite(const Image8& ambient, const Image8& direct, const Image8& shadow,
-                         const Image8& excluded) {
-    Image8 out = ambient;
+core::Image8 additiveComposite(const core::Image8& ambient, const core::Image8& direct, const core::Image8& shadow,
+                         const core::Image8& excluded) {
+    core::Image8 out = ambient;
     for (std::size_t p = 0; p < shadow.pixelCount(); ++p) {
         for (int c = 0; c < 4; ++c) {
             if (excluded.data[p]) {

@@ -14,11 +14,11 @@ namespace glassay::analysis::stencil {
 // the pass that does not write a pixel must leave it exactly as it was read back before; the
 // other is the reported bound. The caller has checked the images' shapes.
 template <class Expected>
-BlendDiff compareShadowPass(const Image8& actual, const Image8& shadow, const Image8& excluded,
+BlendDiff compareShadowPass(const core::Image8& actual, const core::Image8& shadow, const core::Image8& excluded,
                             double shadowTolerance, double litTolerance, Expected&& expected) {
     BlendDiff d;
     d.bound = std::max(shadowTolerance, litTolerance);
-    d.errorMap = Image8(actual.width, actual.height, 3);
+    d.errorMap = core::Image8(actual.width, actual.height, 3);
     d.excluded = forEachIncluded(excluded, d.errorMap, [&](int x, int y) {
         ++d.compared;
         const bool inShadow = shadow.at(x, y) != 0;

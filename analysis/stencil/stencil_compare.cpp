@@ -9,11 +9,11 @@
 
 namespace glassay::analysis::stencil {
 
-MaskedDiff compareMasked(const Image8& actual, const Image8& expected, const Image8& excluded) {
+MaskedDiff compareMasked(const core::Image8& actual, const core::Image8& expected, const core::Image8& excluded) {
     if (!actual.sameShape(expected) || !actual.sameShape(excluded) || actual.channels != 1)
         throw std::invalid_argument("stencil images must be one channel of the same size");
     MaskedDiff d;
-    d.errorMap = Image8(actual.width, actual.height, 3);
+    d.errorMap = core::Image8(actual.width, actual.height, 3);
     d.excluded = forEachIncluded(excluded, d.errorMap, [&](int x, int y) {
         ++d.compared;
         if (actual.at(x, y) == expected.at(x, y)) return;
@@ -37,7 +37,7 @@ std::string describe(const MaskedDiff& d) {
                        d.firstExpected);
 }
 
-Image8 falseColor(const Image8& stencil, const Image8* excluded) {
+core::Image8 falseColor(const core::Image8& stencil, const core::Image8* excluded) {
     // One colour per stencil value, and the two greys of the excluded checkerboard, computed
     // once: per pixel only a look-up remains.
     auto to8 = [](double c) { return static_cast<std::uint8_t>(std::lround(c * 255)); };
@@ -56,7 +56,7 @@ Image8 falseColor(const Image8& stencil, const Image8* excluded) {
         for (int c = 0; c < 3; ++c) palette[v][c] = to8(rgb[c]);
     }
     const std::uint8_t dark = to8(0.35), light = to8(0.55);
-    Image8 out(stencil.width, stencil.height, 3);
+    core::Image8 out(stencil.width, stencil.height, 3);
     for (int y = 0; y < stencil.height; ++y) {
         for (int x = 0; x < stencil.width; ++x) {
             std::uint8_t* o = &out.at(x, y);

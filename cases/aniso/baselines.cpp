@@ -53,7 +53,7 @@ Verdict baseline(CaseContext& ctx, ref::MinFilter filter, const std::vector<Foot
         auto r = ctx.phase(Phase::Render);
         drawBands(gl, bands, w, h, kTextureSize, kTextureSize);
     }
-    const analysis::Image8 actual = ctx.readColor();
+    const core::Image8 actual = ctx.readColor();
     FilterExpectation expected;
     {
         auto t = ctx.phase(Phase::Reference);

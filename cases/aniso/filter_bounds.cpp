@@ -17,10 +17,10 @@ FilterExpectation filterExpectation(const ref::MipChain& tex, const ref::Samplin
                                     const std::vector<Band>& bands, int width, int height,
                                     double lambdaSlack) {
     FilterExpectation e;
-    e.bounds.lo = analysis::Image8(width, height, 4, 0);
-    e.bounds.hi = analysis::Image8(width, height, 4, 255);
-    e.bounds.mask = analysis::Image8(width, height, 1, 0);
-    e.ideal = analysis::Image8(width, height, 4, 0);
+    e.bounds.lo = core::Image8(width, height, 4, 0);
+    e.bounds.hi = core::Image8(width, height, 4, 255);
+    e.bounds.mask = core::Image8(width, height, 1, 0);
+    e.ideal = core::Image8(width, height, 4, 0);
     const int baseWidth = tex.levels[sampling.baseLevel].width;
     const int baseHeight = tex.levels[sampling.baseLevel].height;
     const int stages = sampling.minFilter == ref::MinFilter::Nearest              ? 0

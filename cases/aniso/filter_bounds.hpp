@@ -10,7 +10,7 @@ namespace glassay::cases::aniso {
 
 struct FilterExpectation {
     analysis::aniso::Bounds bounds;
-    analysis::Image8 ideal;  // the filter at eq. 3.21's rho with no error: the picture
+    core::Image8 ideal;  // the filter at eq. 3.21's rho with no error: the picture
 };
 
 // lambdaSlack: see reference/aniso/lod.hpp.

@@ -71,8 +71,8 @@ void drawPlane(const gl::Api& gl, const ref::RecedingPlane& p, int w, int h, dou
     gl.Disable(GL_TEXTURE_2D);
 }
 
-analysis::Image8 grey(const analysis::ImageF& f) {
-    analysis::Image8 out(f.width, f.height, 4, 255);
+core::Image8 grey(const core::ImageF& f) {
+    core::Image8 out(f.width, f.height, 4, 255);
     for (int y = 0; y < f.height; ++y)
         for (int x = 0; x < f.width; ++x)
             for (int c = 0; c < 3; ++c)
@@ -82,8 +82,8 @@ analysis::Image8 grey(const analysis::ImageF& f) {
 }
 
 // |actual - ideal| x 8, so that a few units show.
-analysis::Image8 errorMap(const analysis::Image8& a, const analysis::ImageF& ideal) {
-    analysis::Image8 out(a.width, a.height, 4, 255);
+core::Image8 errorMap(const core::Image8& a, const core::ImageF& ideal) {
+    core::Image8 out(a.width, a.height, 4, 255);
     for (int y = 0; y < a.height; ++y)
         for (int x = 0; x < a.width; ++x) {
             const double d = std::abs(a.at(x, y, 0) - ideal.at(x, y));
@@ -104,7 +104,7 @@ Verdict filterComparison(CaseContext& ctx) {
     const auto plane = ref::RecedingPlane::forFramebuffer(w, h, kTopRatio, kTopMinor);
 
     // Bands by the footprint ratio at each pixel's centre; the pooled mask: ratio 2 and up.
-    analysis::Image<int> band(w, h, 1, -1), pooled(w, h, 1, -1);
+    core::Image<int> band(w, h, 1, -1), pooled(w, h, 1, -1);
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
             const double r = plane.ratioAt(x + 0.5, y + 0.5);
@@ -113,7 +113,7 @@ Verdict filterComparison(CaseContext& ctx) {
             if (r >= 2) pooled.at(x, y) = 0;
         }
 
-    std::vector<analysis::ImageF> ideals;
+    std::vector<core::ImageF> ideals;
     {
         auto t = ctx.phase(Phase::Reference);
         ideals = ref::idealsOfPlane(tex, plane, w, h, {std::begin(kSlides), std::end(kSlides)});
@@ -133,7 +133,7 @@ Verdict filterComparison(CaseContext& ctx) {
     std::vector<aq::MotionQuality> all;             // [run], ratio 2 and up
     std::vector<double> ms;
     for (const FilterRun& run : runs) {
-        std::vector<analysis::Image8> frames;
+        std::vector<core::Image8> frames;
         // The fastest of the frames: the first one also pays for whatever the driver compiles
         // for a new sampler state.
         double fastest = 1e300;

@@ -47,7 +47,7 @@ struct LevelRun {
 
 // What one rendering read: the pixels that carry a forbidden level's blue.
 struct LevelScan {
-    analysis::Image8 actual, forbidden;
+    core::Image8 actual, forbidden;
     std::size_t count = 0, judged = 0;
     int fx = -1, fy = -1, fBlue = 0, worst = 0;
     std::set<int> pureLevels;  // forbidden levels read alone (blue 255), decoded from red
@@ -74,7 +74,7 @@ LevelScan renderAndScan(CaseContext& ctx, const LevelRun& run, const ref::MipCha
     }
     LevelScan scan;
     scan.actual = ctx.readColor();
-    scan.forbidden = analysis::Image8(w, h, 1, 0);
+    scan.forbidden = core::Image8(w, h, 1, 0);
     auto t = ctx.phase(Phase::Analysis);
     for (int y = 0; y < h; ++y) {
         if (!judgedBand(bands, y)) continue;
@@ -170,9 +170,9 @@ Verdict explicitOne(CaseContext& ctx, ref::MinFilter filter) {
         drawBands(gl, bands, w, h, kTextureSize, kTextureSize);
     };
     render(false);
-    const analysis::Image8 plain = ctx.readColor();
+    const core::Image8 plain = ctx.readColor();
     render(true);
-    const analysis::Image8 one = ctx.readColor();
+    const core::Image8 one = ctx.readColor();
     const analysis::ExactDiff diff = analysis::compareExact(one, plain);
     ctx.savePng("actual", one);
     ctx.savePng("expected", plain);

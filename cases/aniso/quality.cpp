@@ -56,7 +56,7 @@ constexpr double kHelpsBar = 0.02;    // sharpness a higher level must add where
 constexpr double kAlikeBar = 0.5;
 
 // RMS of channel 0 between two renderings over the judged rows of every band.
-double rmsOver(const analysis::Image8& a, const analysis::Image8& b,
+double rmsOver(const core::Image8& a, const core::Image8& b,
                const std::vector<Band>& bands) {
     double se = 0, n = 0;
     for (const Band& band : bands)
@@ -68,8 +68,8 @@ double rmsOver(const analysis::Image8& a, const analysis::Image8& b,
     return n ? std::sqrt(se / n) : 0;
 }
 
-analysis::Image8 toImage8(const analysis::ImageF& f) {
-    analysis::Image8 out(f.width, f.height, 4, 0);
+core::Image8 toImage8(const core::ImageF& f) {
+    core::Image8 out(f.width, f.height, 4, 0);
     for (std::size_t i = 0; i < f.data.size(); ++i)
         out.data[i] = static_cast<std::uint8_t>(std::clamp(std::lround(f.data[i]), 0L, 255L));
     return out;
@@ -82,7 +82,7 @@ Verdict sharpness(CaseContext& ctx) {
     std::vector<Footprint> fps;
     for (const Plane& p : kPlanes) fps.push_back({p.minor, p.minor * p.ratio, 0});
     const auto bands = layoutBands(fps, w, h);
-    std::shared_ptr<const analysis::ImageF> ideal;
+    std::shared_ptr<const core::ImageF> ideal;
     {
         auto t = ctx.phase(Phase::Reference);
         std::vector<ref::IdealBand> ib;
@@ -98,7 +98,7 @@ Verdict sharpness(CaseContext& ctx) {
                                 .add(h);
         ideal = ctx.memo().get(
             key, [&] { return ref::idealImage(base, ib, w, h); },
-            [](const analysis::ImageF& i) { return i.data.size() * sizeof(float); });
+            [](const core::ImageF& i) { return i.data.size() * sizeof(float); });
     }
     GLfloat max = 1;
     gl.GetFloatv(GL_MAX_TEXTURE_MAX_ANISOTROPY, &max);
@@ -116,7 +116,7 @@ Verdict sharpness(CaseContext& ctx) {
     gl::Texture tex = uploadMipChain(gl, chain);
     gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
     gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    std::vector<analysis::Image8> images;
+    std::vector<core::Image8> images;
     std::vector<std::vector<analysis::aniso::BandQuality>> q;  // [level][band]
     Verdict v;
     for (float level : all) {

@@ -3,7 +3,11 @@
 
 namespace glassay::cases {
 
-void addAniso(Registry& r) {
+void addAnisoLimits(Registry& r);  // cases/aniso/limits.cpp
+
+namespace aniso {
+
+void addAll(Registry& r) {
     addAnisoLimits(r);
     addAnisoState(r);
     addAnisoBaselines(r);
@@ -11,5 +15,7 @@ void addAniso(Registry& r) {
     addAnisoQuality(r);
     addAnisoFilterComparison(r);
 }
+
+}  // namespace aniso
 
 }  // namespace glassay::cases

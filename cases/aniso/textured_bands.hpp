@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "analysis/image.hpp"
+#include "core/image.hpp"
 #include "harness/gl/api.hpp"
 #include "harness/gl/objects.hpp"
 #include "reference/aniso/lod.hpp"

@@ -56,6 +56,13 @@ Verdict Rules::verdict(std::string passMessage) const {
     return Verdict::fail(msg);
 }
 
+std::string callText(std::string_view written, std::string_view where) {
+    if (written.starts_with("gl.")) written.remove_prefix(3);
+    std::string text(written);
+    if (!where.empty()) text += fmt::format(" with {}", where);
+    return text;
+}
+
 Verdict atLeast(std::string_view name, double value, double minimum, std::string_view source) {
     Verdict v =
         value >= minimum

@@ -35,6 +35,26 @@ class Rules {
     std::vector<std::string> broken_;
 };
 
+// Runs `call` (a GL call expression), then checks that it generated `expected`. The message
+// quotes the call as the code writes it, so the two cannot drift apart:
+//   GLASSAY_EXPECT_ERROR(rules, GL_INVALID_ENUM, gl.StencilFunc(GL_INVERT, 0, 0xFF), kErrors);
+// fails with "StencilFunc(GL_INVERT, 0, 0xFF) generated GL_NO_ERROR where the spec demands
+// GL_INVALID_ENUM; <source>". GLASSAY_EXPECT_ERROR_AT adds the values a loop gives the call's
+// variables ("face = GL_TEXTURE_CUBE_MAP_POSITIVE_X"), which its text alone does not show.
+#define GLASSAY_EXPECT_ERROR(rules, expected, call, source) \
+    GLASSAY_EXPECT_ERROR_AT(rules, expected, call, std::string_view{}, source)
+#define GLASSAY_EXPECT_NO_ERROR(rules, call, source) \
+    GLASSAY_EXPECT_ERROR_AT(rules, GL_NO_ERROR, call, std::string_view{}, source)
+#define GLASSAY_EXPECT_ERROR_AT(rules, expected, call, where, source)                    \
+    do {                                                                                   \
+        call;                                                                              \
+        (rules).expectError((expected), ::glassay::cases::callText(#call, (where)), (source)); \
+    } while (0)
+
+// "gl.StencilFunc(GL_INVERT, 0, 0xFF)" as "StencilFunc(GL_INVERT, 0, 0xFF)", with ` with <where>`
+// when `where` is not empty.
+std::string callText(std::string_view written, std::string_view where);
+
 // A limit must be at least the spec's minimum. The value is reported as a metric either way.
 Verdict atLeast(std::string_view name, double value, double minimum, std::string_view source);
 

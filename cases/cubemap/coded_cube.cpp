@@ -94,7 +94,7 @@ rc::SamplePrecision queryPrecision(const gl::Api& gl) {
 Verdict judgeCubeDrawing(CaseContext& ctx, const rc::PixelExpectations& expected,
                          const std::map<int, glm::dvec3>& tieGroups, const std::string& levelRule,
                          const std::string& what) {
-    const analysis::Image8 actual = ctx.readColor();
+    const core::Image8 actual = ctx.readColor();
     analysis::cubemap::CubeSampleCheck check;
     analysis::cubemap::TieRule ties;
     {

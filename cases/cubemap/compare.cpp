@@ -40,7 +40,7 @@ constexpr int kBins = int(180 / kBinDegrees);
 const glm::dvec3 kFront = glm::normalize(glm::dvec3(0, 0, 1));
 
 struct Bubble {
-    analysis::Image8 actual;
+    core::Image8 actual;
     ac::CubeSampleCheck check;
     std::vector<std::string> problems;
 };
@@ -104,7 +104,7 @@ class DrawnTexels {
     struct Texel {
         glm::dvec3 unit, environment;  // the direction normalized, and the environment there
     };
-    DrawnTexels(const analysis::Image8& actual, bool sphereMap, int n)
+    DrawnTexels(const core::Image8& actual, bool sphereMap, int n)
         : actual_(actual), sphereMap_(sphereMap), n_(n), known_(size_t(6) * n * n) {}
     const Texel* at(size_t k) {
         const auto d = rc::decodeTexel(&actual_.data[k * actual_.channels]);
@@ -125,14 +125,14 @@ class DrawnTexels {
                        : rc::cubeTexelDirection(id.face, id.i, id.j, n_);
         return {glm::normalize(d), rc::environment(d)};
     }
-    const analysis::Image8& actual_;
+    const core::Image8& actual_;
     bool sphereMap_;
     int n_;
     std::vector<std::optional<Texel>> known_;
     Texel beyond_{};
 };
 
-void paint(analysis::Image8& img, int x, int y, const glm::dvec3& c) {
+void paint(core::Image8& img, int x, int y, const glm::dvec3& c) {
     for (int k = 0; k < 3; ++k) img.at(x, y, k) = std::uint8_t(std::clamp(c[k], 0.0, 255.0));
 }
 
@@ -161,8 +161,8 @@ Verdict sphereVersusCube(CaseContext& ctx) {
     const Bubble sphereDrawn = drawBubble(ctx, rc::CubeTexgen::SphereMap, kSphereSize);
 
     // The truth per pixel: the exact reflection there, against which both techniques err.
-    analysis::Image8 truth(w, h, 3, 0), cubeEnv(w, h, 3, 0), sphereEnv(w, h, 3, 0);
-    analysis::Image8 cubeErr(w, h, 3, 0), sphereErr(w, h, 3, 0);
+    core::Image8 truth(w, h, 3, 0), cubeEnv(w, h, 3, 0), sphereEnv(w, h, 3, 0);
+    core::Image8 cubeErr(w, h, 3, 0), sphereErr(w, h, 3, 0);
     struct Bin {
         double sum = 0, max = 0;
         int count = 0;

@@ -77,10 +77,10 @@ Verdict incompleteCube(CaseContext& ctx, Breakage breakage) {
             }
         gl.End();
     }
-    const analysis::Image8 actual = ctx.readColor();
+    const core::Image8 actual = ctx.readColor();
     std::size_t textured = 0;
     int fx = -1, fy = -1;
-    analysis::Image8 error(w, h, 3, 0);
+    core::Image8 error(w, h, 3, 0);
     {
         auto t = ctx.phase(Phase::Analysis);
         for (int y = 0; y < h; ++y)

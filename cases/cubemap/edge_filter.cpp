@@ -116,7 +116,7 @@ std::shared_ptr<const rc::PixelExpectations> drawScene(CaseContext& ctx, const g
     return expectScene(ctx, scene, precision);
 }
 
-std::string rgba(const analysis::Image8& img, int x, int y) {
+std::string rgba(const core::Image8& img, int x, int y) {
     return fmt::format("{},{},{},{}", img.at(x, y, 0), img.at(x, y, 1), img.at(x, y, 2),
                        img.at(x, y, 3));
 }
@@ -128,7 +128,7 @@ std::string intervalText(const rc::ColorInterval& c) {
     return s;
 }
 
-bool contains(const rc::ColorInterval& c, const analysis::Image8& img, int x, int y, double tol) {
+bool contains(const rc::ColorInterval& c, const core::Image8& img, int x, int y, double tol) {
     if (c.empty) return false;
     for (int k = 0; k < 4; ++k)
         if (img.at(x, y, k) < c.lo[k] - tol || img.at(x, y, k) > c.hi[k] + tol) return false;
@@ -139,7 +139,7 @@ bool contains(const rc::ColorInterval& c, const analysis::Image8& img, int x, in
 // the whole drawing's intervals (72 bytes a pixel) would be megabytes of fresh memory per case.
 // make(x, y, expectation, allowed) fills in a covered pixel's interval or leaves it unchecked.
 template <class Make>
-ac::FilterCheck checkInBands(CaseContext& ctx, const analysis::Image8& actual,
+ac::FilterCheck checkInBands(CaseContext& ctx, const core::Image8& actual,
                              const rc::PixelExpectations& px, double tolerance, Make make) {
     constexpr int kBandRows = 16;
     const int w = px.width;
@@ -178,7 +178,7 @@ Verdict wrapAtFaceEdges(CaseContext& ctx, rc::CubeWrap wrap, bool seamless = fal
                            : rc::linearWithoutSeamless(img, mode, rc::kRampBorder, p,
                                                        precision.relative, kWeightSlack);
     };
-    const analysis::Image8 actual = ctx.readColor();
+    const core::Image8 actual = ctx.readColor();
     std::optional<rc::FaceTexels> texels;
     {
         auto t = ctx.phase(Phase::Reference);
@@ -279,7 +279,7 @@ Verdict seamlessAtFaceEdges(CaseContext& ctx) {
     // CLAMP_TO_BORDER with a border color no zone has: seamless filtering ignores it.
     const auto expected = drawScene(ctx, tex, img, rc::CubeWrap::ClampToBorder, true, precision);
     const rc::PixelExpectations& px = *expected;
-    const analysis::Image8 actual = ctx.readColor();
+    const core::Image8 actual = ctx.readColor();
     std::size_t seams = 0, corners = 0;
     const ac::FilterCheck check = checkInBands(
         ctx, actual, px, kConstantTolerance,

@@ -2,14 +2,17 @@
 
 namespace glassay::cases {
 
-// Groups other than limits are declared here: cases/all_cases.hpp belongs to the harness.
 void addCubemapExplicit(Registry& r);
 void addCubemapTexgen(Registry& r);
 void addCubemapCompleteness(Registry& r);
 void addCubemapEdgeFilter(Registry& r);
 void addCubemapCompare(Registry& r);
 
-void addCubemap(Registry& r) {
+void addCubemapLimits(Registry& r);  // cases/cubemap/limits.cpp
+
+namespace cubemap {
+
+void addAll(Registry& r) {
     addCubemapLimits(r);
     addCubemapExplicit(r);
     addCubemapTexgen(r);
@@ -17,5 +20,7 @@ void addCubemap(Registry& r) {
     addCubemapEdgeFilter(r);
     addCubemapCompare(r);
 }
+
+}  // namespace cubemap
 
 }  // namespace glassay::cases

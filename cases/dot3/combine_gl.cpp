@@ -184,7 +184,7 @@ void applyStage(const gl::Api& gl, int unit, const ref::Stage& s) {
     gl.TexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, constant);
 }
 
-gl::Texture bindTexture(const gl::Api& gl, int unit, const analysis::Image8& rgba) {
+gl::Texture bindTexture(const gl::Api& gl, int unit, const core::Image8& rgba) {
     gl::Texture tex(gl);
     gl.ActiveTexture(GL_TEXTURE0 + unit);
     gl.BindTexture(GL_TEXTURE_2D, tex.id());

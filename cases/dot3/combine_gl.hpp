@@ -26,7 +26,7 @@ std::string describeStage(const ref::Stage& s);
 void applyStage(const gl::Api& gl, int unit, const ref::Stage& s);
 
 // An RGBA8 texture with NEAREST filtering and CLAMP_TO_EDGE on `unit`, TEXTURE_2D enabled there.
-gl::Texture bindTexture(const gl::Api& gl, int unit, const analysis::Image8& rgba);
+gl::Texture bindTexture(const gl::Api& gl, int unit, const core::Image8& rgba);
 // NEAREST minification and magnification, CLAMP_TO_EDGE in s and t on the texture bound to
 // `target`: every pixel then reads whole texels the reference can name (texelAt), never a blend.
 void setNearestClampToEdge(const gl::Api& gl, GLenum target);

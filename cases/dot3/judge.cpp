@@ -4,8 +4,8 @@
 
 namespace glassay::cases::dot3 {
 
-Verdict judge(CaseContext& ctx, const analysis::Image8& actual,
-              const analysis::dot3::ByteBounds& bounds, const Judgement& j) {
+Verdict judge(CaseContext& ctx, const core::Image8& actual,
+              const core::ByteBounds& bounds, const Judgement& j) {
     analysis::dot3::BoundsReport r;
     {
         auto t = ctx.phase(Phase::Analysis);
@@ -17,7 +17,7 @@ Verdict judge(CaseContext& ctx, const analysis::Image8& actual,
         ctx.savePng("actual", actual);
         ctx.savePng("expected", analysis::dot3::exactImage(bounds));
         ctx.savePng("error", r.heatMap);
-        analysis::ImageF diff(actual.width, actual.height, 4);
+        core::ImageF diff(actual.width, actual.height, 4);
         for (std::size_t i = 0; i < diff.data.size(); ++i)
             diff.data[i] = static_cast<float>(actual.data[i]) - bounds.exact.data[i];
         ctx.saveExr("difference", diff);

@@ -13,7 +13,7 @@
 #include "cases/dot3/requirements.hpp"
 #include "reference/dot3/coverage.hpp"
 #include "reference/dot3/expectation.hpp"
-#include "reference/hash.hpp"
+#include "core/hash.hpp"
 
 namespace glassay::cases {
 
@@ -57,7 +57,7 @@ std::vector<ref::Stage> latticeStages(const std::vector<ref::Argument>& pool) {
             s.rgbScale = kScales[(f + o) % 3];
             s.alphaScale = kScales[(f + 2 * o + 1) % 3];
             const std::uint32_t c =
-                reference::lowbias32(static_cast<std::uint32_t>(f * 4 + o + 77));
+                core::lowbias32(static_cast<std::uint32_t>(f * 4 + o + 77));
             s.constant = ref::bytesColor(c & 255, (c >> 8) & 255, (c >> 16) & 255, c >> 24);
             out.push_back(s);
         }
@@ -194,7 +194,7 @@ reports::Table coverageTable(CaseContext& ctx, const LatticeDraw& self, int& mis
 
 // The lattice case's inputs, made on the CPU before anything is drawn.
 struct LatticeInputs {
-    analysis::Image8 tex0, tex1;
+    core::Image8 tex0, tex1;
     ref::Mesh mesh;
     std::vector<ref::Stage> tested;
 };
@@ -203,7 +203,7 @@ LatticeInputs latticeInputs(CaseContext& ctx, const LatticeDraw& draw, int w, in
     LatticeInputs in{byteLattice(3), byteLattice(4), {}, {}};
     std::vector<std::array<int, 4>> colors;
     for (int v = 0; v < (kMeshCells + 1) * (kMeshCells + 1); ++v) {
-        const std::uint32_t c = reference::lowbias32(static_cast<std::uint32_t>(v + 1000));
+        const std::uint32_t c = core::lowbias32(static_cast<std::uint32_t>(v + 1000));
         colors.push_back({static_cast<int>(c & 255), static_cast<int>((c >> 8) & 255),
                           static_cast<int>((c >> 16) & 255), static_cast<int>(c >> 24)});
     }
@@ -222,7 +222,7 @@ Verdict lattice(CaseContext& ctx, const LatticeDraw& draw, const char* what) {
         auto t = ctx.phase(Phase::Setup);
         in = latticeInputs(ctx, draw, w, h);
     }
-    const analysis::Image8 &tex0 = in.tex0, &tex1 = in.tex1;
+    const core::Image8 &tex0 = in.tex0, &tex1 = in.tex1;
     const ref::Mesh& mesh = in.mesh;
     const std::vector<ref::Stage>& tested = in.tested;
     // Unit 0 makes PREVIOUS differ from every other source: texture 0 times the primary color.
@@ -257,7 +257,7 @@ Verdict lattice(CaseContext& ctx, const LatticeDraw& draw, const char* what) {
     }
     auto tileAt = [&](int x, int y) { return rowOf[y] * kColumns + columnOf[x]; };
 
-    analysis::Image8 actual;
+    core::Image8 actual;
     {
         auto t = ctx.phase(Phase::Render);
         windowProjection(gl, w, h);
@@ -273,7 +273,7 @@ Verdict lattice(CaseContext& ctx, const LatticeDraw& draw, const char* what) {
         gl.Disable(GL_SCISSOR_TEST);
         actual = ctx.readColor();
     }
-    analysis::dot3::ByteBounds bounds;
+    core::ByteBounds bounds;
     {
         auto t = ctx.phase(Phase::Reference);
         const ref::MeshIndex located(mesh, 0, 0, w, h);

@@ -10,12 +10,12 @@ ref::Stage replaceStage(ref::Source rgbSource) {
     return s;
 }
 
-analysis::Image8 LightVectorView::render(CaseContext& ctx, bool flat,
+core::Image8 LightVectorView::render(CaseContext& ctx, bool flat,
                                          const std::function<void()>& draw) const {
     const auto& gl = ctx.gl;
     // The texture environment applies only on a unit with texturing enabled, so unit 0 gets a
     // white texel the stage never reads.
-    const analysis::Image8 white(1, 1, 4, 255);
+    const core::Image8 white(1, 1, 4, 255);
     auto t = ctx.phase(Phase::Render);
     windowProjection(gl, ctx.width(), ctx.height());
     gl::Texture t0 = bindTexture(gl, 0, white);

@@ -19,7 +19,7 @@ class LightVectorView {
   public:
     // Draws with ShadeModel(FLAT) or SMOOTH (SMOOTH again afterwards); `draw` sends the geometry
     // in window coordinates. Returns the color buffer read back.
-    analysis::Image8 render(CaseContext& ctx, bool flat, const std::function<void()>& draw) const;
+    core::Image8 render(CaseContext& ctx, bool flat, const std::function<void()>& draw) const;
     // The reference's setup of a pixel that shading gives the primary color `primary`; it points
     // into this view, so the view must outlive the expectation computed from it.
     ref::PixelSetup pixel(const ref::ColorInterval& primary) const;

@@ -115,7 +115,7 @@ gl::Texture bindCubeMap(const gl::Api& gl, int unit, const ref::CubeMap& map) {
 }
 
 // The shortening and lighting-error figures of the drawn image.
-void addQuality(Verdict& v, const analysis::Image8& actual, const analysis::Image8& normals,
+void addQuality(Verdict& v, const core::Image8& actual, const core::Image8& normals,
                 bool cubeMap, int w, int h) {
     reports::Plot lengths{cubeMap ? "Light vector length across each band after the "
                                     "normalization cube map (1 = normalized)"
@@ -152,7 +152,7 @@ void addQuality(Verdict& v, const analysis::Image8& actual, const analysis::Imag
     v.plots.push_back(std::move(middle));
 
     // The top half against DOT3 of the same normal texel with the vector normalized at the pixel.
-    analysis::ImageF ideal(w, h, 1, 0.f);
+    core::ImageF ideal(w, h, 1, 0.f);
     const Span top = halfSpan(true, w, h);
     for (int y = top.y0; y < top.y0 + top.h; ++y) {
         const int k = bandAt(y, w, h).k;
@@ -172,7 +172,7 @@ void addQuality(Verdict& v, const analysis::Image8& actual, const analysis::Imag
 Verdict normalizationCase(CaseContext& ctx, bool cubeMap) {
     const auto& gl = ctx.gl;
     const int w = ctx.width(), h = ctx.height();
-    const analysis::Image8 normals =
+    const core::Image8 normals =
         ref::normalMapFromHeights(ref::bumpyHeights(kNormalMapSize, kNormalMapSize), kBumpiness);
     const ref::CubeMap cube = cubeMap ? ref::normalizationCubeMap(kCubeSize) : ref::CubeMap{};
     const Span top = halfSpan(true, w, h);
@@ -197,7 +197,7 @@ Verdict normalizationCase(CaseContext& ctx, bool cubeMap) {
                                                ? std::vector<UnitCoords>{{true, {}}, {false, top}}
                                                : std::vector<UnitCoords>{{false, top}};
 
-    analysis::Image8 actual;
+    core::Image8 actual;
     {
         auto t = ctx.phase(Phase::Render);
         windowProjection(gl, w, h);
@@ -210,7 +210,7 @@ Verdict normalizationCase(CaseContext& ctx, bool cubeMap) {
         }
         actual = ctx.readColor();
     }
-    analysis::dot3::ByteBounds bounds;
+    core::ByteBounds bounds;
     {
         auto t = ctx.phase(Phase::Reference);
         std::vector<ref::MeshIndex> located[2];  // each band's mesh over its band

@@ -62,7 +62,7 @@ PerspectiveQuad quad(int x0, int pw, int w, int h) {
 }
 
 // The texels NEAREST may pick for interpolated coordinates (s, t) with their bounds.
-ref::ColorInterval texelsAt(const analysis::Image8& tex, const std::array<ref::Interval, 3>& st) {
+ref::ColorInterval texelsAt(const core::Image8& tex, const std::array<ref::Interval, 3>& st) {
     ref::ColorInterval out{};
     bool first = true;
     const ref::TexelRange ry = ref::nearestTexelRange(st[1], tex.height),
@@ -97,12 +97,12 @@ ref::Stage replaceOf(ref::Source src) {
 Verdict perspectiveCase(CaseContext& ctx) {
     const auto& gl = ctx.gl;
     const int w = ctx.width(), h = ctx.height();
-    const analysis::Image8 tex = byteLattice(7);
+    const core::Image8 tex = byteLattice(7);
     const PerspectiveQuad quads[2] = {quad(0, w / 2, w, h), quad(w / 2, w - w / 2, w, h)};
     const std::vector<ref::Stage> chains[2] = {{replaceOf(ref::Source::PrimaryColor)},
                                                {replaceOf(ref::Source::Texture)}};
 
-    analysis::Image8 actual;
+    core::Image8 actual;
     {
         auto t = ctx.phase(Phase::Render);
         frustumProjection(gl, w, h);
@@ -140,7 +140,7 @@ Verdict perspectiveCase(CaseContext& ctx) {
             },
             {});
     };
-    analysis::dot3::ByteBounds correct, linear;
+    core::ByteBounds correct, linear;
     {
         auto t = ctx.phase(Phase::Reference);
         const auto located = locateQuads();
@@ -188,15 +188,15 @@ Verdict perspectivePipeline(CaseContext& ctx) {
     const auto& gl = ctx.gl;
     const int w = ctx.width(), h = ctx.height();
     constexpr int kTextureSize = 64;
-    const analysis::Image8 normals =
+    const core::Image8 normals =
         ref::normalMapFromHeights(ref::bumpyHeights(kTextureSize, kTextureSize), 0.3);
-    const analysis::Image8 base = ref::checkerBase(kTextureSize, kTextureSize, 4);
+    const core::Image8 base = ref::checkerBase(kTextureSize, kTextureSize, 4);
     PerspectiveQuad q = quad(0, w, w, h);
     const ref::BumpScene scene = ref::tiltedQuad();
     q.mesh.colors = ref::vertexLightColors(scene, ref::circlingLight(scene, 0.9), 1);
     const std::vector<ref::Stage> stages = ref::bumpThenModulate();
 
-    analysis::Image8 actual;
+    core::Image8 actual;
     {
         auto t = ctx.phase(Phase::Render);
         frustumProjection(gl, w, h);
@@ -206,7 +206,7 @@ Verdict perspectivePipeline(CaseContext& ctx) {
         drawMesh(gl, q.mesh, {{true, {}}, {true, {}}}, q.eye);
         actual = ctx.readColor();
     }
-    analysis::dot3::ByteBounds bounds;
+    core::ByteBounds bounds;
     {
         auto t = ctx.phase(Phase::Reference);
         const ref::MeshIndex located(q.mesh, 0, 0, w, h);
@@ -219,7 +219,7 @@ Verdict perspectivePipeline(CaseContext& ctx) {
                 p.stages = &stages;
                 p.fragment.primary = *ref::primaryColorOf(q.mesh, all, false);
                 for (int u = 0; u < 2; ++u) {
-                    const analysis::Image8& tex = u ? base : normals;
+                    const core::Image8& tex = u ? base : normals;
                     p.fragment.textures[u] =
                         texelsAt(tex, ref::interpolatedTexcoord(q.mesh, all[0]));
                     for (std::size_t i = 1; i < all.size(); ++i) {

@@ -91,14 +91,14 @@ class SceneIndex {
 Verdict bumpPipeline(CaseContext& ctx, int cells) {
     const auto& gl = ctx.gl;
     const int w = ctx.width(), h = ctx.height();
-    const analysis::Image8 normals =
+    const core::Image8 normals =
         ref::normalMapFromHeights(ref::bumpyHeights(kTextureSize, kTextureSize), kBumpiness);
-    const analysis::Image8 base = ref::checkerBase(kTextureSize, kTextureSize, 4);
+    const core::Image8 base = ref::checkerBase(kTextureSize, kTextureSize, 4);
     const Scene scene = buildScene(w, h, cells);
 
     const std::vector<ref::Stage> stages = ref::bumpThenModulate();
 
-    analysis::Image8 actual;
+    core::Image8 actual;
     {
         auto t = ctx.phase(Phase::Render);
         windowProjection(gl, w, h);
@@ -108,7 +108,7 @@ Verdict bumpPipeline(CaseContext& ctx, int cells) {
         for (int q = 0; q < 4; ++q) drawMesh(gl, scene.meshes[q], 2, scene.spans[q]);
         actual = ctx.readColor();
     }
-    analysis::dot3::ByteBounds bounds;
+    core::ByteBounds bounds;
     {
         auto t = ctx.phase(Phase::Reference);
         const SceneIndex located(scene);
@@ -153,10 +153,10 @@ Verdict lightVectors(CaseContext& ctx, bool flat) {
     constexpr int kCells = 8;
     const Scene scene = buildScene(w, h, kCells);
     const LightVectorView view;
-    const analysis::Image8 actual = view.render(ctx, flat, [&] {
+    const core::Image8 actual = view.render(ctx, flat, [&] {
         for (int q = 0; q < 4; ++q) drawMesh(gl, scene.meshes[q], 1, scene.spans[q]);
     });
-    analysis::dot3::ByteBounds bounds;
+    core::ByteBounds bounds;
     {
         auto t = ctx.phase(Phase::Reference);
         const SceneIndex located(scene);

@@ -15,7 +15,7 @@
 #include "cases/dot3/requirements.hpp"
 #include "reference/dot3/expectation.hpp"
 #include "reference/dot3/tangent_space.hpp"
-#include "reference/hash.hpp"
+#include "core/hash.hpp"
 
 namespace glassay::cases {
 
@@ -40,7 +40,7 @@ struct Panel {
 
 // A distinct unit light vector per vertex, encoded: directions on the upper hemisphere.
 std::array<int, 4> vertexVector(int panel, int v) {
-    const std::uint32_t h = reference::lowbias32(static_cast<std::uint32_t>(panel * 64 + v + 500));
+    const std::uint32_t h = core::lowbias32(static_cast<std::uint32_t>(panel * 64 + v + 500));
     const double a = (h & 0xFFFF) / 65535.0 * 6.283185307179586,
                  z = 0.15 + (h >> 16) / 65535.0 * 0.8;
     const double r = std::sqrt(1 - z * z);
@@ -167,10 +167,10 @@ Verdict primitivesCase(CaseContext& ctx, bool flat) {
     std::vector<Panel> panels;
     for (int p = 0; p < 6; ++p) panels.push_back(buildPanel(p, panelSpan(p, w, h)));
     const LightVectorView view;
-    const analysis::Image8 actual = view.render(ctx, flat, [&] {
+    const core::Image8 actual = view.render(ctx, flat, [&] {
         for (int p = 0; p < 6; ++p) drawPanel(gl, panels[p], kModes[p]);
     });
-    analysis::dot3::ByteBounds bounds;
+    core::ByteBounds bounds;
     {
         auto t = ctx.phase(Phase::Reference);
         // The panels tile the framebuffer in columns and rows: panelAt from a column and a row

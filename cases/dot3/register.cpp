@@ -3,7 +3,11 @@
 
 namespace glassay::cases {
 
-void addDot3(Registry& r) {
+void addDot3Limits(Registry& r);  // cases/dot3/limits.cpp
+
+namespace dot3 {
+
+void addAll(Registry& r) {
     addDot3Limits(r);
     addDot3TokenSets(r);
     addDot3Pipeline(r);
@@ -13,5 +17,7 @@ void addDot3(Registry& r) {
     addDot3Perspective(r);
     addDot3Primitives(r);
 }
+
+}  // namespace dot3
 
 }  // namespace glassay::cases

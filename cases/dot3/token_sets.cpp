@@ -46,11 +46,11 @@ Verdict tokenSetCase(CaseContext& ctx, ref::TokenSet tokens, ref::Function fn, i
     const auto& gl = ctx.gl;
     const int w = ctx.width(), h = ctx.height();
     const bool ext = tokens == ref::TokenSet::Ext;
-    const analysis::Image8 tex0 = vectorLattice(1, true), tex1 = vectorLattice(2, false);
+    const core::Image8 tex0 = vectorLattice(1, true), tex1 = vectorLattice(2, false);
     std::vector<std::vector<ref::Stage>> bands;
     for (int b = 0; b < kBands; ++b) bands.push_back(stagesFor(tokens, fn, rgbScale, 1 << b));
 
-    analysis::Image8 actual;
+    core::Image8 actual;
     {
         auto t = ctx.phase(Phase::Render);
         windowProjection(gl, w, h);
@@ -99,13 +99,13 @@ Verdict tokenSetCase(CaseContext& ctx, ref::TokenSet tokens, ref::Function fn, i
     ref::Freedom scaled, unscaled;
     unscaled.extDot3RgbScalesAlpha = false;
     const bool ambiguous = ext && fn == ref::Function::Dot3Rgb;
-    analysis::dot3::ByteBounds bounds;
+    core::ByteBounds bounds;
     {
         auto t = ctx.phase(Phase::Reference);
         bounds = ref::expectChain(w, h, setup, scaled);
     }
     if (ambiguous) {
-        analysis::dot3::ByteBounds alt;
+        core::ByteBounds alt;
         {
             auto t = ctx.phase(Phase::Reference);
             alt = ref::expectChain(w, h, setup, unscaled);

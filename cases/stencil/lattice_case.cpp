@@ -85,7 +85,7 @@ Verdict runLatticeCase(CaseContext& ctx, const LatticeCase& c) {
         std::vector<as::TileRect> rects;
         for (std::size_t i = begin; i < end; ++i) {
             states.push_back(c.draws[i].expected);
-            const reference::Rect r = lattice.tile(static_cast<int>(i - begin));
+            const core::Rect r = lattice.tile(static_cast<int>(i - begin));
             rects.push_back({r.x, r.y, r.width, r.height});
         }
         {
@@ -102,8 +102,8 @@ Verdict runLatticeCase(CaseContext& ctx, const LatticeCase& c) {
             gl.Disable(GL_DEPTH_TEST);
             gl.DepthMask(GL_TRUE);
         }
-        const analysis::Image8 stencil = ctx.readStencil();
-        const analysis::Image8 color = ctx.readColor();
+        const core::Image8 stencil = ctx.readStencil();
+        const core::Image8 color = ctx.readColor();
         rs::LatticeExpectation clamped, lowBits;
         const bool anyChoice = std::any_of(c.draws.begin() + begin, c.draws.begin() + end,
                                            [](const TileDraw& d) { return d.replaceChoice; });
@@ -148,7 +148,7 @@ Verdict runLatticeCase(CaseContext& ctx, const LatticeCase& c) {
             ctx.savePng("expected", as::falseColor(clamped.stencil));
             ctx.savePng("error", diff.errorMap);
             // Opaque, so untouched pixels (cleared to alpha 0) show black rather than transparent.
-            analysis::Image8 opaque = color;
+            core::Image8 opaque = color;
             for (std::size_t p = 0; p < opaque.pixelCount(); ++p) opaque.data[4 * p + 3] = 255;
             ctx.savePng("color", opaque);
             ctx.savePng("start", as::falseColor(lattice.startImage()));

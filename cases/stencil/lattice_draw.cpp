@@ -17,7 +17,7 @@ GLenum glOp(rs::Op o) {
 }
 
 void prepareLattice(const gl::Api& gl, const rs::Lattice& l) {
-    const analysis::Image8 start = l.startImage();
+    const core::Image8 start = l.startImage();
     const std::vector<float> depth = l.depthImage();
     // DrawPixels(DEPTH_COMPONENT) fragments meet the stencil test like any other: keep it off.
     gl.Disable(GL_STENCIL_TEST);
@@ -51,7 +51,7 @@ void prepareLattice(const gl::Api& gl, const rs::Lattice& l) {
     gl.Disable(GL_BLEND);
 }
 
-void drawTile(const gl::Api& gl, const reference::Rect& tile, bool clockwise) {
+void drawTile(const gl::Api& gl, const core::Rect& tile, bool clockwise) {
     gl.Enable(GL_SCISSOR_TEST);
     gl.Scissor(tile.x, tile.y, tile.width, tile.height);
     gl.Color4ub(255, 255, 255, 255);

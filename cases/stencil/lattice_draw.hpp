@@ -16,7 +16,7 @@ void prepareLattice(const gl::Api& gl, const reference::stencil::Lattice& l);
 
 // One triangle covering the whole viewport at window depth 0.5 (z = 0), white, scissored to
 // `tile`: counter-clockwise (front-facing under FrontFace(CCW)) unless `clockwise`.
-void drawTile(const gl::Api& gl, const reference::Rect& tile, bool clockwise);
+void drawTile(const gl::Api& gl, const core::Rect& tile, bool clockwise);
 
 // StencilFunc, StencilOp and StencilMask with the face state (both faces).
 void setBothFaces(const gl::Api& gl, const reference::stencil::FaceState& s);

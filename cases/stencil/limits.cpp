@@ -49,9 +49,9 @@ Verdict fboStencilBits(CaseContext& ctx) {
 Verdict clearReadback(CaseContext& ctx) {
     const auto& gl = ctx.gl;
     const int w = ctx.width(), h = ctx.height();
-    const reference::Rect left{0, 0, w / 2, h}, band{w / 4, h / 4, w / 2, h / 3};
+    const core::Rect left{0, 0, w / 2, h}, band{w / 4, h / 4, w / 2, h / 3};
 
-    analysis::Image8 expected(w, h, 1, 0);
+    core::Image8 expected(w, h, 1, 0);
     {
         auto t = ctx.phase(Phase::Render);
         gl.Enable(GL_SCISSOR_TEST);
@@ -66,7 +66,7 @@ Verdict clearReadback(CaseContext& ctx) {
         gl.Disable(GL_SCISSOR_TEST);
         gl.StencilMask(0xFF);
     }
-    const analysis::Image8 actual = ctx.readStencil();
+    const core::Image8 actual = ctx.readStencil();
     {
         auto t = ctx.phase(Phase::Reference);
         reference::clearStencil(expected, left, 0xA5, 0xFF);

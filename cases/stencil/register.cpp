@@ -3,12 +3,18 @@
 
 namespace glassay::cases {
 
-void addStencil(Registry& r) {
+void addStencilLimits(Registry& r);  // cases/stencil/limits.cpp
+
+namespace stencil {
+
+void addAll(Registry& r) {
     addStencilLimits(r);
     addStencilVolumes(r);
     addStencilShading(r);
     addStencilSemantics(r);
     addStencilQueries(r);
 }
+
+}  // namespace stencil
 
 }  // namespace glassay::cases

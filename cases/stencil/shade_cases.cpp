@@ -68,9 +68,9 @@ void shade(const gl::Api& gl, Method m, const ClipTriangles& volumes, std::uint8
     gl.Disable(GL_STENCIL_TEST);
 }
 
-analysis::Image8 composite(const analysis::Image8& base, const analysis::Image8& shadow,
-                           const analysis::Image8& excluded, std::array<std::uint8_t, 4> color) {
-    analysis::Image8 out = base;
+core::Image8 composite(const core::Image8& base, const core::Image8& shadow,
+                           const core::Image8& excluded, std::array<std::uint8_t, 4> color) {
+    core::Image8 out = base;
     const double a = color[3] / 255.0;
     for (std::size_t p = 0; p < shadow.pixelCount(); ++p) {
         if (excluded.data[p]) {
@@ -119,12 +119,12 @@ Verdict runShade(CaseContext& ctx, Method m, std::vector<std::uint8_t> alphas) {
             stencil::drawScene(gl, geometry.scene);
             stencilInvertMask(gl, geometry.volumes);
         }
-        const analysis::Image8 base = ctx.readColor();
+        const core::Image8 base = ctx.readColor();
         {
             auto t = ctx.phase(Phase::Render);
             shade(gl, m, geometry.volumes, alphas[i]);
         }
-        const analysis::Image8 actual = ctx.readColor();
+        const core::Image8 actual = ctx.readColor();
         analysis::stencil::BlendDiff diff;
         {
             auto t = ctx.phase(Phase::Analysis);
@@ -189,14 +189,14 @@ Verdict runMultipass(CaseContext& ctx) {
         gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
         stencil::drawScene(gl, direct);
     }
-    const analysis::Image8 directImage = ctx.readColor();
+    const core::Image8 directImage = ctx.readColor();
     {
         auto t = ctx.phase(Phase::Render);
         gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
         stencil::drawScene(gl, ambient);
         stencilInvertMask(gl, geometry.volumes);
     }
-    const analysis::Image8 ambientImage = ctx.readColor();
+    const core::Image8 ambientImage = ctx.readColor();
     {
         auto t = ctx.phase(Phase::Render);
         gl.Enable(GL_STENCIL_TEST);
@@ -220,7 +220,7 @@ Verdict runMultipass(CaseContext& ctx) {
         gl.Disable(GL_STENCIL_TEST);
         gl.Disable(GL_CULL_FACE);
     }
-    const analysis::Image8 actual = ctx.readColor();
+    const core::Image8 actual = ctx.readColor();
     analysis::stencil::BlendDiff diff;
     {
         auto t = ctx.phase(Phase::Analysis);

@@ -15,7 +15,7 @@ namespace {
 struct LightResult {
     analysis::stencil::MaskedDiff diff;
     rs::ExpectedStencil expected;
-    analysis::Image8 actual;
+    core::Image8 actual;
 };
 
 }  // namespace
@@ -56,7 +56,7 @@ Verdict runShadowCase(CaseContext& ctx, const ShadowCase& c) {
         }
         LightResult r;
         r.actual = ctx.readStencil();
-        const analysis::Image8 sceneImage = ctx.readColor();
+        const core::Image8 sceneImage = ctx.readColor();
         {
             auto t = ctx.phase(Phase::Reference);
             r.expected = rs::expectedStencil(geometry.scene, scene, drawn, volumes, c.technique,

@@ -30,7 +30,7 @@ bool isGrey(const MipLevel& t) {
 // separable path below must round to the same floats; where it cannot promise that, it asks
 // this function.
 void supersampledPixel(const MipLevel& tex, const IdealBand& b, int x, int y, bool grey,
-                       analysis::ImageF& out) {
+                       core::ImageF& out) {
     const int channels = grey ? 1 : 4;
     const int nx = samplesAlong(b.map.dx), ny = samplesAlong(b.map.dy);
     const double inv = 1.0 / (static_cast<double>(nx) * ny);
@@ -98,7 +98,7 @@ AxisWeights axisWeights(double origin, double step, int samples, int p0, int p1)
 // to a rounding boundary of float is handed to supersampledPixel, so the image is bit for bit
 // the definition's.
 void separableBand(const MipLevel& tex, const IdealBand& b, int width, bool grey,
-                   analysis::ImageF& out) {
+                   core::ImageF& out) {
     const int channels = grey ? 1 : 4;
     const int nx = samplesAlong(b.map.dx), ny = samplesAlong(b.map.dy);
     const AxisWeights cols = axisWeights(b.map.origin.x, b.map.dx.x, nx, 0, width);
@@ -152,9 +152,9 @@ void separableBand(const MipLevel& tex, const IdealBand& b, int width, bool grey
 
 }  // namespace
 
-analysis::ImageF idealImage(const MipLevel& level0, const std::vector<IdealBand>& bands, int width,
+core::ImageF idealImage(const MipLevel& level0, const std::vector<IdealBand>& bands, int width,
                             int height) {
-    analysis::ImageF out(width, height, 4, 0.0f);
+    core::ImageF out(width, height, 4, 0.0f);
     const bool grey = isGrey(level0);
     for (const IdealBand& b : bands) {
         if (b.map.dy.x == 0 && b.map.dx.y == 0) {

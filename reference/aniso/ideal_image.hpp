@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "analysis/image.hpp"
+#include "core/image.hpp"
 #include "reference/aniso/lod.hpp"
 #include "reference/aniso/mip_chain.hpp"
 
@@ -22,7 +22,7 @@ struct IdealBand {
 // RGBA as floats in texel units (0..255). Rows outside every band stay 0. Bands whose footprint
 // is axis-aligned are integrated separably (weights per column and per row), rounding to the
 // same floats as the supersampled definition.
-analysis::ImageF idealImage(const MipLevel& level0, const std::vector<IdealBand>& bands, int width,
+core::ImageF idealImage(const MipLevel& level0, const std::vector<IdealBand>& bands, int width,
                             int height);
 
 }  // namespace glassay::reference::aniso

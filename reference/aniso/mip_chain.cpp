@@ -1,5 +1,5 @@
 #include "reference/aniso/mip_chain.hpp"
-#include "reference/hash.hpp"
+#include "core/hash.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -29,7 +29,7 @@ MipChain randomMipChain(int size, std::uint32_t seed) {
         for (std::size_t i = 0; i < px.size(); ++i) {
             if (i % 4 == 3) continue;
             px[i] = static_cast<std::uint8_t>(
-                lowbias32(seed ^ lowbias32(l * 0x9E3779B9U ^ lowbias32(i))) >> 24);
+                core::lowbias32(seed ^ core::lowbias32(l * 0x9E3779B9U ^ core::lowbias32(i))) >> 24);
         }
     }
     return chain;

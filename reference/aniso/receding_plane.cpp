@@ -128,16 +128,16 @@ MipChain mipChainOf(const GratingAndRows& t) {
     return chain;
 }
 
-analysis::ImageF idealOfPlane(const GratingAndRows& t, const RecedingPlane& p, int width,
+core::ImageF idealOfPlane(const GratingAndRows& t, const RecedingPlane& p, int width,
                               int height, double slide) {
     return idealsOfPlane(t, p, width, height, {slide})[0];
 }
 
-std::vector<analysis::ImageF> idealsOfPlane(const GratingAndRows& t, const RecedingPlane& p,
+std::vector<core::ImageF> idealsOfPlane(const GratingAndRows& t, const RecedingPlane& p,
                                             int width, int height,
                                             const std::vector<double>& slides) {
     const PeriodicLinear grating(t.grating), rows(t.rows);
-    std::vector<analysis::ImageF> out(slides.size(), analysis::ImageF(width, height, 1, 0.0f));
+    std::vector<core::ImageF> out(slides.size(), core::ImageF(width, height, 1, 0.0f));
     std::vector<double> sum(width), left(width + 1), leftIntegral(width + 1),
         rowPart(slides.size());
     for (int y = 0; y < height; ++y) {

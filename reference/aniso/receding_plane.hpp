@@ -20,7 +20,7 @@
 
 #include <glm/glm.hpp>
 
-#include "analysis/image.hpp"
+#include "core/image.hpp"
 #include "reference/aniso/mip_chain.hpp"
 
 namespace glassay::reference::aniso {
@@ -64,11 +64,11 @@ MipChain mipChainOf(const GratingAndRows& t);
 // weights by at most 2 / (kStrips * (horizonY - y)): under 0.01 below the top row, so the
 // error is a small fraction of the row amplitude times that, well under one 8-bit unit.
 constexpr int kStrips = 16;
-analysis::ImageF idealOfPlane(const GratingAndRows& t, const RecedingPlane& p, int width,
+core::ImageF idealOfPlane(const GratingAndRows& t, const RecedingPlane& p, int width,
                               int height, double slide);
 // The same for several slides at once: u does not depend on the slide, so the grating's share is
 // integrated once and only the row pattern's (one mean per row) per slide.
-std::vector<analysis::ImageF> idealsOfPlane(const GratingAndRows& t, const RecedingPlane& p,
+std::vector<core::ImageF> idealsOfPlane(const GratingAndRows& t, const RecedingPlane& p,
                                             int width, int height,
                                             const std::vector<double>& slides);
 

@@ -65,7 +65,7 @@ CubeMap normalizationCubeMap(int size) {
     CubeMap m;
     m.size = size;
     for (int face = 0; face < 6; ++face) {
-        analysis::Image8 img(size, size, 4, 255);
+        core::Image8 img(size, size, 4, 255);
         for (int j = 0; j < size; ++j)
             for (int i = 0; i < size; ++i) {
                 const glm::dvec3 d =

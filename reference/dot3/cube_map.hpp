@@ -8,7 +8,7 @@
 
 #include <glm/vec3.hpp>
 
-#include "analysis/image.hpp"
+#include "core/image.hpp"
 #include "reference/dot3/interval.hpp"
 
 namespace glassay::reference::dot3 {
@@ -16,7 +16,7 @@ namespace glassay::reference::dot3 {
 // Faces in the order of the GL's targets: +X, -X, +Y, -Y, +Z, -Z.
 struct CubeMap {
     int size = 0;
-    std::array<analysis::Image8, 6> faces;
+    std::array<core::Image8, 6> faces;
 };
 
 // The direction through face coordinates (s, t) in [0, 1] of `face` (table 3.19 inverted).

@@ -49,9 +49,9 @@ const Memo* findRounded(const std::vector<Stage>* stages, const Fragment& f, con
 
 }  // namespace
 
-analysis::dot3::ByteBounds expectChain(int width, int height, const PixelSetupFn& setup,
+core::ByteBounds expectChain(int width, int height, const PixelSetupFn& setup,
                                        const Freedom& freedom) {
-    analysis::dot3::ByteBounds b(width, height);
+    core::ByteBounds b(width, height);
     // The previous row's results and the current row's, swapped after each row. Kept from call
     // to call (first touching fresh memory is dear here) and forgotten at the start of each:
     // another call's stages may live at the same address.

@@ -4,7 +4,7 @@
 #include <functional>
 #include <vector>
 
-#include "analysis/dot3/bounds_check.hpp"
+#include "core/byte_bounds.hpp"
 #include "reference/dot3/combiner.hpp"
 
 namespace glassay::reference::dot3 {
@@ -20,7 +20,7 @@ struct PixelSetup {
 };
 using PixelSetupFn = std::function<PixelSetup(int x, int y)>;
 
-analysis::dot3::ByteBounds expectChain(int width, int height, const PixelSetupFn& setup,
+core::ByteBounds expectChain(int width, int height, const PixelSetupFn& setup,
                                        const Freedom& freedom);
 
 }  // namespace glassay::reference::dot3

@@ -19,12 +19,12 @@ glm::dvec3 decodeVector(int r, int g, int b) {
     return {decodeSigned(r), decodeSigned(g), decodeSigned(b)};
 }
 
-analysis::Image8 normalMapFromHeights(const analysis::Image8& heights, double bumpiness) {
+core::Image8 normalMapFromHeights(const core::Image8& heights, double bumpiness) {
     const int w = heights.width, h = heights.height;
     auto height = [&](int x, int y) {
         return heights.at(std::clamp(x, 0, w - 1), std::clamp(y, 0, h - 1)) / 255.0;
     };
-    analysis::Image8 out(w, h, 4, 255);
+    core::Image8 out(w, h, 4, 255);
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
             const double dx = (height(x + 1, y) - height(x - 1, y)) * 0.5 * w;
@@ -37,8 +37,8 @@ analysis::Image8 normalMapFromHeights(const analysis::Image8& heights, double bu
     return out;
 }
 
-analysis::Image8 bumpyHeights(int width, int height) {
-    analysis::Image8 out(width, height, 1, 0);
+core::Image8 bumpyHeights(int width, int height) {
+    core::Image8 out(width, height, 1, 0);
     struct Bump {
         double x, y, r, h;
     };
@@ -56,8 +56,8 @@ analysis::Image8 bumpyHeights(int width, int height) {
     return out;
 }
 
-analysis::Image8 checkerBase(int width, int height, int cells) {
-    analysis::Image8 out(width, height, 4, 255);
+core::Image8 checkerBase(int width, int height, int cells) {
+    core::Image8 out(width, height, 4, 255);
     for (int y = 0; y < height; ++y)
         for (int x = 0; x < width; ++x) {
             const bool odd = ((x * cells / width) + (y * cells / height)) % 2 != 0;

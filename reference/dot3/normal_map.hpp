@@ -6,7 +6,7 @@
 
 #include <glm/vec3.hpp>
 
-#include "analysis/image.hpp"
+#include "core/image.hpp"
 
 namespace glassay::reference::dot3 {
 
@@ -18,12 +18,12 @@ glm::dvec3 decodeVector(int r, int g, int b);
 
 // Heights (one channel, 0..255 meaning 0..1) to normals (RGBA, alpha 255): central differences
 // with the edges clamped, the normal (-dh/dx * bumpiness, -dh/dy * bumpiness, 1) normalized.
-analysis::Image8 normalMapFromHeights(const analysis::Image8& heights, double bumpiness);
+core::Image8 normalMapFromHeights(const core::Image8& heights, double bumpiness);
 
 // A height map for the cases: a few round bumps and a ridge, so every slope direction occurs.
-analysis::Image8 bumpyHeights(int width, int height);
+core::Image8 bumpyHeights(int width, int height);
 
 // A base texture: a checker of two colors, so stage 1's MODULATE shows against both.
-analysis::Image8 checkerBase(int width, int height, int cells);
+core::Image8 checkerBase(int width, int height, int cells);
 
 }  // namespace glassay::reference::dot3

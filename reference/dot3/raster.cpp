@@ -204,7 +204,7 @@ ColorInterval interpolatedColor(const Mesh& mesh, const Barycentric& bary, bool 
         const double v = (at.a * mesh.colors[tri[0]][ch] + at.b * mesh.colors[tri[1]][ch] +
                           at.c * mesh.colors[tri[2]][ch]) /
                          255.0;
-        out[ch] = clamp01({v - kInterpolationSlack, v + kInterpolationSlack});
+        out[ch] = clamp01(Interval{v - kInterpolationSlack, v + kInterpolationSlack});
     }
     return out;
 }

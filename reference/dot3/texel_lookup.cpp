@@ -16,7 +16,7 @@ const std::array<double, 256> kByteValues = [] {
 }();
 
 // The texture source color of the texels [rx] x [ry]: exact for one, their hull otherwise.
-ColorInterval texelsIn(const analysis::Image8& tex, TexelRange rx, TexelRange ry) {
+ColorInterval texelsIn(const core::Image8& tex, TexelRange rx, TexelRange ry) {
     ColorInterval out{};
     const std::uint8_t* first = &tex.at(rx.lo, ry.lo, 0);
     for (int c = 0; c < 4; ++c) out[c] = Interval::exact(kByteValues[first[c]]);
@@ -38,11 +38,11 @@ TexelRange rowRange(int y, WindowSpan span, int size) {
 
 }  // namespace
 
-ColorInterval texelAt(const analysis::Image8& tex, int x, int y, WindowSpan span) {
+ColorInterval texelAt(const core::Image8& tex, int x, int y, WindowSpan span) {
     return texelsIn(tex, columnRange(x, span, tex.width), rowRange(y, span, tex.height));
 }
 
-NearestTexels::NearestTexels(const analysis::Image8& tex, WindowSpan span, int width, int height)
+NearestTexels::NearestTexels(const core::Image8& tex, WindowSpan span, int width, int height)
     : tex_(tex), span_(span) {
     columns_.reserve(static_cast<std::size_t>(std::max(0, width)));
     for (int x = 0; x < width; ++x) columns_.push_back(columnRange(x, span, tex.width));

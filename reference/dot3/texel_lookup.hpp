@@ -3,7 +3,7 @@
 // across a window rectangle (glspec21 3.8.8): the texture source color of table 3.20.
 #include <vector>
 
-#include "analysis/image.hpp"
+#include "core/image.hpp"
 #include "reference/dot3/interval.hpp"
 #include "reference/dot3/raster.hpp"
 
@@ -17,7 +17,7 @@ struct WindowSpan {
 // The texture source color (RGBA) of the texels NEAREST may pick at the center of pixel (x, y):
 // the texel's bytes exactly, or the hull of the two (or four) texels possible within
 // kTexelTolerance of a texel boundary.
-ColorInterval texelAt(const analysis::Image8& tex, int x, int y, WindowSpan span);
+ColorInterval texelAt(const core::Image8& tex, int x, int y, WindowSpan span);
 
 // texelAt for the pixels of a width x height window, with the texel range of every column and
 // row worked out once: a case asks for two textures at every pixel, and the per-axis division and
@@ -25,12 +25,12 @@ ColorInterval texelAt(const analysis::Image8& tex, int x, int y, WindowSpan span
 // `tex`.
 class NearestTexels {
   public:
-    NearestTexels(const analysis::Image8& tex, WindowSpan span, int width, int height);
+    NearestTexels(const core::Image8& tex, WindowSpan span, int width, int height);
     // Pixels outside the window go through texelAt.
     ColorInterval at(int x, int y) const;
 
   private:
-    const analysis::Image8& tex_;
+    const core::Image8& tex_;
     WindowSpan span_;
     std::vector<TexelRange> columns_, rows_;
 };

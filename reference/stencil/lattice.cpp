@@ -4,8 +4,8 @@
 
 namespace glassay::reference::stencil {
 
-analysis::Image8 Lattice::startImage() const {
-    analysis::Image8 img(width, height, 1);
+core::Image8 Lattice::startImage() const {
+    core::Image8 img(width, height, 1);
     for (int y = 0; y < height; ++y)
         for (int x = 0; x < width; ++x) img.at(x, y) = start(x, y);
     return img;
@@ -23,10 +23,10 @@ LatticeExpectation expectLattice(const Lattice& l, std::span<const FaceState> pe
                                  ReplaceRef replace) {
     if (static_cast<int>(perTile.size()) > l.tileCount())
         throw std::invalid_argument("more tile states than the lattice has tiles");
-    LatticeExpectation e{l.startImage(), analysis::Image8(l.width, l.height, 1, 0),
-                         analysis::Image8(l.width, l.height, 1, 255)};
+    LatticeExpectation e{l.startImage(), core::Image8(l.width, l.height, 1, 0),
+                         core::Image8(l.width, l.height, 1, 255)};
     for (std::size_t i = 0; i < perTile.size(); ++i) {
-        const Rect r = l.tile(static_cast<int>(i));
+        const core::Rect r = l.tile(static_cast<int>(i));
         for (int y = r.y; y < r.y + r.height; ++y) {
             for (int x = r.x; x < r.x + r.width; ++x) {
                 const FragmentOutcome o = stencilFragment(perTile[i], Lattice::start(x, y),

@@ -9,7 +9,7 @@
 #include <span>
 #include <vector>
 
-#include "analysis/image.hpp"
+#include "core/image.hpp"
 #include "reference/stencil/stencil_ops.hpp"
 #include "reference/stencil_write.hpp"
 
@@ -24,7 +24,7 @@ struct Lattice {
     int tilesY() const { return height / kTileHeight; }
     int tileCount() const { return tilesX() * tilesY(); }
     // Tile i, row-major from the bottom left.
-    Rect tile(int i) const {
+    core::Rect tile(int i) const {
         return {(i % tilesX()) * kTileWidth, (i / tilesX()) * kTileHeight, kTileWidth, kTileHeight};
     }
 
@@ -34,16 +34,16 @@ struct Lattice {
     static bool depthPasses(int x, int /*y*/) { return x % kTileWidth >= 16; }
 
     // Starting stencil values for every pixel (one channel), and the stored depths (0 or 1).
-    analysis::Image8 startImage() const;
+    core::Image8 startImage() const;
     std::vector<float> depthImage() const;
 };
 
 // What one round of draws must leave: tile i drawn with perTile[i] (the state the spec says its
 // fragments use, after facing is resolved); pixels outside those tiles keep their start value.
 struct LatticeExpectation {
-    analysis::Image8 stencil;  // one channel
-    analysis::Image8 written;  // one channel: 1 where the fragment passes and writes colour
-    analysis::Image8 slot;     // one channel: the Slot taken, 255 where nothing was drawn
+    core::Image8 stencil;  // one channel
+    core::Image8 written;  // one channel: 1 where the fragment passes and writes colour
+    core::Image8 slot;     // one channel: the Slot taken, 255 where nothing was drawn
 };
 
 LatticeExpectation expectLattice(const Lattice& l, std::span<const FaceState> perTile,

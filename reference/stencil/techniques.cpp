@@ -71,8 +71,8 @@ void expectRows(const Crossings& c, Technique t, int layers, std::uint8_t writeM
 
 ExpectedStencil expectedStencil(const Crossings& c, Technique t, int layers,
                                 std::uint8_t writeMask) {
-    ExpectedStencil e{analysis::Image8(c.width, c.height, 1),
-                      analysis::Image8(c.width, c.height, 1), 0, 0};
+    ExpectedStencil e{core::Image8(c.width, c.height, 1),
+                      core::Image8(c.width, c.height, 1), 0, 0};
     expectRows(c, t, layers, writeMask, e, 0);
     return e;
 }
@@ -81,7 +81,7 @@ ExpectedStencil expectedStencil(const ClipTriangles& scene, const RasterSettings
                                 const ClipTriangles& volumes, const RasterSettings& volumeSettings,
                                 Technique t, int layers, std::uint8_t writeMask) {
     const int w = sceneSettings.width, h = sceneSettings.height;
-    ExpectedStencil e{analysis::Image8(w, h, 1), analysis::Image8(w, h, 1), 0, 0};
+    ExpectedStencil e{core::Image8(w, h, 1), core::Image8(w, h, 1), 0, 0};
     crossingsByBand(scene, sceneSettings, volumes, volumeSettings, [&](const Crossings& c, int y0) {
         expectRows(c, t, layers, writeMask, e, static_cast<std::size_t>(y0) * w);
     });

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <string>
 
-#include "analysis/image.hpp"
+#include "core/image.hpp"
 #include "reference/stencil/crossings.hpp"
 
 namespace glassay::reference::stencil {
@@ -31,8 +31,8 @@ enum class Technique {
 std::string ruleText(Technique t);
 
 struct ExpectedStencil {
-    analysis::Image8 stencil;   // one channel
-    analysis::Image8 excluded;  // one channel: PixelFlag bits, 0 where the value is exact
+    core::Image8 stencil;   // one channel
+    core::Image8 excluded;  // one channel: PixelFlag bits, 0 where the value is exact
     std::size_t edgePixels = 0, depthPixels = 0;
 };
 

@@ -13,8 +13,8 @@
 namespace {
 
 using namespace glassay::reports;
-using glassay::analysis::Image8;
-using glassay::analysis::ImageF;
+using glassay::core::Image8;
+using glassay::core::ImageF;
 
 constexpr const char* kMarkup =
     "<script>document.body.dataset.pwned=1</script>"

@@ -32,7 +32,7 @@ add_test(NAME browser.real_run_with_markup_renderer
 set_tests_properties(browser.real_run_with_markup_renderer PROPERTIES
   FIXTURES_REQUIRED markup_report TIMEOUT 120)
 
-foreach(feature cubemap aniso dot3 stencil)
+foreach(feature ${GLASSAY_FEATURES})
   add_subdirectory(${feature})
 endforeach()
 add_subdirectory(bench)  # glassay bench end to end

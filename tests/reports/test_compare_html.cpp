@@ -46,9 +46,9 @@ TEST(CompareHtml, BeforeAndAfterImagesSideBySide) {
     TempDir oldDir, newDir;
     for (const auto* dir : {&oldDir, &newDir})
         std::filesystem::create_directories(dir->path() / "cases/x");
-    writePng(oldDir.path() / "cases/x/actual.png", analysis::Image8(8, 8, 4, 10));
-    writePng(newDir.path() / "cases/x/actual.png", analysis::Image8(8, 8, 4, 250));
-    writePng(newDir.path() / "cases/x/error.png", analysis::Image8(8, 8, 1, 255));
+    writePng(oldDir.path() / "cases/x/actual.png", core::Image8(8, 8, 4, 10));
+    writePng(newDir.path() / "cases/x/actual.png", core::Image8(8, 8, 4, 250));
+    writePng(newDir.path() / "cases/x/error.png", core::Image8(8, 8, 1, 255));
 
     CaseResult before = makeCase("x", "a", Status::Pass);
     before.artifacts = {{"actual", "cases/x/actual.png"}};

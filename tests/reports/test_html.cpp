@@ -144,8 +144,8 @@ TEST(Html, PngArtifactsAreEmbeddedAndExrArtifactsLinked) {
     TempDir dir;
     std::filesystem::create_directories(dir.path() / "cases/cubemap.faces");
     const auto png = dir.path() / "cases/cubemap.faces/actual.png";
-    writePng(png, analysis::Image8(7, 5, 4, 200));
-    writeExr(dir.path() / "cases/cubemap.faces/actual.exr", analysis::ImageF(7, 5, 4, 0.5f));
+    writePng(png, core::Image8(7, 5, 4, 200));
+    writeExr(dir.path() / "cases/cubemap.faces/actual.exr", core::ImageF(7, 5, 4, 0.5f));
 
     RunResults r = makeSampleResults();
     r.cases[0].artifacts = {{"actual", "cases/cubemap.faces/actual.png"},

@@ -13,8 +13,8 @@
 namespace glassay::reports {
 namespace {
 
-using analysis::Image8;
-using analysis::ImageF;
+using core::Image8;
+using core::ImageF;
 using testing::TempDir;
 
 // Every sample differs, so any flip or channel swap shows.

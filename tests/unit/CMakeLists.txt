@@ -12,6 +12,6 @@ add_executable(glassay_unit_tests
 target_link_libraries(glassay_unit_tests PRIVATE glassay_cli GTest::gtest_main)
 gtest_discover_tests(glassay_unit_tests TEST_PREFIX "unit.")
 
-foreach(feature cubemap aniso dot3 stencil)
+foreach(feature ${GLASSAY_FEATURES})
   add_subdirectory(${feature})
 endforeach()

@@ -6,7 +6,7 @@ namespace glassay::analysis {
 namespace {
 
 TEST(CompareExact, CountsMismatchesAndReportsTheFirstInRowOrder) {
-    Image8 expected(4, 3, 1, 7), actual = expected;
+    core::Image8 expected(4, 3, 1, 7), actual = expected;
     actual.at(2, 1) = 9;
     actual.at(0, 2) = 1;
     const ExactDiff d = compareExact(actual, expected);
@@ -23,15 +23,15 @@ TEST(CompareExact, CountsMismatchesAndReportsTheFirstInRowOrder) {
 }
 
 TEST(CompareExact, AnyChannelCounts) {
-    Image8 expected(2, 2, 4, 0), actual = expected;
+    core::Image8 expected(2, 2, 4, 0), actual = expected;
     actual.at(1, 1, 3) = 1;
     EXPECT_EQ(compareExact(actual, expected).mismatches, 1u);
 }
 
 TEST(CompareExact, IdenticalImagesAndShapeMismatch) {
-    Image8 a(5, 5, 1, 3);
+    core::Image8 a(5, 5, 1, 3);
     EXPECT_EQ(describe(compareExact(a, a)), "none of 25 pixels");
-    EXPECT_THROW(compareExact(a, Image8(5, 4, 1)), std::invalid_argument);
+    EXPECT_THROW(compareExact(a, core::Image8(5, 4, 1)), std::invalid_argument);
 }
 
 }  // namespace
@@ -41,10 +41,10 @@ namespace glassay::analysis {
 namespace {
 
 TEST(Difference, IsSignedPerChannel) {
-    Image8 a(2, 1, 1), b(2, 1, 1);
+    core::Image8 a(2, 1, 1), b(2, 1, 1);
     a.at(0, 0) = 3;
     b.at(1, 0) = 5;
-    const ImageF d = difference(a, b);
+    const core::ImageF d = difference(a, b);
     EXPECT_EQ(d.at(0, 0), 3.0f);
     EXPECT_EQ(d.at(1, 0), -5.0f);
 }

@@ -26,7 +26,7 @@ class ImagePolicyTest : public ::testing::Test {
     // Saves one PNG, then reports the verdict: whether the file exists afterwards.
     bool keptAfter(ImagePolicy policy, Status verdict, reports::Timing* timing = nullptr) {
         CaseContext ctx(api_, info_, 8, 8, dir_.string(), "cases/x", policy);
-        ctx.savePng("actual", analysis::Image8(8, 8, 4));
+        ctx.savePng("actual", core::Image8(8, 8, 4));
         ctx.keepHeldImages(verdict);
         if (timing) *timing = ctx.timing();
         const bool listed = ctx.artifacts().count("actual") == 1;

@@ -12,7 +12,7 @@ TEST(StencilWrite, TheMaskSelectsTheBitsWritten) {
 }
 
 TEST(StencilWrite, ClearTouchesOnlyTheScissorRectangle) {
-    analysis::Image8 s(4, 4, 1, 0);
+    core::Image8 s(4, 4, 1, 0);
     clearStencil(s, {1, 1, 2, 2}, 0xFF, 0x0F);
     EXPECT_EQ(s.at(0, 0), 0);
     EXPECT_EQ(s.at(1, 1), 0x0F);

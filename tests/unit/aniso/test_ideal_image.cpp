@@ -23,7 +23,7 @@ TEST(IdealImage, ABoxPixelAttenuatesAGratingBySinc) {
     const MipChain c = sineMipChain(64, 8);
     const IdealBand b{footprint(1.0, 1.0, 0, {0.0, 0.0}), 0, 8};
     const auto img = idealImage(c.levels[0], {b}, 64, 8);
-    analysis::Image8 asBytes(64, 8, 4, 0);
+    core::Image8 asBytes(64, 8, 4, 0);
     for (std::size_t i = 0; i < img.data.size(); ++i)
         asBytes.data[i] = static_cast<std::uint8_t>(std::lround(img.data[i]));
     const auto q = analysis::aniso::bandQuality(asBytes, img, 0, 8);
@@ -36,9 +36,9 @@ TEST(IdealImage, ABoxPixelAttenuatesAGratingBySinc) {
 
 // The definition the separable integration must reproduce bit for bit: the mean of nx x ny
 // bilinear samples of level 0, summed row of samples by row of samples.
-analysis::ImageF supersampled(const MipLevel& tex, const std::vector<IdealBand>& bands, int width,
+core::ImageF supersampled(const MipLevel& tex, const std::vector<IdealBand>& bands, int width,
                               int height) {
-    analysis::ImageF out(width, height, 4, 0.0f);
+    core::ImageF out(width, height, 4, 0.0f);
     const auto wrap = [](int i, int n) { return ((i % n) + n) % n; };
     for (const IdealBand& b : bands) {
         const auto along = [](glm::dvec2 axis) {

@@ -6,9 +6,9 @@ namespace glassay::analysis::aniso {
 namespace {
 
 TEST(RangeCheck, CountsPixelsOutsideTheirBoundsOnlyWhereJudged) {
-    Bounds b{Image8(4, 2, 4, 10), Image8(4, 2, 4, 20), Image8(4, 2, 1, 255)};
+    Bounds b{core::Image8(4, 2, 4, 10), core::Image8(4, 2, 4, 20), core::Image8(4, 2, 1, 255)};
     b.mask.at(3, 1) = 0;
-    Image8 img(4, 2, 4, 15);
+    core::Image8 img(4, 2, 4, 15);
     img.at(1, 0, 2) = 25;  // 5 above
     img.at(3, 1, 0) = 0;   // not judged
     const RangeDiff d = compareRange(img, b);
@@ -21,8 +21,8 @@ TEST(RangeCheck, CountsPixelsOutsideTheirBoundsOnlyWhereJudged) {
 }
 
 TEST(RangeCheck, RejectsShapesThatDiffer) {
-    Bounds b{Image8(2, 2, 4), Image8(2, 2, 4), Image8(2, 2, 1)};
-    EXPECT_THROW(compareRange(Image8(3, 2, 4), b), std::invalid_argument);
+    Bounds b{core::Image8(2, 2, 4), core::Image8(2, 2, 4), core::Image8(2, 2, 1)};
+    EXPECT_THROW(compareRange(core::Image8(3, 2, 4), b), std::invalid_argument);
 }
 
 }  // namespace

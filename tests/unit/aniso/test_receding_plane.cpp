@@ -82,17 +82,17 @@ TEST(MotionQuality, TheIdealItselfScoresPerfectly) {
     const int w = 32, h = 24;
     const auto t = gratingAndRows(64, 16, 64, 40);
     const auto p = RecedingPlane::forFramebuffer(w, h, 16, 4);
-    std::vector<analysis::ImageF> ideals;
-    std::vector<analysis::Image8> frames;
+    std::vector<core::ImageF> ideals;
+    std::vector<core::Image8> frames;
     for (double s : {0.0, 0.5, 1.0, 1.5}) {
         ideals.push_back(idealOfPlane(t, p, w, h, s));
-        analysis::Image8 f(w, h, 4, 255);
+        core::Image8 f(w, h, 4, 255);
         for (int y = 0; y < h; ++y)
             for (int x = 0; x < w; ++x)
                 f.at(x, y, 0) = static_cast<std::uint8_t>(std::lround(ideals.back().at(x, y)));
         frames.push_back(f);
     }
-    analysis::Image<int> band(w, h, 1, 0);
+    core::Image<int> band(w, h, 1, 0);
     const auto q = analysis::aniso::motionQuality(frames, ideals, band, 1)[0];
     EXPECT_EQ(q.pixels, static_cast<std::size_t>(w * h));
     EXPECT_LT(q.rmsError, 0.5);
@@ -106,16 +106,16 @@ TEST(MotionQuality, SeveralBandingsInOnePassScoreAsEachAlone) {
     const auto t = gratingAndRows(64, 16, 64, 40);
     const auto p = RecedingPlane::forFramebuffer(w, h, 16, 4);
     const auto ideals = idealsOfPlane(t, p, w, h, {0.0, 0.5, 1.0, 1.5});
-    std::vector<analysis::Image8> frames;
+    std::vector<core::Image8> frames;
     for (int f = 0; f < 4; ++f) {
-        analysis::Image8 a(w, h, 4, 255);
+        core::Image8 a(w, h, 4, 255);
         for (int y = 0; y < h; ++y)
             for (int x = 0; x < w; ++x)
                 a.at(x, y, 0) = static_cast<std::uint8_t>(
                     std::lround(0.8 * ideals[f].at(x, y) + (x * 7 + y * 3 + f) % 5));
         frames.push_back(a);
     }
-    analysis::Image<int> bands(w, h, 1, -1), pooled(w, h, 1, -1);
+    core::Image<int> bands(w, h, 1, -1), pooled(w, h, 1, -1);
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
             if (y > 2) bands.at(x, y) = (x + y) % 3;
@@ -144,12 +144,12 @@ TEST(MotionQuality, SeparatesBlurFromFlicker) {
     // Static part: half the ideal's modulation around 128; moving part: +-20 flipping with the
     // one-texel slide, where the ideal has none.
     const int w = 16, h = 8;
-    std::vector<analysis::ImageF> ideals;
-    std::vector<analysis::Image8> frames;
+    std::vector<core::ImageF> ideals;
+    std::vector<core::Image8> frames;
     const double flip[4] = {20, 0, -20, 0};
     for (int f = 0; f < 4; ++f) {
-        analysis::ImageF i(w, h, 1, 0);
-        analysis::Image8 a(w, h, 4, 255);
+        core::ImageF i(w, h, 1, 0);
+        core::Image8 a(w, h, 4, 255);
         for (int y = 0; y < h; ++y)
             for (int x = 0; x < w; ++x) {
                 const double g = 64 * std::sin(2 * M_PI * x / 8);
@@ -159,7 +159,7 @@ TEST(MotionQuality, SeparatesBlurFromFlicker) {
         ideals.push_back(i);
         frames.push_back(a);
     }
-    analysis::Image<int> band(w, h, 1, 0);
+    core::Image<int> band(w, h, 1, 0);
     const auto q = analysis::aniso::motionQuality(frames, ideals, band, 1)[0];
     EXPECT_NEAR(q.sharpness, 0.5, 0.01);
     EXPECT_NEAR(q.aliasing, 20, 0.5);

@@ -12,8 +12,8 @@ namespace {
 namespace rc = reference::cubemap;
 
 // What a conforming GL draws: the reference's own choice at every pixel.
-analysis::Image8 conforming(const rc::PixelExpectations& e) {
-    analysis::Image8 img(e.width, e.height, 4, 0);
+core::Image8 conforming(const rc::PixelExpectations& e) {
+    core::Image8 img(e.width, e.height, 4, 0);
     for (int y = 0; y < e.height; ++y)
         for (int x = 0; x < e.width; ++x) {
             const auto& px = e.at(x, y);
@@ -114,7 +114,7 @@ TEST(CubeSamples, AnInconsistentTieIsAProblem) {
 
 TEST(CubeSamples, UntexturedPixelsAreReported) {
     const auto e = scene();
-    analysis::Image8 img(e.width, e.height, 4, 0);
+    core::Image8 img(e.width, e.height, 4, 0);
     const auto c = checkCubeSamples(img, e, "BASE");
     ASSERT_EQ(c.problems.size(), 1u);
     EXPECT_NE(c.problems[0].find("no cube texel"), std::string::npos);

@@ -6,11 +6,11 @@ namespace glassay::analysis::dot3 {
 namespace {
 
 TEST(BoundsCheck, ReportsTheFirstPixelOutsideItsInterval) {
-    ByteBounds b(3, 2);
+    core::ByteBounds b(3, 2);
     for (auto& v : b.lo.data) v = 10;
     for (auto& v : b.hi.data) v = 12;
     for (auto& v : b.exact.data) v = 11.f;
-    Image8 actual(3, 2, 4, 11);
+    core::Image8 actual(3, 2, 4, 11);
     actual.at(2, 0, 3) = 20;
     actual.at(0, 1, 1) = 5;
     const BoundsReport r = checkBounds(actual, b);
@@ -28,14 +28,14 @@ TEST(BoundsCheck, ReportsTheFirstPixelOutsideItsInterval) {
 }
 
 TEST(BoundsCheck, InsideEverywherePasses) {
-    ByteBounds b(2, 2);
-    const BoundsReport r = checkBounds(Image8(2, 2, 4, 7), b);
+    core::ByteBounds b(2, 2);
+    const BoundsReport r = checkBounds(core::Image8(2, 2, 4, 7), b);
     EXPECT_EQ(r.failing, 0u);
     EXPECT_EQ(describe(r), "none of 4 pixels");
 }
 
 TEST(BoundsCheck, ShapesMustAgree) {
-    EXPECT_THROW(checkBounds(Image8(2, 2, 4), ByteBounds(3, 2)), std::invalid_argument);
+    EXPECT_THROW(checkBounds(core::Image8(2, 2, 4), core::ByteBounds(3, 2)), std::invalid_argument);
 }
 
 }  // namespace

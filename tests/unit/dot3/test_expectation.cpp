@@ -290,9 +290,9 @@ TEST(Expectation, ModulateRangeIsTheCornerEnumeration) {
 }
 
 // The expectation pixel by pixel, without reusing neighbours' results.
-analysis::dot3::ByteBounds expectEachPixel(int width, int height, const PixelSetupFn& setup,
+core::ByteBounds expectEachPixel(int width, int height, const PixelSetupFn& setup,
                                            const Freedom& freedom) {
-    analysis::dot3::ByteBounds b(width, height);
+    core::ByteBounds b(width, height);
     for (int y = 0; y < height; ++y)
         for (int x = 0; x < width; ++x) {
             const PixelSetup p = setup(x, y);

@@ -17,17 +17,17 @@ TEST(NormalMap, EncodingMapsMinusOneToZeroAndOneTo255) {
 }
 
 TEST(NormalMap, AFlatHeightMapGivesThePlaneNormal) {
-    const analysis::Image8 n = normalMapFromHeights(analysis::Image8(8, 8, 1, 90), 3.0);
+    const core::Image8 n = normalMapFromHeights(core::Image8(8, 8, 1, 90), 3.0);
     EXPECT_EQ(n.at(3, 3, 0), 128);
     EXPECT_EQ(n.at(3, 3, 1), 128);
     EXPECT_EQ(n.at(3, 3, 2), 255);
 }
 
 TEST(NormalMap, ASlopeTiltsTheNormalAgainstTheGradient) {
-    analysis::Image8 h(8, 8, 1);
+    core::Image8 h(8, 8, 1);
     for (int y = 0; y < 8; ++y)
         for (int x = 0; x < 8; ++x) h.at(x, y) = static_cast<std::uint8_t>(x * 30);
-    const analysis::Image8 n = normalMapFromHeights(h, 0.1);
+    const core::Image8 n = normalMapFromHeights(h, 0.1);
     const glm::dvec3 v = decodeVector(n.at(4, 4, 0), n.at(4, 4, 1), n.at(4, 4, 2));
     // dh/dx = 30/255 per texel, 8 texels per unit: slope 0.941, times the bumpiness 0.1; the
     // normal (-0.0941, 0, 1) normalized leans to -x.

@@ -11,8 +11,8 @@ namespace glassay::reference::dot3 {
 namespace {
 
 // A texture whose texel (i, j) holds (10 i, 10 j, i + j, 255).
-analysis::Image8 numbered(int w, int h) {
-    analysis::Image8 t(w, h, 4);
+core::Image8 numbered(int w, int h) {
+    core::Image8 t(w, h, 4);
     for (int j = 0; j < h; ++j)
         for (int i = 0; i < w; ++i) {
             t.at(i, j, 0) = std::uint8_t(10 * i);
@@ -32,14 +32,14 @@ void expectExact(const ColorInterval& c, int r, int g, int b, int a) {
 }
 
 TEST(TexelAt, APixelCenterInsideATexelReadsItsBytesExactly) {
-    const analysis::Image8 tex = numbered(4, 4);
+    const core::Image8 tex = numbered(4, 4);
     // 4 texels over 8 pixels from (8, 16): pixel (8 + 2k + m, ...) lies in texel k.
     expectExact(texelAt(tex, 8 + 5, 16 + 2, {8, 16, 8, 8}), 20, 10, 3, 255);
     expectExact(texelAt(tex, 8, 16 + 7, {8, 16, 8, 8}), 0, 30, 3, 255);
 }
 
 TEST(TexelAt, ACenterOnATexelBoundaryMayReadEitherSide) {
-    const analysis::Image8 tex = numbered(2, 2);
+    const core::Image8 tex = numbered(2, 2);
     // 2 texels over 3 pixels: the center of pixel 1 is s = 0.5, the boundary of texels 0 and 1.
     const ColorInterval c = texelAt(tex, 1, 0, {0, 0, 3, 3});
     EXPECT_EQ(c[0].lo, Interval::byte(0).lo);
@@ -54,14 +54,14 @@ TEST(TexelAt, ACenterOnATexelBoundaryMayReadEitherSide) {
 }
 
 TEST(TexelAt, PixelsOutsideTheSpanClampToTheEdgeTexels) {
-    const analysis::Image8 tex = numbered(4, 4);
+    const core::Image8 tex = numbered(4, 4);
     expectExact(texelAt(tex, 0, 0, {8, 8, 8, 8}), 0, 0, 0, 255);
     expectExact(texelAt(tex, 100, 3, {8, 8, 8, 8}), 30, 0, 3, 255);
     expectExact(texelAt(tex, 100, 100, {8, 8, 8, 8}), 30, 30, 6, 255);
 }
 
 TEST(NearestTexels, IsTexelAtToTheBitInsideAndOutsideItsWindow) {
-    const analysis::Image8 tex = numbered(7, 5);
+    const core::Image8 tex = numbered(7, 5);
     // Spans that put pixel centers on texel boundaries (7 texels over 14 and 21 pixels, 5 over
     // 10), and one offset inside the window.
     for (const WindowSpan span :

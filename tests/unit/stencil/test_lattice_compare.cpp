@@ -10,7 +10,7 @@ namespace {
 constexpr std::array<std::uint8_t, 4> kWhite{255, 255, 255, 255}, kBlack{0, 0, 0, 0};
 
 TEST(LatticeCompare, NamesTheFirstWrongPixelOfEachTile) {
-    Image8 expected(8, 2, 1, 3), actual = expected, written(8, 2, 1, 0), color(8, 2, 4, 0);
+    core::Image8 expected(8, 2, 1, 3), actual = expected, written(8, 2, 1, 0), color(8, 2, 4, 0);
     actual.at(5, 1) = 4;
     actual.at(6, 1) = 9;
     const std::vector<TileRect> tiles = {{0, 0, 4, 2}, {4, 0, 4, 2}};
@@ -25,7 +25,7 @@ TEST(LatticeCompare, NamesTheFirstWrongPixelOfEachTile) {
 }
 
 TEST(LatticeCompare, ColourMustShowExactlyTheFragmentsThatPassed) {
-    Image8 stencil(2, 1, 1, 0), written(2, 1, 1, 0), color(2, 1, 4, 0);
+    core::Image8 stencil(2, 1, 1, 0), written(2, 1, 1, 0), color(2, 1, 4, 0);
     written.at(1, 0) = 1;
     for (int c = 0; c < 4; ++c) color.at(0, 0, c) = 255;  // rejected, yet written
     const std::vector<TileRect> tiles = {{0, 0, 2, 1}};
@@ -36,7 +36,7 @@ TEST(LatticeCompare, ColourMustShowExactlyTheFragmentsThatPassed) {
 }
 
 TEST(LatticeCompare, AOneUnitReadbackErrorIsNotAColourMismatch) {
-    Image8 stencil(2, 1, 1, 0), written(2, 1, 1, 0), color(2, 1, 4, 1);
+    core::Image8 stencil(2, 1, 1, 0), written(2, 1, 1, 0), color(2, 1, 4, 1);
     written.at(1, 0) = 1;
     for (int c = 0; c < 4; ++c) color.at(1, 0, c) = 254;
     const std::vector<TileRect> tiles = {{0, 0, 2, 1}};
@@ -45,9 +45,9 @@ TEST(LatticeCompare, AOneUnitReadbackErrorIsNotAColourMismatch) {
 }
 
 TEST(MultipassCompare, AddsTheDirectLightOnlyWhereTheStencilIsClear) {
-    Image8 ambient(2, 1, 4, 40), direct(2, 1, 4, 230), shadow(2, 1, 1, 0), excluded(2, 1, 1, 0);
+    core::Image8 ambient(2, 1, 4, 40), direct(2, 1, 4, 230), shadow(2, 1, 1, 0), excluded(2, 1, 1, 0);
     shadow.at(1, 0) = 1;
-    Image8 actual = ambient;
+    core::Image8 actual = ambient;
     for (int c = 0; c < 4; ++c) actual.at(0, 0, c) = 255;  // 40 + 230 clamps to 255
     EXPECT_EQ(compareAdditive(actual, ambient, direct, shadow, excluded).mismatches, 0u);
     for (int c = 0; c < 4; ++c) actual.at(1, 0, c) = 255;  // lit where the stencil is set
@@ -57,10 +57,10 @@ TEST(MultipassCompare, AddsTheDirectLightOnlyWhereTheStencilIsClear) {
 }
 
 TEST(MultipassCompare, StaysWithinTheBoundForReadbackErrors) {
-    Image8 ambient(1, 1, 4, 40), direct(1, 1, 4, 60), shadow(1, 1, 1, 0), excluded(1, 1, 1, 0);
-    Image8 actual(1, 1, 4, 100 + 4);
+    core::Image8 ambient(1, 1, 4, 40), direct(1, 1, 4, 60), shadow(1, 1, 1, 0), excluded(1, 1, 1, 0);
+    core::Image8 actual(1, 1, 4, 100 + 4);
     EXPECT_EQ(compareAdditive(actual, ambient, direct, shadow, excluded).mismatches, 0u);
-    actual = Image8(1, 1, 4, 100 + 5);
+    actual = core::Image8(1, 1, 4, 100 + 5);
     EXPECT_EQ(compareAdditive(actual, ambient, direct, shadow, excluded).mismatches, 1u);
 }
 

@@ -9,7 +9,7 @@ namespace glassay::analysis::stencil {
 namespace {
 
 TEST(StencilCompare, SkipsExcludedPixelsAndReportsTheFirstMismatch) {
-    Image8 actual(3, 2, 1), expected(3, 2, 1), excluded(3, 2, 1);
+    core::Image8 actual(3, 2, 1), expected(3, 2, 1), excluded(3, 2, 1);
     actual.at(0, 0) = 9;  // excluded: not a mismatch
     excluded.at(0, 0) = 1;
     actual.at(2, 0) = 1;  // first mismatch in row order
@@ -30,12 +30,12 @@ TEST(StencilCompare, SkipsExcludedPixelsAndReportsTheFirstMismatch) {
 
 // Shadowed pixels within the blend bound, the others exact, excluded ones counted apart.
 TEST(BlendCompare, BlendsInShadowWithinTheBoundAndLeavesTheRestExact) {
-    Image8 base(3, 1, 4, 200), shadow(3, 1, 1, 0), excluded(3, 1, 1, 0);
+    core::Image8 base(3, 1, 4, 200), shadow(3, 1, 1, 0), excluded(3, 1, 1, 0);
     shadow.at(0, 0) = 1;
     excluded.at(2, 0) = 1;
     const std::array<std::uint8_t, 4> black{0, 0, 0, 128};
     const double a = 128 / 255.0;
-    Image8 actual = base;
+    core::Image8 actual = base;
     // One unit above the exact blend: inside the bound.
     for (int c = 0; c < 4; ++c)
         actual.at(0, 0, c) =
@@ -57,10 +57,10 @@ TEST(BlendCompare, BlendsInShadowWithinTheBoundAndLeavesTheRestExact) {
 }
 
 TEST(StencilCompare, FalseColorKeepsZeroBlackAndFullWhite) {
-    Image8 s(3, 1, 1);
+    core::Image8 s(3, 1, 1);
     s.at(1, 0) = 255;
     s.at(2, 0) = 1;
-    const Image8 c = falseColor(s);
+    const core::Image8 c = falseColor(s);
     EXPECT_EQ(c.at(0, 0, 0), 0);
     EXPECT_EQ(c.at(1, 0, 1), 255);
     EXPECT_NE(c.at(2, 0, 0) + c.at(2, 0, 1) + c.at(2, 0, 2), 0);

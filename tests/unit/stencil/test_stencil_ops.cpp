@@ -71,7 +71,7 @@ TEST(Lattice, EveryTileHoldsEveryStartValueOnBothDepthSides) {
     const Lattice l{96, 48};
     ASSERT_EQ(l.tileCount(), 9);
     for (int i = 0; i < l.tileCount(); ++i) {
-        const Rect r = l.tile(i);
+        const core::Rect r = l.tile(i);
         std::set<int> fail, pass;
         for (int y = r.y; y < r.y + r.height; ++y)
             for (int x = r.x; x < r.x + r.width; ++x)

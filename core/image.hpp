@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace glassay::analysis {
+namespace glassay::core {
 
 template <typename T>
 struct Image {
@@ -32,4 +32,4 @@ struct Image {
 using Image8 = Image<std::uint8_t>;
 using ImageF = Image<float>;
 
-}  // namespace glassay::analysis
+}  // namespace glassay::core

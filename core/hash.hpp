@@ -3,7 +3,7 @@
 // random-number engine's state, so every run and every driver gets the same inputs.
 #include <cstdint>
 
-namespace glassay::reference {
+namespace glassay::core {
 
 constexpr std::uint32_t lowbias32(std::uint32_t x) {
     x ^= x >> 16;
@@ -14,4 +14,4 @@ constexpr std::uint32_t lowbias32(std::uint32_t x) {
     return x;
 }
 
-}  // namespace glassay::reference
+}  // namespace glassay::core
