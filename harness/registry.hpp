@@ -42,7 +42,7 @@ concept CaseRow = requires(const Row& row) {
 };
 
 template <typename Table, typename Run>
-    requires CaseRow<std::ranges::range_value_t<Table>>
+requires CaseRow<std::ranges::range_value_t<Table>>
 void addRows(Registry& r, const Table& table, Run run) {
     for (const auto& row : table)
         r.add({row.id(), row.description(), row.requirements()},

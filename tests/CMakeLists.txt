@@ -1,6 +1,9 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
-# Tests may look at every layer.
+
+add_subdirectory(layers)          # the layer order: an include against it fails to build
+
+# The tests below may look at every layer.
 include_directories(${GLASSAY_SOURCE_ROOT})
 
 add_subdirectory(unit)            # harness, analysis and reference units

@@ -41,14 +41,18 @@ class Rules {
 // fails with "StencilFunc(GL_INVERT, 0, 0xFF) generated GL_NO_ERROR where the spec demands
 // GL_INVALID_ENUM; <source>". GLASSAY_EXPECT_ERROR_AT adds the values a loop gives the call's
 // variables ("face = GL_TEXTURE_CUBE_MAP_POSITIVE_X"), which its text alone does not show.
+// Each macro quotes `call` itself: passed on to another macro, its GL tokens would be expanded
+// to numbers before being quoted.
 #define GLASSAY_EXPECT_ERROR(rules, expected, call, source) \
-    GLASSAY_EXPECT_ERROR_AT(rules, expected, call, std::string_view{}, source)
+    GLASSAY_CHECK_CALL_ERROR(rules, expected, call, #call, std::string_view{}, source)
 #define GLASSAY_EXPECT_NO_ERROR(rules, call, source) \
-    GLASSAY_EXPECT_ERROR_AT(rules, GL_NO_ERROR, call, std::string_view{}, source)
-#define GLASSAY_EXPECT_ERROR_AT(rules, expected, call, where, source)                    \
-    do {                                                                                   \
-        call;                                                                              \
-        (rules).expectError((expected), ::glassay::cases::callText(#call, (where)), (source)); \
+    GLASSAY_CHECK_CALL_ERROR(rules, GL_NO_ERROR, call, #call, std::string_view{}, source)
+#define GLASSAY_EXPECT_ERROR_AT(rules, expected, call, where, source) \
+    GLASSAY_CHECK_CALL_ERROR(rules, expected, call, #call, where, source)
+#define GLASSAY_CHECK_CALL_ERROR(rules, expected, call, written, where, source)                  \
+    do {                                                                                         \
+        call;                                                                                    \
+        (rules).expectError((expected), ::glassay::cases::callText(written, (where)), (source)); \
     } while (0)
 
 // "gl.StencilFunc(GL_INVERT, 0, 0xFF)" as "StencilFunc(GL_INVERT, 0, 0xFF)", with ` with <where>`

@@ -1,6 +1,7 @@
 add_executable(glassay_unit_tests
   test_registry.cpp
   test_requirements.cpp
+  test_rules.cpp
   test_compare.cpp
   test_stencil_reference.cpp
   test_worker_process.cpp

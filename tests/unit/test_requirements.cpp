@@ -37,6 +37,29 @@ TEST(Requirements, AllExtensionsOfAnAlternativeAreNeeded) {
               "");
 }
 
+TEST(Requirements, AnyOfListsTheAlternativesAsWritten) {
+    const Requirements cube = anyOf(glVersion(1, 3), extension("GL_ARB_texture_cube_map"));
+    EXPECT_EQ(cube, kCube.requiresAnyOf);
+}
+
+TEST(Requirements, AllOfTakesTheHighestVersionAndEveryExtensionOfEachCombination) {
+    const Requirements crossbar =
+        anyOf(glVersion(1, 4), allOf(glVersion(1, 3), extension("GL_ARB_texture_env_crossbar")));
+    const Requirements written = {{{1, 4}, {}}, {{1, 3}, {"GL_ARB_texture_env_crossbar"}}};
+    EXPECT_EQ(crossbar, written);
+    // allOf distributes over alternatives: (A or B) and C is (A and C) or (B and C).
+    const Requirements samplers =
+        allOf(anyOf(extension("GL_ARB_texture_filter_anisotropic"),
+                    extension("GL_EXT_texture_filter_anisotropic")),
+              anyOf(glVersion(3, 3), extension("GL_ARB_sampler_objects")));
+    const Requirements distributed = {
+        {{3, 3}, {"GL_ARB_texture_filter_anisotropic"}},
+        {{1, 0}, {"GL_ARB_texture_filter_anisotropic", "GL_ARB_sampler_objects"}},
+        {{3, 3}, {"GL_EXT_texture_filter_anisotropic"}},
+        {{1, 0}, {"GL_EXT_texture_filter_anisotropic", "GL_ARB_sampler_objects"}}};
+    EXPECT_EQ(samplers, distributed);
+}
+
 TEST(Version, ParsesDesktopAndEsStrings) {
     EXPECT_EQ(gl::parseVersion("4.5 (Compatibility Profile) Mesa 22.3.6"), (gl::Version{4, 5}));
     EXPECT_EQ(gl::parseVersion("3.3.0 NVIDIA 550.54"), (gl::Version{3, 3}));

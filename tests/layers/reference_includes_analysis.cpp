@@ -1,0 +1,2 @@
+// Must not compile: reference/ comes before analysis/ in the layer order.
+#include "analysis/compare.hpp"

@@ -1,0 +1,2 @@
+// Must not compile: reports/ depends on core/ alone.
+#include "reference/spec_minimums.hpp"
