@@ -1,11 +1,11 @@
-// The talk's comparison, measured: the same bubble (a tessellated mirror sphere in front of the
-// viewer) drawn once with a cube map under REFLECTION_MAP texgen and once with a sphere map under
-// SPHERE_MAP texgen, with about the same texel budget (6 faces of 26x26 = 4056 texels against
-// 64x64 = 4096). Both textures are coordinate-encoding, so each pixel says which texel the
-// driver used; the case fails only where that texel is not one the spec's formulas allow
-// (glspec21 2.11.4, 3.8.6). Everything else is information: the sphere map's area split, the
-// angular error of each technique's lookup from front to back (formulas and driver), and the
-// analytic environment as each technique shows it next to the truth.
+// Cube maps against sphere maps as environment maps, measured: the same bubble (a tessellated
+// mirror sphere in front of the viewer) drawn once with a cube map under REFLECTION_MAP texgen and
+// once with a sphere map under SPHERE_MAP texgen, with about the same texel budget (6 faces of
+// 26x26 = 4056 texels against 64x64 = 4096). Both textures are coordinate-encoding, so each pixel
+// says which texel the driver used; the case fails only where that texel is not one the spec's
+// formulas allow (glspec21 2.11.4, 3.8.6). Everything else is information: the sphere map's area
+// split, the angular error of each technique's lookup from front to back (formulas and driver), and
+// the analytic environment as each technique shows it next to the truth.
 #include <algorithm>
 #include <cmath>
 #include <optional>
@@ -16,16 +16,17 @@
 #include <glm/geometric.hpp>
 
 #include "analysis/cubemap/cube_samples.hpp"
-#include "cases/all_cases.hpp"
 #include "cases/cubemap/coded_cube.hpp"
 #include "cases/cubemap/draw_sphere_mesh.hpp"
+#include "cases/cubemap/groups.hpp"
+#include "cases/cubemap/requirements.hpp"
 #include "harness/gl/objects.hpp"
 #include "reference/cubemap/env_compare.hpp"
 #include "reference/cubemap/face_selection.hpp"
 #include "reference/cubemap/texel_code.hpp"
 #include "reference/cubemap/texgen_sphere.hpp"
 
-namespace glassay::cases {
+namespace glassay::cases::cubemap {
 
 namespace {
 
@@ -60,20 +61,15 @@ Bubble drawBubble(CaseContext& ctx, rc::CubeTexgen mode, int texSize) {
     rc::SamplePrecision precision;
     {
         auto t = ctx.phase(Phase::Setup);
-        precision = cases::cubemap::queryPrecision(gl);
+        precision = queryPrecision(gl);
         bubble = rc::texgenSphereTriangles(mesh, view, mode, w, h);
-        cases::cubemap::loadSphereView(gl, view);
-        const GLint glMode = sphereMap ? GL_SPHERE_MAP : GL_REFLECTION_MAP;
-        for (GLenum coord : {GL_S, GL_T, GL_R}) {
-            if (sphereMap && coord == GL_R) continue;  // SPHERE_MAP is an error for r
-            gl.TexGeni(coord, GL_TEXTURE_GEN_MODE, glMode);
-            gl.Enable(GL_TEXTURE_GEN_S + (coord - GL_S));
-        }
+        loadSphereView(gl, view);
+        enableTexgen(gl, mode);
     }
     {
         auto t = ctx.phase(Phase::Render);
         gl.Clear(GL_COLOR_BUFFER_BIT);
-        cases::cubemap::drawSphereMesh(gl, mesh, bubble.drawn);
+        drawSphereMesh(gl, mesh, bubble.drawn);
     }
     rc::PixelExpectations expected;
     {
@@ -140,90 +136,99 @@ std::string percent(double f) {
     return fmt::format("{:.1f}%", 100 * f);
 }
 
-Verdict sphereVersusCube(CaseContext& ctx) {
+// Both bubbles, drawn with a 6x26x26 cube map and with a 64x64 sphere map.
+struct BothBubbles {
+    Bubble cube, sphere;
+};
+
+BothBubbles drawBothBubbles(CaseContext& ctx) {
     const auto& gl = ctx.gl;
-    const int w = ctx.width(), h = ctx.height();
-    cases::cubemap::setUpCodedDrawing(gl, w, h);
+    setUpCodedDrawing(gl, ctx.width(), ctx.height());
     gl::Texture cube(gl), sphere(gl);
     {
         auto t = ctx.phase(Phase::Setup);
         gl.BindTexture(GL_TEXTURE_CUBE_MAP, cube.id());
-        cases::cubemap::uploadCodedCube(gl, kCubeSize, 1);
+        uploadCodedCube(gl, kCubeSize, 1);
     }
-    const Bubble cubeDrawn = drawBubble(ctx, rc::CubeTexgen::ReflectionMap, kCubeSize);
+    BothBubbles out;
+    out.cube = drawBubble(ctx, rc::CubeTexgen::ReflectionMap, kCubeSize);
     {
         auto t = ctx.phase(Phase::Setup);
         gl.Disable(GL_TEXTURE_CUBE_MAP);
         gl.BindTexture(GL_TEXTURE_2D, sphere.id());
-        cases::cubemap::uploadCoded2D(gl, kSphereSize, rc::PosZ);
+        uploadCoded2D(gl, kSphereSize, rc::PosZ);
         gl.Enable(GL_TEXTURE_2D);
     }
-    const Bubble sphereDrawn = drawBubble(ctx, rc::CubeTexgen::SphereMap, kSphereSize);
+    out.sphere = drawBubble(ctx, rc::CubeTexgen::SphereMap, kSphereSize);
+    return out;
+}
 
-    // The truth per pixel: the exact reflection there, against which both techniques err.
-    core::Image8 truth(w, h, 3, 0), cubeEnv(w, h, 3, 0), sphereEnv(w, h, 3, 0);
-    core::Image8 cubeErr(w, h, 3, 0), sphereErr(w, h, 3, 0);
+// One technique's lookups against the exact reflection: the environment it shows, its angular
+// error per pixel (an image) and per bin of the reflection's angle from the front.
+struct TechniqueErrors {
     struct Bin {
         double sum = 0, max = 0;
         int count = 0;
     };
-    std::vector<Bin> cubeBins(kBins), sphereBins(kBins);
-    double cubeSum = 0, sphereSum = 0, cubeMax = 0, sphereMax = 0;
-    std::size_t pixels = 0;
-    {
-        auto t = ctx.phase(Phase::Analysis);
-        DrawnTexels cubeTexels(cubeDrawn.actual, false, kCubeSize);
-        DrawnTexels sphereTexels(sphereDrawn.actual, true, kSphereSize);
-        for (int y = 0; y < h; ++y)
-            for (int x = 0; x < w; ++x) {
-                const size_t k = size_t(y) * w + x;
-                const DrawnTexels::Texel* cube = cubeTexels.at(k);
-                if (!cube) continue;
-                const DrawnTexels::Texel* sphere = sphereTexels.at(k);
-                if (!sphere) continue;  // both must cover it
-                const double xe = ((x + 0.5) / w * 2 - 1) * kHalf;
-                const double ye = ((y + 0.5) / h * 2 - 1) * kHalf;
-                const auto r = rc::exactReflection(xe, ye, glm::dvec3(0, 0, -3), 1);
-                if (!r) continue;
-                ++pixels;
-                paint(truth, x, y, rc::environment(*r));
-                paint(cubeEnv, x, y, cube->environment);
-                paint(sphereEnv, x, y, sphere->environment);
-                const glm::dvec3 ur = glm::normalize(*r);
-                const double ec = rc::unitAngleDegrees(ur, cube->unit);
-                const double es = rc::unitAngleDegrees(ur, sphere->unit);
-                paint(cubeErr, x, y, glm::dvec3(255 * ec / kErrorWhiteDegrees));
-                paint(sphereErr, x, y, glm::dvec3(255 * es / kErrorWhiteDegrees));
-                const int b =
-                    std::min(kBins - 1, int(rc::unitAngleDegrees(ur, kFront) / kBinDegrees));
-                cubeBins[b].sum += ec, cubeBins[b].max = std::max(cubeBins[b].max, ec);
-                sphereBins[b].sum += es, sphereBins[b].max = std::max(sphereBins[b].max, es);
-                ++cubeBins[b].count, ++sphereBins[b].count;
-                cubeSum += ec, sphereSum += es;
-                cubeMax = std::max(cubeMax, ec), sphereMax = std::max(sphereMax, es);
-            }
+    core::Image8 environment, error;
+    std::vector<Bin> bins;
+    double sum = 0, max = 0;
+
+    TechniqueErrors(int w, int h) : environment(w, h, 3, 0), error(w, h, 3, 0), bins(kBins) {}
+    void add(int x, int y, const DrawnTexels::Texel& texel, const glm::dvec3& truth, int bin) {
+        paint(environment, x, y, texel.environment);
+        const double e = rc::unitAngleDegrees(truth, texel.unit);
+        paint(error, x, y, glm::dvec3(255 * e / kErrorWhiteDegrees));
+        bins[bin].sum += e, bins[bin].max = std::max(bins[bin].max, e);
+        ++bins[bin].count;
+        sum += e, max = std::max(max, e);
     }
-    ctx.savePng("truth", truth);
-    ctx.savePng("cube_map", cubeEnv);
-    ctx.savePng("sphere_map", sphereEnv);
-    ctx.savePng("cube_map_error", cubeErr);
-    ctx.savePng("sphere_map_error", sphereErr);
-    ctx.savePng("cube_map_actual", cubeDrawn.actual);
-    ctx.savePng("sphere_map_actual", sphereDrawn.actual);
+    double mean(std::size_t pixels) const { return sum / std::max<size_t>(pixels, 1); }
+};
 
-    std::vector<std::string> problems = cubeDrawn.problems;
-    problems.insert(problems.end(), sphereDrawn.problems.begin(), sphereDrawn.problems.end());
-    Verdict v = problems.empty()
-                    ? Verdict::pass(fmt::format(
-                          "both techniques sample the texels the spec's formulas give at every "
-                          "pixel; over {} bubble pixels the lookup errs by {:.2f} degrees on "
-                          "average with the cube map and {:.2f} with the sphere map (at worst "
-                          "{:.1f} and {:.1f})",
-                          pixels, cubeSum / std::max<size_t>(pixels, 1),
-                          sphereSum / std::max<size_t>(pixels, 1), cubeMax, sphereMax))
-                    : Verdict::fail(fmt::format("{}", fmt::join(problems, "\n")));
+struct Comparison {
+    core::Image8 truth;  // the exact reflection's environment per pixel
+    TechniqueErrors cube, sphere;
+    std::size_t pixels = 0;  // covered by both bubbles and the exact sphere
+};
 
-    // The formulas alone: NEAREST lookup error by angle from the front.
+Comparison compareWithTruth(const BothBubbles& drawn, int w, int h) {
+    Comparison out{core::Image8(w, h, 3, 0), TechniqueErrors(w, h), TechniqueErrors(w, h)};
+    DrawnTexels cubeTexels(drawn.cube.actual, false, kCubeSize);
+    DrawnTexels sphereTexels(drawn.sphere.actual, true, kSphereSize);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const size_t k = size_t(y) * w + x;
+            const DrawnTexels::Texel* cube = cubeTexels.at(k);
+            if (!cube) continue;
+            const DrawnTexels::Texel* sphere = sphereTexels.at(k);
+            if (!sphere) continue;  // both must cover it
+            const double xe = ((x + 0.5) / w * 2 - 1) * kHalf;
+            const double ye = ((y + 0.5) / h * 2 - 1) * kHalf;
+            const auto r = rc::exactReflection(xe, ye, glm::dvec3(0, 0, -3), 1);
+            if (!r) continue;
+            ++out.pixels;
+            paint(out.truth, x, y, rc::environment(*r));
+            const glm::dvec3 ur = glm::normalize(*r);
+            const int b = std::min(kBins - 1, int(rc::unitAngleDegrees(ur, kFront) / kBinDegrees));
+            out.cube.add(x, y, *cube, ur, b);
+            out.sphere.add(x, y, *sphere, ur, b);
+        }
+    return out;
+}
+
+void saveImages(CaseContext& ctx, const BothBubbles& drawn, const Comparison& c) {
+    ctx.savePng("truth", c.truth);
+    ctx.savePng("cube_map", c.cube.environment);
+    ctx.savePng("sphere_map", c.sphere.environment);
+    ctx.savePng("cube_map_error", c.cube.error);
+    ctx.savePng("sphere_map_error", c.sphere.error);
+    ctx.savePng("cube_map_actual", drawn.cube.actual);
+    ctx.savePng("sphere_map_actual", drawn.sphere.actual);
+}
+
+// The formulas alone: NEAREST lookup error by angle from the front.
+reports::Plot formulaPlot() {
     reports::Plot formulas{"Angular error of the NEAREST environment lookup (formulas)",
                            "direction's angle from the front (degrees)",
                            "angle to the texel center (degrees)",
@@ -240,18 +245,23 @@ Verdict sphereVersusCube(CaseContext& ctx) {
         formulas.series.push_back(mx);
         formulas.series.push_back(mean);
     }
+    return formulas;
+}
+
+// The driver's texels against the exact reflection, by the reflection's angle from the front.
+reports::Plot driverPlot(const Comparison& c) {
     reports::Plot driver{
         "Angular error in the rendered bubble (driver's texels against the exact "
         "reflection)",
         "reflection's angle from the front (degrees)",
         "angle to the truth (degrees)",
         {}};
-    for (auto [bins, name] :
-         {std::pair{&cubeBins, "cube map"}, std::pair{&sphereBins, "sphere map"}}) {
+    for (auto [errors, name] :
+         {std::pair{&c.cube, "cube map"}, std::pair{&c.sphere, "sphere map"}}) {
         reports::Series mx{std::string(name) + ", worst", {}},
             mean{std::string(name) + ", mean", {}};
         for (int b = 0; b < kBins; ++b) {
-            const Bin& bin = (*bins)[b];
+            const TechniqueErrors::Bin& bin = errors->bins[b];
             if (bin.count == 0) continue;
             const double x = (b + 0.5) * kBinDegrees;
             mx.points.push_back({x, bin.max});
@@ -260,39 +270,81 @@ Verdict sphereVersusCube(CaseContext& ctx) {
         driver.series.push_back(mx);
         driver.series.push_back(mean);
     }
-    v.plots = {formulas, driver};
+    return driver;
+}
 
+// The sphere map's area split, analytic and by texel centers, next to the rule of thumb of the
+// presentation docs/ cites (the column's header, "the talk", is public output and stays).
+reports::Table areaTable() {
     const rc::SphereMapAreas area = rc::sphereMapAreas();
     const rc::SphereMapTexelSplit texels = rc::sphereMapTexelSplit(kSphereSize);
-    v.tables.push_back(
-        {"Sphere map area split",
-         {"region", "analytic", "texel centers (64x64)", "the talk"},
-         {{"front hemisphere (rz >= 0)", percent(area.front), percent(texels.front), "about 40%"},
-          {"back hemisphere (rz < 0)", percent(area.back), percent(texels.back), "about 40%"},
-          {"unused corners", percent(area.unused), percent(texels.unused), "about 20%"}}});
+    return {
+        "Sphere map area split",
+        {"region", "analytic", "texel centers (64x64)", "the talk"},
+        {{"front hemisphere (rz >= 0)", percent(area.front), percent(texels.front), "about 40%"},
+         {"back hemisphere (rz < 0)", percent(area.back), percent(texels.back), "about 40%"},
+         {"unused corners", percent(area.unused), percent(texels.unused), "about 20%"}}};
+}
+
+void writeMetrics(Verdict& v, const BothBubbles& drawn, const Comparison& c) {
+    const rc::SphereMapAreas area = rc::sphereMapAreas();
     v.metrics["sphere_map_front_area"] = area.front;
     v.metrics["sphere_map_back_area"] = area.back;
     v.metrics["sphere_map_unused_area"] = area.unused;
-    v.metrics["bubble_pixels"] = double(pixels);
-    v.metrics["cube_map_mean_error_deg"] = cubeSum / std::max<size_t>(pixels, 1);
-    v.metrics["sphere_map_mean_error_deg"] = sphereSum / std::max<size_t>(pixels, 1);
-    v.metrics["cube_map_max_error_deg"] = cubeMax;
-    v.metrics["sphere_map_max_error_deg"] = sphereMax;
-    v.metrics["cube_map_error_pixels"] = double(cubeDrawn.check.errors);
-    v.metrics["sphere_map_error_pixels"] = double(sphereDrawn.check.errors);
+    v.metrics["bubble_pixels"] = double(c.pixels);
+    v.metrics["cube_map_mean_error_deg"] = c.cube.mean(c.pixels);
+    v.metrics["sphere_map_mean_error_deg"] = c.sphere.mean(c.pixels);
+    v.metrics["cube_map_max_error_deg"] = c.cube.max;
+    v.metrics["sphere_map_max_error_deg"] = c.sphere.max;
+    v.metrics["cube_map_error_pixels"] = double(drawn.cube.check.errors);
+    v.metrics["sphere_map_error_pixels"] = double(drawn.sphere.check.errors);
+}
+
+Verdict sphereVersusCube(CaseContext& ctx) {
+    const BothBubbles drawn = drawBothBubbles(ctx);
+    std::optional<Comparison> c;
+    {
+        auto t = ctx.phase(Phase::Analysis);
+        c = compareWithTruth(drawn, ctx.width(), ctx.height());
+    }
+    saveImages(ctx, drawn, *c);
+    std::vector<std::string> problems = drawn.cube.problems;
+    problems.insert(problems.end(), drawn.sphere.problems.begin(), drawn.sphere.problems.end());
+    Verdict v = problems.empty()
+                    ? Verdict::pass(fmt::format(
+                          "both techniques sample the texels the spec's formulas give at every "
+                          "pixel; over {} bubble pixels the lookup errs by {:.2f} degrees on "
+                          "average with the cube map and {:.2f} with the sphere map (at worst "
+                          "{:.1f} and {:.1f})",
+                          c->pixels, c->cube.mean(c->pixels), c->sphere.mean(c->pixels),
+                          c->cube.max, c->sphere.max))
+                    : Verdict::fail(fmt::format("{}", fmt::join(problems, "\n")));
+    v.plots = {formulaPlot(), driverPlot(*c)};
+    v.tables.push_back(areaTable());
+    writeMetrics(v, drawn, *c);
     v.info["error_images"] = fmt::format("black 0, white {} degrees or more", kErrorWhiteDegrees);
     return v;
 }
 
+struct CompareCase {
+    std::string id() const { return "cubemap.compare.sphere_vs_cube"; }
+    // "The talk" is the presentation docs/ cites for this comparison; the description is public
+    // output and stays as it is.
+    std::string description() const {
+        return "The talk's comparison: the same bubble with a cube map and a sphere map of equal "
+               "texel budget, each pixel's texel checked, their errors against the exact "
+               "reflection plotted from front to back";
+    }
+    Requirements requirements() const { return npotCubeMaps(); }
+};
+
+constexpr CompareCase kCompare[] = {{}};
+
 }  // namespace
 
-void addCubemapCompare(Registry& r) {
-    r.add({"cubemap.compare.sphere_vs_cube",
-           "The talk's comparison: the same bubble with a cube map and a sphere map of equal "
-           "texel budget, each pixel's texel checked, their errors against the exact reflection "
-           "plotted from front to back",
-           {{{2, 0}, {}}, {{1, 3}, {"GL_ARB_texture_non_power_of_two"}}}},
-          sphereVersusCube);
+void addCompare(Registry& r) {
+    addRows(r, kCompare,
+            [](CaseContext& ctx, const CompareCase&) { return sphereVersusCube(ctx); });
 }
 
-}  // namespace glassay::cases
+}  // namespace glassay::cases::cubemap

@@ -13,6 +13,18 @@ void loadSphereView(const gl::Api& gl, const reference::cubemap::SphereView& vie
     gl.LoadMatrixf(glm::value_ptr(mv));
 }
 
+void enableTexgen(const gl::Api& gl, reference::cubemap::CubeTexgen mode) {
+    using reference::cubemap::CubeTexgen;
+    const GLint glMode = mode == CubeTexgen::ReflectionMap ? GL_REFLECTION_MAP
+                         : mode == CubeTexgen::NormalMap   ? GL_NORMAL_MAP
+                                                           : GL_SPHERE_MAP;
+    for (GLenum coord : {GL_S, GL_T, GL_R}) {
+        if (mode == CubeTexgen::SphereMap && coord == GL_R) continue;
+        gl.TexGeni(coord, GL_TEXTURE_GEN_MODE, glMode);
+        gl.Enable(GL_TEXTURE_GEN_S + (coord - GL_S));
+    }
+}
+
 void drawSphereMesh(const gl::Api& gl, const reference::cubemap::SphereMesh& mesh,
                     std::span<const std::array<int, 3>> drawn, double normalScale) {
     gl.Begin(GL_TRIANGLES);

@@ -8,6 +8,11 @@
 
 namespace glassay::cases::cubemap {
 
+// Sets TEXTURE_GEN_MODE `mode` for S, T and R (S and T for SPHERE_MAP, an error for R) and
+// enables their generation. Done after the modelview is loaded: texgen state does not depend on
+// it, but a driver might.
+void enableTexgen(const gl::Api& gl, reference::cubemap::CubeTexgen mode);
+
 // Loads the projection glOrtho(-half, half, -half, half, 0.25, 20) (the texgen cases place
 // their spheres between those planes) and the view's modelview, leaving MODELVIEW current.
 void loadSphereView(const gl::Api& gl, const reference::cubemap::SphereView& view);

@@ -4,21 +4,18 @@
 // bound; ties go to any tied face by a deterministic rule, reported as information.
 #include <fmt/format.h>
 
-#include "cases/all_cases.hpp"
 #include "cases/cubemap/coded_cube.hpp"
+#include "cases/cubemap/groups.hpp"
+#include "cases/cubemap/requirements.hpp"
 #include "harness/gl/objects.hpp"
 #include "reference/cubemap/explicit_scene.hpp"
 #include "reference/cubemap/perspective_scene.hpp"
 
-namespace glassay::cases {
+namespace glassay::cases::cubemap {
 
 namespace {
 
 namespace rc = reference::cubemap;
-
-const std::vector<Requirement> kCubeMaps = {{{1, 3}, {}}, {{1, 0}, {"GL_ARB_texture_cube_map"}}};
-const std::vector<Requirement> kNpotCubeMaps = {{{2, 0}, {}},
-                                                {{1, 3}, {"GL_ARB_texture_non_power_of_two"}}};
 
 int levelCount(int size) {
     int n = 1;
@@ -38,9 +35,9 @@ Verdict explicitCoordinates(CaseContext& ctx, int size, bool mipPanels) {
     {
         auto t = ctx.phase(Phase::Setup);
         gl.BindTexture(GL_TEXTURE_CUBE_MAP, tex.id());
-        cubemap::uploadCodedCube(gl, size, levels);
-        cubemap::setUpCodedDrawing(gl, w, h);
-        precision = cubemap::queryPrecision(gl);
+        uploadCodedCube(gl, size, levels);
+        setUpCodedDrawing(gl, w, h);
+        precision = queryPrecision(gl);
         const int cols = levels == 1 ? 1 : 3, rows = (levels + cols - 1) / cols;
         for (int level = 0; level < levels; ++level) {
             const int c = level % cols, r = level / cols;
@@ -51,7 +48,7 @@ Verdict explicitCoordinates(CaseContext& ctx, int size, bool mipPanels) {
     }
     {
         auto t = ctx.phase(Phase::Render);
-        cubemap::drawExplicitTriangles(gl, scene.triangles);
+        drawExplicitTriangles(gl, scene.triangles);
     }
     rc::PixelExpectations expected;
     std::map<int, glm::dvec3> tieGroups;
@@ -61,7 +58,7 @@ Verdict explicitCoordinates(CaseContext& ctx, int size, bool mipPanels) {
         for (size_t k = 0; k < scene.tieDirections.size(); ++k)
             tieGroups[rc::kTieGroupBase + int(k)] = scene.tieDirections[k];
     }
-    Verdict v = cubemap::judgeCubeDrawing(
+    Verdict v = judgeCubeDrawing(
         ctx, expected, tieGroups, "TEXTURE_BASE_LEVEL = TEXTURE_MAX_LEVEL",
         mipPanels ? fmt::format("{}x{} faces, levels 0..{} each forced in its panel", size, size,
                                 levels - 1)
@@ -73,24 +70,23 @@ Verdict explicitCoordinates(CaseContext& ctx, int size, bool mipPanels) {
 
 // The face tiles on a plane receding under glFrustum: clip w varies per vertex, and every pixel
 // must sample the face and texel of the perspective-correct (s t r) of glspec21 3.5.1, eq. 3.8.
-Verdict perspectiveCoordinates(CaseContext& ctx) {
+Verdict perspectiveCoordinates(CaseContext& ctx, int size) {
     const auto& gl = ctx.gl;
     const int w = ctx.width(), h = ctx.height();
-    constexpr int kSize = 16;
     gl::Texture tex(gl);
     rc::PerspectiveScene scene;
     rc::SamplePrecision precision;
     {
         auto t = ctx.phase(Phase::Setup);
         gl.BindTexture(GL_TEXTURE_CUBE_MAP, tex.id());
-        cubemap::uploadCodedCube(gl, kSize, 1);
-        cubemap::setUpCodedDrawing(gl, w, h);
+        uploadCodedCube(gl, size, 1);
+        setUpCodedDrawing(gl, w, h);
         scene = rc::perspectiveScene(w, h);
         gl.MatrixMode(GL_PROJECTION);
         gl.LoadIdentity();
         gl.Frustum(-1, 1, -1, 1, rc::kPerspectiveNear, rc::kPerspectiveFar);
         gl.MatrixMode(GL_MODELVIEW);
-        precision = cubemap::queryPrecision(gl);
+        precision = queryPrecision(gl);
     }
     {
         auto t = ctx.phase(Phase::Render);
@@ -107,50 +103,75 @@ Verdict perspectiveCoordinates(CaseContext& ctx) {
     rc::PixelExpectations expected;
     {
         auto t = ctx.phase(Phase::Reference);
-        expected = rc::expectPixels(w, h, scene.triangles, kSize, precision);
+        expected = rc::expectPixels(w, h, scene.triangles, size, precision);
     }
-    Verdict v = cubemap::judgeCubeDrawing(
+    Verdict v = judgeCubeDrawing(
         ctx, expected, {}, "TEXTURE_BASE_LEVEL = TEXTURE_MAX_LEVEL",
         fmt::format("{0}x{0} faces under glFrustum, (s,t,r) interpolated perspective-correctly "
                     "(glspec21 3.5.1, equation 3.8)",
-                    kSize));
+                    size));
     if (v.status == Status::Fail)
         v.message +=
             "\nexpected (s,t,r) interpolated perspective-correctly, (a fa/wa + b fb/wb + "
             "c fc/wc) / (a/wa + b/wb + c/wc) with clip w from 2.2 to 8.8 across the "
             "drawing; glspec21 3.5.1, equation 3.8";
-    v.metrics["face_size"] = kSize;
+    v.metrics["face_size"] = size;
     return v;
 }
 
-}  // namespace
-
-void addCubemapExplicit(Registry& r) {
-    const char* kWhat =
-        "Explicit (s,t,r) over all six faces and their quadrants, edges and ties: every pixel "
-        "samples the face and NEAREST texel of table 3.19";
-    r.add({"cubemap.explicit.faces_16", fmt::format("{} (16x16 faces)", kWhat), kCubeMaps},
-          [](CaseContext& ctx) { return explicitCoordinates(ctx, 16, false); });
-    r.add({"cubemap.explicit.faces_64", fmt::format("{} (64x64 faces)", kWhat), kCubeMaps},
-          [](CaseContext& ctx) { return explicitCoordinates(ctx, 64, false); });
-    r.add({"cubemap.explicit.faces_npot_37",
-           fmt::format("{} (37x37 faces, non-power-of-two)", kWhat), kNpotCubeMaps},
-          [](CaseContext& ctx) { return explicitCoordinates(ctx, 37, false); });
-    r.add({"cubemap.explicit.mip_levels_32",
-           "Each level of a 32x32 cube mipmap, forced by BASE_LEVEL = MAX_LEVEL, samples its own "
-           "level at the face and texel of table 3.19",
-           kCubeMaps},
-          [](CaseContext& ctx) { return explicitCoordinates(ctx, 32, true); });
-    r.add({"cubemap.explicit.perspective_16",
-           "Explicit (s,t,r) on face tiles receding under glFrustum: the face and NEAREST texel "
-           "of the perspective-correct interpolation",
-           kCubeMaps},
-          perspectiveCoordinates);
-    r.add({"cubemap.explicit.mip_levels_npot_48",
-           "Each level of a 48x48 (non-power-of-two) cube mipmap, forced by BASE_LEVEL = "
-           "MAX_LEVEL, samples its own level at the face and texel of table 3.19",
-           kNpotCubeMaps},
-          [](CaseContext& ctx) { return explicitCoordinates(ctx, 48, true); });
+bool powerOfTwo(int n) {
+    return n > 0 && (n & (n - 1)) == 0;
 }
 
-}  // namespace glassay::cases
+// How a row draws its faces: one panel of level 0 with (s t r) interpolated linearly in window
+// space, one panel per mip level, or face tiles under glFrustum.
+enum class Drawing { Faces, MipLevels, Perspective };
+
+struct ExplicitCase {
+    Drawing drawing;
+    int size;  // of a face, in texels; not a power of two needs the npot requirement
+
+    std::string id() const {
+        const char* kind = drawing == Drawing::Faces       ? "faces"
+                           : drawing == Drawing::MipLevels ? "mip_levels"
+                                                           : "perspective";
+        return fmt::format("cubemap.explicit.{}_{}{}", kind, powerOfTwo(size) ? "" : "npot_", size);
+    }
+    std::string description() const {
+        switch (drawing) {
+            case Drawing::Faces:
+                return fmt::format(
+                    "Explicit (s,t,r) over all six faces and their quadrants, edges and ties: "
+                    "every pixel samples the face and NEAREST texel of table 3.19 ({0}x{0} "
+                    "faces{1})",
+                    size, powerOfTwo(size) ? "" : ", non-power-of-two");
+            case Drawing::MipLevels:
+                return fmt::format(
+                    "Each level of a {0}x{0}{1} cube mipmap, forced by BASE_LEVEL = MAX_LEVEL, "
+                    "samples its own level at the face and texel of table 3.19",
+                    size, powerOfTwo(size) ? "" : " (non-power-of-two)");
+            case Drawing::Perspective:
+                break;
+        }
+        return "Explicit (s,t,r) on face tiles receding under glFrustum: the face and NEAREST "
+               "texel of the perspective-correct interpolation";
+    }
+    Requirements requirements() const { return powerOfTwo(size) ? cubeMaps() : npotCubeMaps(); }
+};
+
+constexpr ExplicitCase kExplicit[] = {
+    {Drawing::Faces, 16},     {Drawing::Faces, 64},       {Drawing::Faces, 37},
+    {Drawing::MipLevels, 32}, {Drawing::Perspective, 16}, {Drawing::MipLevels, 48},
+};
+
+}  // namespace
+
+void addExplicit(Registry& r) {
+    addRows(r, kExplicit, [](CaseContext& ctx, const ExplicitCase& row) {
+        return row.drawing == Drawing::Perspective
+                   ? perspectiveCoordinates(ctx, row.size)
+                   : explicitCoordinates(ctx, row.size, row.drawing == Drawing::MipLevels);
+    });
+}
+
+}  // namespace glassay::cases::cubemap

@@ -2,20 +2,16 @@
 // NV_texgen_reflection, ARB_seamless_cube_map; glspec21 2.11.4 and 3.8.1).
 #include <fmt/format.h>
 
-#include "cases/all_cases.hpp"
 #include "cases/common/rules.hpp"
+#include "cases/cubemap/groups.hpp"
+#include "cases/cubemap/requirements.hpp"
 #include "harness/gl/enum_names.hpp"
 #include "harness/gl/objects.hpp"
 #include "reference/spec_minimums.hpp"
 
-namespace glassay::cases {
+namespace glassay::cases::cubemap {
 
 namespace {
-
-const std::vector<Requirement> kCubeMaps = {{{1, 3}, {}}, {{1, 0}, {"GL_ARB_texture_cube_map"}}};
-// Texgen is fixed-function: a core profile has none of it.
-const std::vector<Requirement> kReflectionTexgen = {
-    {{1, 3}, {}}, {{1, 0}, {"GL_ARB_texture_cube_map"}}, {{1, 0}, {"GL_NV_texgen_reflection"}}};
 
 Verdict maxSize(CaseContext& ctx) {
     GLint size = 0;
@@ -41,11 +37,11 @@ Verdict maxSizeFaceDefinable(CaseContext& ctx) {
                      m.source);
     constexpr const char* kSource = "glspec21 3.8.11 (proxy state), 3.8.1; ARB_texture_cube_map";
     auto proxyWidth = [&](GLint size, GLint format) {
-        gl.TexImage2D(GL_PROXY_TEXTURE_CUBE_MAP, 0, format, size, size, 0, GL_RGBA,
-                      GL_UNSIGNED_BYTE, nullptr);
-        rules.expectNoError(fmt::format("TexImage2D(PROXY_TEXTURE_CUBE_MAP, {0}x{0}, {1})", size,
-                                        gl::enumName(GLenum(format))),
-                            kSource);
+        GLASSAY_EXPECT_ERROR_AT(
+            rules, GL_NO_ERROR,
+            gl.TexImage2D(GL_PROXY_TEXTURE_CUBE_MAP, 0, format, size, size, 0, GL_RGBA,
+                          GL_UNSIGNED_BYTE, nullptr),
+            fmt::format("size = {}, format = {}", size, gl::enumName(GLenum(format))), kSource);
         GLint width = -1;
         gl.GetTexLevelParameteriv(GL_PROXY_TEXTURE_CUBE_MAP, 0, GL_TEXTURE_WIDTH, &width);
         return width;
@@ -91,12 +87,15 @@ Verdict facesMustBeSquare(CaseContext& ctx) {
     const std::vector<unsigned char> texels(16 * 8 * 4, 0x80);
     for (GLenum face = GL_TEXTURE_CUBE_MAP_POSITIVE_X; face <= GL_TEXTURE_CUBE_MAP_NEGATIVE_Z;
          ++face) {
-        gl.TexImage2D(face, 0, GL_RGBA8, 16, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
-        rules.expectError(GL_INVALID_VALUE, fmt::format("TexImage2D({}, 16x8)", gl::enumName(face)),
-                          "ARB_texture_cube_map, Errors; glspec21 3.8.1");
-        gl.TexImage2D(face, 0, GL_RGBA8, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
-        rules.expectNoError(fmt::format("TexImage2D({}, 8x8)", gl::enumName(face)),
-                            "glspec21 3.8.1");
+        const std::string where = "face = " + gl::enumName(face);
+        GLASSAY_EXPECT_ERROR_AT(
+            rules, GL_INVALID_VALUE,
+            gl.TexImage2D(face, 0, GL_RGBA8, 16, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels.data()),
+            where, "ARB_texture_cube_map, Errors; glspec21 3.8.1");
+        GLASSAY_EXPECT_ERROR_AT(
+            rules, GL_NO_ERROR,
+            gl.TexImage2D(face, 0, GL_RGBA8, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels.data()),
+            where, "glspec21 3.8.1");
     }
     return rules.verdict("every face rejects a 16x8 image with INVALID_VALUE and accepts 8x8");
 }
@@ -109,22 +108,22 @@ Verdict texgenModes(CaseContext& ctx) {
     constexpr const char* kSource = "ARB_texture_cube_map 2.10.4 and Errors; glspec21 2.11.4";
     for (GLenum mode : {GL_REFLECTION_MAP, GL_NORMAL_MAP}) {
         for (GLenum coord : {GL_S, GL_T, GL_R}) {
-            const std::string call = fmt::format("TexGeni({}, TEXTURE_GEN_MODE, {})",
-                                                 gl::enumName(coord), gl::enumName(mode));
-            gl.TexGeni(coord, GL_TEXTURE_GEN_MODE, static_cast<GLint>(mode));
-            rules.expectNoError(call, kSource);
+            const std::string where =
+                fmt::format("coord = {}, mode = {}", gl::enumName(coord), gl::enumName(mode));
+            GLASSAY_EXPECT_ERROR_AT(rules, GL_NO_ERROR,
+                                    gl.TexGeni(coord, GL_TEXTURE_GEN_MODE, GLint(mode)), where,
+                                    kSource);
             GLint got = 0;
             gl.GetTexGeniv(coord, GL_TEXTURE_GEN_MODE, &got);
-            rules.expectEnum("GetTexGeniv after " + call, got, mode, kSource);
+            rules.expectEnum("GetTexGeniv(coord, GL_TEXTURE_GEN_MODE) after TexGeni with " + where,
+                             got, mode, kSource);
         }
-        gl.TexGeni(GL_Q, GL_TEXTURE_GEN_MODE, static_cast<GLint>(mode));
-        rules.expectError(GL_INVALID_ENUM,
-                          fmt::format("TexGeni(GL_Q, TEXTURE_GEN_MODE, {})", gl::enumName(mode)),
-                          kSource);
+        GLASSAY_EXPECT_ERROR_AT(rules, GL_INVALID_ENUM,
+                                gl.TexGeni(GL_Q, GL_TEXTURE_GEN_MODE, GLint(mode)),
+                                "mode = " + gl::enumName(mode), kSource);
     }
-    gl.TexGeni(GL_R, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP);
-    rules.expectError(GL_INVALID_ENUM, "TexGeni(GL_R, TEXTURE_GEN_MODE, GL_SPHERE_MAP)",
-                      "glspec21 2.11.4");
+    GLASSAY_EXPECT_ERROR(rules, GL_INVALID_ENUM,
+                         gl.TexGeni(GL_R, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP), "glspec21 2.11.4");
     return rules.verdict("REFLECTION_MAP and NORMAL_MAP accepted for S, T, R and rejected for Q");
 }
 
@@ -133,39 +132,48 @@ Verdict seamlessToggle(CaseContext& ctx) {
     const auto& gl = ctx.gl;
     Rules rules(gl);
     constexpr const char* kSource = "ARB_seamless_cube_map, New State (initial FALSE)";
-    rules.expectTrue(gl.IsEnabled(GL_TEXTURE_CUBE_MAP_SEAMLESS) == GL_FALSE,
-                     "TEXTURE_CUBE_MAP_SEAMLESS is enabled in a new context", kSource);
-    gl.Enable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
-    rules.expectNoError("Enable(TEXTURE_CUBE_MAP_SEAMLESS)", kSource);
-    rules.expectTrue(gl.IsEnabled(GL_TEXTURE_CUBE_MAP_SEAMLESS) == GL_TRUE,
-                     "IsEnabled(TEXTURE_CUBE_MAP_SEAMLESS) is FALSE after Enable", kSource);
+    auto expectSeamless = [&](GLboolean enabled, const char* broken) {
+        rules.expectTrue(gl.IsEnabled(GL_TEXTURE_CUBE_MAP_SEAMLESS) == enabled, broken, kSource);
+    };
+    expectSeamless(GL_FALSE, "TEXTURE_CUBE_MAP_SEAMLESS is enabled in a new context");
+    GLASSAY_EXPECT_NO_ERROR(rules, gl.Enable(GL_TEXTURE_CUBE_MAP_SEAMLESS), kSource);
+    expectSeamless(GL_TRUE, "IsEnabled(TEXTURE_CUBE_MAP_SEAMLESS) is FALSE after Enable");
     gl.Disable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
-    rules.expectTrue(gl.IsEnabled(GL_TEXTURE_CUBE_MAP_SEAMLESS) == GL_FALSE,
-                     "IsEnabled(TEXTURE_CUBE_MAP_SEAMLESS) is TRUE after Disable", kSource);
+    expectSeamless(GL_FALSE, "IsEnabled(TEXTURE_CUBE_MAP_SEAMLESS) is TRUE after Disable");
     return rules.verdict("TEXTURE_CUBE_MAP_SEAMLESS starts FALSE and follows Enable/Disable");
 }
 
+// One row per limit or query: the checks differ, so each row names its own.
+struct LimitCase {
+    const char* name;
+    const char* what;
+    Requirements (*needs)();
+    Verdict (*check)(CaseContext&);
+
+    std::string id() const { return std::string("cubemap.limits.") + name; }
+    std::string description() const { return what; }
+    Requirements requirements() const { return needs(); }
+};
+
+constexpr LimitCase kLimits[] = {
+    {"max_texture_size", "MAX_CUBE_MAP_TEXTURE_SIZE is at least 16", cubeMaps, maxSize},
+    {"max_size_face_definable",
+     "A face of MAX_CUBE_MAP_TEXTURE_SIZE is accepted (proxy), one twice as large refused",
+     cubeMaps, maxSizeFaceDefinable},
+    {"faces_must_be_square", "TexImage2D on a cube face rejects width != height with INVALID_VALUE",
+     cubeMaps, facesMustBeSquare},
+    // Texgen is fixed-function: a core profile has none of it.
+    {"texgen_modes",
+     "REFLECTION_MAP and NORMAL_MAP texgen are accepted for S, T, R and rejected for Q",
+     reflectionTexgen, texgenModes},
+    {"seamless_toggle", "TEXTURE_CUBE_MAP_SEAMLESS starts disabled and follows Enable/Disable",
+     seamlessSwitch, seamlessToggle},
+};
+
 }  // namespace
 
-void addCubemapLimits(Registry& r) {
-    r.add(
-        {"cubemap.limits.max_texture_size", "MAX_CUBE_MAP_TEXTURE_SIZE is at least 16", kCubeMaps},
-        maxSize);
-    r.add({"cubemap.limits.max_size_face_definable",
-           "A face of MAX_CUBE_MAP_TEXTURE_SIZE is accepted (proxy), one twice as large refused",
-           kCubeMaps},
-          maxSizeFaceDefinable);
-    r.add({"cubemap.limits.faces_must_be_square",
-           "TexImage2D on a cube face rejects width != height with INVALID_VALUE", kCubeMaps},
-          facesMustBeSquare);
-    r.add({"cubemap.limits.texgen_modes",
-           "REFLECTION_MAP and NORMAL_MAP texgen are accepted for S, T, R and rejected for Q",
-           kReflectionTexgen},
-          texgenModes);
-    r.add({"cubemap.limits.seamless_toggle",
-           "TEXTURE_CUBE_MAP_SEAMLESS starts disabled and follows Enable/Disable",
-           {{{3, 2}, {}}, {{1, 0}, {"GL_ARB_seamless_cube_map"}}}},
-          seamlessToggle);
+void addLimits(Registry& r) {
+    addRows(r, kLimits, [](CaseContext& ctx, const LimitCase& row) { return row.check(ctx); });
 }
 
-}  // namespace glassay::cases
+}  // namespace glassay::cases::cubemap

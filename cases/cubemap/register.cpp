@@ -1,26 +1,16 @@
 #include "cases/all_cases.hpp"
+#include "cases/cubemap/groups.hpp"
 
-namespace glassay::cases {
-
-void addCubemapExplicit(Registry& r);
-void addCubemapTexgen(Registry& r);
-void addCubemapCompleteness(Registry& r);
-void addCubemapEdgeFilter(Registry& r);
-void addCubemapCompare(Registry& r);
-
-void addCubemapLimits(Registry& r);  // cases/cubemap/limits.cpp
-
-namespace cubemap {
+namespace glassay::cases::cubemap {
 
 void addAll(Registry& r) {
-    addCubemapLimits(r);
-    addCubemapExplicit(r);
-    addCubemapTexgen(r);
-    addCubemapCompleteness(r);
-    addCubemapEdgeFilter(r);
-    addCubemapCompare(r);
+    addLimits(r);
+    addExplicit(r);
+    addTexgen(r);
+    addSpheremap(r);
+    addCompleteness(r);
+    addEdgeFilter(r);
+    addCompare(r);
 }
 
-}  // namespace cubemap
-
-}  // namespace glassay::cases
+}  // namespace glassay::cases::cubemap
