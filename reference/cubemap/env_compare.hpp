@@ -1,5 +1,5 @@
 #pragma once
-// The talk's comparison of cube maps with sphere maps, as numbers. Both store an environment as
+// Cube maps against sphere maps as environment maps, in numbers. Both store an environment as
 // a function of direction; what each texel holds is the environment at the direction of its
 // center, and a NEAREST lookup of direction d returns the texel whose center direction differs
 // from d by the lookup's angular error. Directions are eye space: the sphere map is made for a

@@ -49,8 +49,8 @@ struct TexgenSphere {
 TexgenSphere texgenSphereTriangles(const SphereMesh& mesh, const SphereView& view, CubeTexgen mode,
                                    int width, int height);
 
-// How a sphere map's square divides among the environment (the talk's "40% front, 40% back, 20%
-// wasted"): a reflection r lands at distance |(rx, ry)| / m from the centre, which is
+// How a sphere map's square divides among the environment (the rule of thumb is "40% front, 40%
+// back, 20% wasted"): a reflection r lands at distance |(rx, ry)| / m from the centre, which is
 // 1 / (2 sqrt 2) where rz = 0 and 1/2 as rz -> -1. Fractions of the unit square.
 struct SphereMapAreas {
     double front, back, unused;
