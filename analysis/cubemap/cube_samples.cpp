@@ -73,8 +73,7 @@ std::string range(int lo, int hi) {
 
 }  // namespace
 
-CubeSampleCheck checkCubeSamples(const core::Image8& actual,
-                                 const rc::PixelExpectations& expected,
+CubeSampleCheck checkCubeSamples(const core::Image8& actual, const rc::PixelExpectations& expected,
                                  const std::string& levelRule) {
     const int w = actual.width, h = actual.height;
     CubeSampleCheck c;
@@ -187,22 +186,20 @@ CubeSampleCheck checkCubeSamples(const core::Image8& actual,
                          "pixels (first at {},{}); glspec21 3.8.8, 3.8.9",
                          key.first, levelRule, key.second, wrongLevel.total, n, en.x, en.y)});
     }
-    if (empty.total) {
-        const auto& en = empty.byKey.begin()->second;
-        lines.push_back(
-            {empty.total, fmt::format("no cube texel at {} of {} pixels the drawing covers (first "
-                                      "at {},{}): texturing acted as disabled, as for a "
-                                      "cube-incomplete texture; glspec21 3.8.10",
-                                      empty.total, n, en.x, en.y)});
-    }
-    if (invalid.total) {
-        const auto& en = invalid.byKey.begin()->second;
-        lines.push_back(
-            {invalid.total, fmt::format("{} of {} pixels hold a color that is no texel of the "
-                                        "texture (first at {},{}: RGBA {}); NEAREST returns one "
-                                        "texel unchanged, glspec21 3.8.8 and 3.8.13",
-                                        invalid.total, n, en.x, en.y, en.detail)});
-    }
+    // One key each (0): the worst entry is the first pixel of its kind.
+    if (auto p = empty.worst())
+        lines.push_back({empty.total, fmt::format("no cube texel at {} of {} pixels the drawing "
+                                                  "covers (first at {},{}): texturing acted as "
+                                                  "disabled, as for a cube-incomplete texture; "
+                                                  "glspec21 3.8.10",
+                                                  empty.total, n, p->second.x, p->second.y)});
+    if (auto p = invalid.worst())
+        lines.push_back({invalid.total, fmt::format("{} of {} pixels hold a color that is no texel "
+                                                    "of the texture (first at {},{}: RGBA {}); "
+                                                    "NEAREST returns one texel unchanged, glspec21 "
+                                                    "3.8.8 and 3.8.13",
+                                                    invalid.total, n, p->second.x, p->second.y,
+                                                    p->second.detail)});
     std::stable_sort(lines.begin(), lines.end(),
                      [](const Line& a, const Line& b) { return a.count > b.count; });
     for (auto& l : lines) c.problems.push_back(std::move(l.text));
