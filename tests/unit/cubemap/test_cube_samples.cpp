@@ -25,6 +25,20 @@ core::Image8 conforming(const rc::PixelExpectations& e) {
     return img;
 }
 
+// A drawing whose texels are changed as a driver bug would: `change` alters a decoded texel's
+// id and returns true, which is then encoded back in place, or returns false.
+template <class Change>
+void recodeTexels(core::Image8& img, Change change) {
+    for (std::size_t p = 0; p < img.pixelCount(); ++p) {
+        std::uint8_t* px = &img.data[p * 4];
+        auto d = rc::decodeTexel(px);
+        if (d.kind != rc::Decoded::Texel) continue;
+        if (!change(d.id)) continue;
+        const auto c = rc::encodeTexel(d.id);
+        std::copy(c.begin(), c.end(), px);
+    }
+}
+
 rc::PixelExpectations scene(std::map<int, glm::dvec3>* ties = nullptr) {
     rc::ExplicitScene s;
     rc::addExplicitPanel(s, 0, 0, 96, 80, 0);
@@ -52,15 +66,11 @@ TEST(CubeSamples, AConformingDrawingPassesAndOneUnitOffStillDoes) {
 TEST(CubeSamples, ASwappedFaceIsNamedWithTheTableRow) {
     const auto e = scene();
     auto img = conforming(e);
-    for (std::size_t p = 0; p < img.pixelCount(); ++p) {
-        std::uint8_t* px = &img.data[p * 4];
-        auto d = rc::decodeTexel(px);
-        if (d.kind == rc::Decoded::Texel && d.id.face <= rc::NegX) {
-            d.id.face ^= 1;
-            const auto c = rc::encodeTexel(d.id);
-            std::copy(c.begin(), c.end(), px);
-        }
-    }
+    recodeTexels(img, [](rc::TexelId& id) {
+        if (id.face > rc::NegX) return false;
+        id.face ^= 1;
+        return true;
+    });
     const auto c = checkCubeSamples(img, e, "BASE");
     ASSERT_FALSE(c.problems.empty());
     EXPECT_NE(c.problems[0].find("sampled where the spec table selects"), std::string::npos)
@@ -71,15 +81,11 @@ TEST(CubeSamples, ASwappedFaceIsNamedWithTheTableRow) {
 TEST(CubeSamples, AMirroredFaceIsCalledMirrored) {
     const auto e = scene();
     auto img = conforming(e);
-    for (std::size_t p = 0; p < img.pixelCount(); ++p) {
-        std::uint8_t* px = &img.data[p * 4];
-        auto d = rc::decodeTexel(px);
-        if (d.kind == rc::Decoded::Texel && d.id.face == rc::NegZ) {
-            d.id.i = 15 - d.id.i;
-            const auto c = rc::encodeTexel(d.id);
-            std::copy(c.begin(), c.end(), px);
-        }
-    }
+    recodeTexels(img, [](rc::TexelId& id) {
+        if (id.face != rc::NegZ) return false;
+        id.i = 15 - id.i;
+        return true;
+    });
     const auto c = checkCubeSamples(img, e, "BASE");
     ASSERT_FALSE(c.problems.empty());
     EXPECT_NE(c.problems[0].find("face -Z sampled at the wrong texel (s mirrored)"),
