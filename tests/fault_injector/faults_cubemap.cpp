@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <utility>
 #include <vector>
 
 #include "fault_effects.hpp"
@@ -43,16 +44,27 @@ void swap_faces_of_mip_levels(Next<ep::glTexImage2D> next, GLenum target, GLint 
     next(target, level, internalformat, width, height, border, format, type, pixels);
 }
 
-// Rewrites an RGBA / UNSIGNED_BYTE face image before it reaches the driver: texel (i, j) of the
-// stored image comes from source texel map(i, j). Other formats pass unchanged.
-template <class Map>
-void upload_remapped(Next<ep::glTexImage2D>& next, GLenum target, GLint level, GLint internalformat,
-                     GLsizei width, GLsizei height, GLint border, GLenum format, GLenum type,
-                     const void* pixels, Map map) {
-    if (!pixels || format != GL_RGBA || type != GL_UNSIGNED_BYTE || width != height) {
-        next(target, level, internalformat, width, height, border, format, type, pixels);
-        return;
-    }
+// The -rz row of table 3.19 implemented as sc = +rx: every -Z lookup lands at s mirrored, which
+// is the same as storing the -Z image mirrored in s.
+void mirror_s(int n, int& i, int&) {
+    i = n - 1 - i;
+}
+
+// The +ry row of table 3.19 with sc and tc exchanged (sc = rz, tc = rx): the same as storing the
+// +Y image transposed.
+void transpose(int, int& i, int& j) {
+    std::swap(i, j);
+}
+
+// A wrong row of table 3.19 for `face`: texel (i, j) of the face's stored image comes from source
+// texel map(i, j). Other targets, and images not RGBA / UNSIGNED_BYTE, pass unchanged.
+template <GLenum face, void (*map)(int n, int& i, int& j)>
+void remap_face(Next<ep::glTexImage2D> next, GLenum target, GLint level, GLint internalformat,
+                GLsizei width, GLsizei height, GLint border, GLenum format, GLenum type,
+                const void* pixels) {
+    if (target != face || !pixels || format != GL_RGBA || type != GL_UNSIGNED_BYTE ||
+        width != height)
+        return next(target, level, internalformat, width, height, border, format, type, pixels);
     GLint alignment = 4;
     if (auto get = next.real<ep::glGetIntegerv>()) get(GL_UNPACK_ALIGNMENT, &alignment);
     const std::size_t row = static_cast<std::size_t>(width) * 4;
@@ -66,32 +78,6 @@ void upload_remapped(Next<ep::glTexImage2D>& next, GLenum target, GLint level, G
             std::memcpy(&out[j * stride + i * 4], &src[sj * stride + si * 4], 4);
         }
     next(target, level, internalformat, width, height, border, format, type, out.data());
-}
-
-// The -rz row of table 3.19 implemented as sc = +rx: every -Z lookup lands at s mirrored, which
-// is the same as storing the -Z image mirrored in s.
-void neg_z_sc_sign(Next<ep::glTexImage2D> next, GLenum target, GLint level, GLint internalformat,
-                   GLsizei width, GLsizei height, GLint border, GLenum format, GLenum type,
-                   const void* pixels) {
-    if (target != GL_TEXTURE_CUBE_MAP_NEGATIVE_Z) {
-        next(target, level, internalformat, width, height, border, format, type, pixels);
-        return;
-    }
-    upload_remapped(next, target, level, internalformat, width, height, border, format, type,
-                    pixels, [](int n, int& i, int&) { i = n - 1 - i; });
-}
-
-// The +ry row of table 3.19 with sc and tc exchanged (sc = rz, tc = rx): the same as storing the
-// +Y image transposed.
-void pos_y_transposed(Next<ep::glTexImage2D> next, GLenum target, GLint level, GLint internalformat,
-                      GLsizei width, GLsizei height, GLint border, GLenum format, GLenum type,
-                      const void* pixels) {
-    if (target != GL_TEXTURE_CUBE_MAP_POSITIVE_Y) {
-        next(target, level, internalformat, width, height, border, format, type, pixels);
-        return;
-    }
-    upload_remapped(next, target, level, internalformat, width, height, border, format, type,
-                    pixels, [](int, int& i, int& j) { std::swap(i, j); });
 }
 
 // Ties resolved per vertex rather than as a function of the direction: where two magnitudes of a
@@ -149,10 +135,8 @@ void normal_map_eye_position(Next<ep::glTexGeni> next, GLenum coord, GLenum pnam
     auto getf = next.real<ep::glGetFloatv>();
     auto planes = next.real<ep::glTexGenfv>();
     if (pname != GL_TEXTURE_GEN_MODE || param != GL_NORMAL_MAP || coord < GL_S || coord > GL_R ||
-        !getf || !planes) {
-        next(coord, pname, param);
-        return;
-    }
+        !getf || !planes)
+        return next(coord, pname, param);
     GLfloat m[16];
     getf(GL_MODELVIEW_MATRIX, m);
     const int c = static_cast<int>(coord - GL_S);
@@ -166,11 +150,8 @@ void normal_map_eye_position(Next<ep::glTexGeni> next, GLenum coord, GLenum pnam
 // scaling by 1/2 and translating by 1/2 computes exactly.
 void sphere_map_without_plus_one(Next<ep::glTexGeni> next, GLenum coord, GLenum pname,
                                  GLint param) {
-    if (pname != GL_TEXTURE_GEN_MODE || param != GL_SPHERE_MAP ||
-        (coord != GL_S && coord != GL_T)) {
-        next(coord, pname, param);
-        return;
-    }
+    if (pname != GL_TEXTURE_GEN_MODE || param != GL_SPHERE_MAP || (coord != GL_S && coord != GL_T))
+        return next(coord, pname, param);
     next(coord, pname, GL_REFLECTION_MAP);
     auto get = next.real<ep::glGetIntegerv>();
     auto matrixMode = next.real<ep::glMatrixMode>();
@@ -195,10 +176,8 @@ std::atomic<int> pos_x_format[kTrackedLevels] = {};
 void completeness_by_pos_x(Next<ep::glTexImage2D> next, GLenum target, GLint level,
                            GLint internalformat, GLsizei width, GLsizei height, GLint border,
                            GLenum format, GLenum type, const void* pixels) {
-    if (!is_cube_face(target) || level < 0 || level >= kTrackedLevels || width != height) {
-        next(target, level, internalformat, width, height, border, format, type, pixels);
-        return;
-    }
+    if (!is_cube_face(target) || level < 0 || level >= kTrackedLevels || width != height)
+        return next(target, level, internalformat, width, height, border, format, type, pixels);
     if (target == GL_TEXTURE_CUBE_MAP_POSITIVE_X) {
         pos_x_size[level].store(width, std::memory_order_relaxed);
         pos_x_format[level].store(internalformat, std::memory_order_relaxed);
@@ -207,10 +186,8 @@ void completeness_by_pos_x(Next<ep::glTexImage2D> next, GLenum target, GLint lev
     }
     const int size = pos_x_size[level].load(std::memory_order_relaxed);
     const int ifmt = pos_x_format[level].load(std::memory_order_relaxed);
-    if (size > 0 && (size != width || ifmt != internalformat)) {
-        next(target, level, ifmt, size, size, border, format, type, nullptr);
-        return;
-    }
+    if (size > 0 && (size != width || ifmt != internalformat))
+        return next(target, level, ifmt, size, size, border, format, type, nullptr);
     next(target, level, internalformat, width, height, border, format, type, pixels);
 }
 
@@ -235,10 +212,7 @@ void cube_seamless_ignored(Next<ep::glEnable> next, GLenum cap) {
 // the face's opposite edge instead of the neighbouring face. The bound cube map's wraps are set
 // to REPEAT when seamless filtering is enabled.
 void cube_seamless_as_repeat(Next<ep::glEnable> next, GLenum cap) {
-    if (cap != GL_TEXTURE_CUBE_MAP_SEAMLESS) {
-        next(cap);
-        return;
-    }
+    if (cap != GL_TEXTURE_CUBE_MAP_SEAMLESS) return next(cap);
     if (auto param = next.real<ep::glTexParameteri>()) {
         param(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_S, GL_REPEAT);
         param(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_T, GL_REPEAT);
@@ -334,8 +308,10 @@ std::span<const Fault> cubemap_faults() {
     // Function-local statics: built on first use, which may come before constructors run.
     static const Hook swap_x_hooks[] = {hook<ep::glTexImage2D>(&swap_x_faces)};
     static const Hook mip_hooks[] = {hook<ep::glTexImage2D>(&swap_faces_of_mip_levels)};
-    static const Hook sign_hooks[] = {hook<ep::glTexImage2D>(&neg_z_sc_sign)};
-    static const Hook transpose_hooks[] = {hook<ep::glTexImage2D>(&pos_y_transposed)};
+    static const Hook sign_hooks[] = {
+        hook<ep::glTexImage2D>(&remap_face<GL_TEXTURE_CUBE_MAP_NEGATIVE_Z, mirror_s>)};
+    static const Hook transpose_hooks[] = {
+        hook<ep::glTexImage2D>(&remap_face<GL_TEXTURE_CUBE_MAP_POSITIVE_Y, transpose>)};
     static const Hook tie_hooks[] = {hook<ep::glTexCoord3f>(&inconsistent_ties)};
     static const Hook factor_hooks[] = {hook<ep::glBegin>(&note_reflection_primitive),
                                         hook<ep::glEnd>(&end_reflection_primitive),
