@@ -71,6 +71,111 @@ std::string range(int lo, int hi) {
     return lo == hi ? fmt::format("{}", lo) : fmt::format("{}..{}", lo, hi);
 }
 
+// Every kind of wrong pixel, keyed so that the most frequent key is reported.
+struct WrongPixels {
+    Tally<std::pair<int, int>> face;            // (got, table face)
+    Tally<std::tuple<int, std::string>> texel;  // (face, hint)
+    Tally<std::pair<int, int>> level;           // (got, expected)
+    Tally<int> empty, invalid;
+};
+
+// Tallies pixel (x, y), decoded as `d`, under the first rule it breaks; false if it breaks none.
+bool tallyWrong(WrongPixels& wrong, const core::Image8& actual,
+                const rc::PixelExpectations& expected, const rc::PixelExpect& e,
+                const rc::DecodedTexel& d, int x, int y) {
+    const rc::AllowedView allowed = expected.allowed(e);
+    if (d.kind == rc::Decoded::Background) {
+        wrong.empty.add(0, x, y, [] { return std::string(); });
+    } else if (d.kind == rc::Decoded::Invalid) {
+        wrong.invalid.add(0, x, y, [&] {
+            return fmt::format("{},{},{},{}", actual.at(x, y, 0), actual.at(x, y, 1),
+                               actual.at(x, y, 2), actual.at(x, y, 3));
+        });
+    } else if (d.id.level != e.level) {
+        wrong.level.add({d.id.level, e.level}, x, y, [] { return std::string(); });
+    } else if (!allowed.allowsFace(d.id.face)) {
+        wrong.face.add({d.id.face, e.tableFace}, x, y, [&] {
+            const glm::dvec3 r = expected.sample(x, y).direction;
+            return fmt::format("direction ({:.4f},{:.4f},{:.4f})", r.x, r.y, r.z);
+        });
+    } else if (!allowed.contains(d.id.face, d.id.i, d.id.j)) {
+        const rc::TexelRange* r = nullptr;
+        for (const rc::TexelRange& f : allowed.faces)
+            if (f.face == d.id.face) r = &f;
+        const std::string hint = orientationHint(*r, d.id.i, d.id.j, expected.size(e));
+        wrong.texel.add({d.id.face, hint}, x, y, [&] {
+            return fmt::format("texel ({},{}) where i {}, j {} are allowed", d.id.i, d.id.j,
+                               range(r->iMin, r->iMax), range(r->jMin, r->jMax));
+        });
+    } else {
+        return false;
+    }
+    return true;
+}
+
+// One line per kind of wrong pixel, the most frequent first; n pixels were checked.
+std::vector<std::string> problemLines(const WrongPixels& wrong, std::size_t n,
+                                      const std::string& levelRule) {
+    struct Line {
+        std::size_t count;
+        std::string text;
+    };
+    std::vector<Line> lines;
+    if (auto p = wrong.face.worst()) {
+        const auto& [key, en] = *p;
+        std::string others = wrong.face.total > en.count
+                                 ? fmt::format("; {} more pixels sample another wrong face",
+                                               wrong.face.total - en.count)
+                                 : "";
+        lines.push_back({wrong.face.total,
+                         fmt::format("face {} sampled where the spec table selects {} at {} of {} "
+                                     "pixels (first at {},{}: {}){}; ARB_texture_cube_map, "
+                                     "glspec21 3.8.6 table 3.19",
+                                     name(key.first), name(key.second), en.count, n, en.x, en.y,
+                                     en.detail, others)});
+    }
+    if (auto p = wrong.texel.worst()) {
+        const auto& [key, en] = *p;
+        const auto& [face, hint] = key;
+        lines.push_back(
+            {wrong.texel.total,
+             fmt::format("face {} sampled at the wrong texel{} at {} of {} pixels (first at "
+                         "{},{}: {}); s = (sc/|ma| + 1)/2, t = (tc/|ma| + 1)/2 of glspec21 "
+                         "3.8.6 table 3.19, NEAREST texel of 3.8.8",
+                         name(face), hint.empty() ? "" : " (" + hint + ")", wrong.texel.total, n,
+                         en.x, en.y, en.detail)});
+    }
+    if (auto p = wrong.level.worst()) {
+        const auto& [key, en] = *p;
+        lines.push_back(
+            {wrong.level.total,
+             fmt::format("mip level {} sampled where {} selects level {} at {} of {} "
+                         "pixels (first at {},{}); glspec21 3.8.8, 3.8.9",
+                         key.first, levelRule, key.second, wrong.level.total, n, en.x, en.y)});
+    }
+    // One key each (0): the worst entry is the first pixel of its kind.
+    if (auto p = wrong.empty.worst())
+        lines.push_back(
+            {wrong.empty.total, fmt::format("no cube texel at {} of {} pixels the drawing "
+                                            "covers (first at {},{}): texturing acted as "
+                                            "disabled, as for a cube-incomplete texture; "
+                                            "glspec21 3.8.10",
+                                            wrong.empty.total, n, p->second.x, p->second.y)});
+    if (auto p = wrong.invalid.worst())
+        lines.push_back(
+            {wrong.invalid.total,
+             fmt::format("{} of {} pixels hold a color that is no texel "
+                         "of the texture (first at {},{}: RGBA {}); "
+                         "NEAREST returns one texel unchanged, glspec21 "
+                         "3.8.8 and 3.8.13",
+                         wrong.invalid.total, n, p->second.x, p->second.y, p->second.detail)});
+    std::stable_sort(lines.begin(), lines.end(),
+                     [](const Line& a, const Line& b) { return a.count > b.count; });
+    std::vector<std::string> out;
+    for (auto& l : lines) out.push_back(std::move(l.text));
+    return out;
+}
+
 }  // namespace
 
 CubeSampleCheck checkCubeSamples(const core::Image8& actual, const rc::PixelExpectations& expected,
@@ -80,10 +185,7 @@ CubeSampleCheck checkCubeSamples(const core::Image8& actual, const rc::PixelExpe
     c.decodedFaces = core::Image8(w, h, 3, 0);
     c.expectedFaces = core::Image8(w, h, 3, 0);
     c.errorMap = core::Image8(w, h, 3, 0);
-    Tally<std::pair<int, int>> wrongFace;            // (got, table face)
-    Tally<std::tuple<int, std::string>> wrongTexel;  // (face, hint)
-    Tally<std::pair<int, int>> wrongLevel;           // (got, expected)
-    Tally<int> empty, invalid;
+    WrongPixels wrong;
     // One bit per texel id the code can name (face, level, i, j): decodeTexel keeps each field
     // in range.
     constexpr int kIndices = rc::kMaxIndex + 1;
@@ -113,96 +215,14 @@ CubeSampleCheck checkCubeSamples(const core::Image8& actual, const rc::PixelExpe
             if (e.tie) ++c.ties;
             if (!faces || e.group != group) faces = &c.groupFaces[e.group], group = e.group;
             (*faces)[d.kind == rc::Decoded::Texel ? d.id.face : -1]++;
-            const rc::AllowedView allowed = expected.allowed(e);
-            bool bad = true;
-            if (d.kind == rc::Decoded::Background) {
-                empty.add(0, x, y, [] { return std::string(); });
-            } else if (d.kind == rc::Decoded::Invalid) {
-                invalid.add(0, x, y, [&] {
-                    return fmt::format("{},{},{},{}", actual.at(x, y, 0), actual.at(x, y, 1),
-                                       actual.at(x, y, 2), actual.at(x, y, 3));
-                });
-            } else if (d.id.level != e.level) {
-                wrongLevel.add({d.id.level, e.level}, x, y, [] { return std::string(); });
-            } else if (!allowed.allowsFace(d.id.face)) {
-                wrongFace.add({d.id.face, e.tableFace}, x, y, [&] {
-                    const glm::dvec3 r = expected.sample(x, y).direction;
-                    return fmt::format("direction ({:.4f},{:.4f},{:.4f})", r.x, r.y, r.z);
-                });
-            } else if (!allowed.contains(d.id.face, d.id.i, d.id.j)) {
-                const rc::TexelRange* r = nullptr;
-                for (const rc::TexelRange& f : allowed.faces)
-                    if (f.face == d.id.face) r = &f;
-                const std::string hint = orientationHint(*r, d.id.i, d.id.j, expected.size(e));
-                wrongTexel.add({d.id.face, hint}, x, y, [&] {
-                    return fmt::format("texel ({},{}) where i {}, j {} are allowed", d.id.i, d.id.j,
-                                       range(r->iMin, r->iMax), range(r->jMin, r->jMax));
-                });
-            } else {
-                bad = false;
-            }
-            if (bad) {
+            if (tallyWrong(wrong, actual, expected, e, d, x, y)) {
                 ++c.errors;
                 paint(c.errorMap, x, y, {255, 255, 255});
             }
         }
     }
     c.distinctTexels = distinct;
-    const std::size_t n = c.checked;
-    struct Line {
-        std::size_t count;
-        std::string text;
-    };
-    std::vector<Line> lines;
-    if (auto p = wrongFace.worst()) {
-        const auto& [key, en] = *p;
-        std::string others = wrongFace.total > en.count
-                                 ? fmt::format("; {} more pixels sample another wrong face",
-                                               wrongFace.total - en.count)
-                                 : "";
-        lines.push_back({wrongFace.total,
-                         fmt::format("face {} sampled where the spec table selects {} at {} of {} "
-                                     "pixels (first at {},{}: {}){}; ARB_texture_cube_map, "
-                                     "glspec21 3.8.6 table 3.19",
-                                     name(key.first), name(key.second), en.count, n, en.x, en.y,
-                                     en.detail, others)});
-    }
-    if (auto p = wrongTexel.worst()) {
-        const auto& [key, en] = *p;
-        const auto& [face, hint] = key;
-        lines.push_back(
-            {wrongTexel.total,
-             fmt::format("face {} sampled at the wrong texel{} at {} of {} pixels (first at "
-                         "{},{}: {}); s = (sc/|ma| + 1)/2, t = (tc/|ma| + 1)/2 of glspec21 "
-                         "3.8.6 table 3.19, NEAREST texel of 3.8.8",
-                         name(face), hint.empty() ? "" : " (" + hint + ")", wrongTexel.total, n,
-                         en.x, en.y, en.detail)});
-    }
-    if (auto p = wrongLevel.worst()) {
-        const auto& [key, en] = *p;
-        lines.push_back(
-            {wrongLevel.total,
-             fmt::format("mip level {} sampled where {} selects level {} at {} of {} "
-                         "pixels (first at {},{}); glspec21 3.8.8, 3.8.9",
-                         key.first, levelRule, key.second, wrongLevel.total, n, en.x, en.y)});
-    }
-    // One key each (0): the worst entry is the first pixel of its kind.
-    if (auto p = empty.worst())
-        lines.push_back({empty.total, fmt::format("no cube texel at {} of {} pixels the drawing "
-                                                  "covers (first at {},{}): texturing acted as "
-                                                  "disabled, as for a cube-incomplete texture; "
-                                                  "glspec21 3.8.10",
-                                                  empty.total, n, p->second.x, p->second.y)});
-    if (auto p = invalid.worst())
-        lines.push_back({invalid.total, fmt::format("{} of {} pixels hold a color that is no texel "
-                                                    "of the texture (first at {},{}: RGBA {}); "
-                                                    "NEAREST returns one texel unchanged, glspec21 "
-                                                    "3.8.8 and 3.8.13",
-                                                    invalid.total, n, p->second.x, p->second.y,
-                                                    p->second.detail)});
-    std::stable_sort(lines.begin(), lines.end(),
-                     [](const Line& a, const Line& b) { return a.count > b.count; });
-    for (auto& l : lines) c.problems.push_back(std::move(l.text));
+    c.problems = problemLines(wrong, c.checked, levelRule);
     return c;
 }
 
