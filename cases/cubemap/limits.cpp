@@ -115,7 +115,9 @@ Verdict texgenModes(CaseContext& ctx) {
                                     kSource);
             GLint got = 0;
             gl.GetTexGeniv(coord, GL_TEXTURE_GEN_MODE, &got);
-            rules.expectEnum("GetTexGeniv(coord, GL_TEXTURE_GEN_MODE) after TexGeni with " + where,
+            // The query's name in messages stays as it always read.
+            rules.expectEnum(fmt::format("GetTexGeniv after TexGeni({}, TEXTURE_GEN_MODE, {})",
+                                         gl::enumName(coord), gl::enumName(mode)),
                              got, mode, kSource);
         }
         GLASSAY_EXPECT_ERROR_AT(rules, GL_INVALID_ENUM,
