@@ -24,6 +24,18 @@ BandQuality bandQuality(const core::Image8& actual, const core::ImageF& ideal, i
     return q;
 }
 
+double rmsDifference(const core::Image8& a, const core::Image8& b,
+                     const std::vector<RowSpan>& rows) {
+    double se = 0, n = 0;
+    for (const RowSpan& span : rows)
+        for (int y = span.y0; y < span.y1; ++y)
+            for (int x = 0; x < a.width; ++x) {
+                const double d = a.at(x, y, 0) - b.at(x, y, 0);
+                se += d * d, n += 1;
+            }
+    return n ? std::sqrt(se / n) : 0;
+}
+
 double meanTemporalVariance(const core::Image8* frames, int count, int y0, int y1) {
     if (count < 2) return 0;
     double total = 0, n = 0;

@@ -4,8 +4,9 @@ target_sources(glassay_cases PRIVATE
   state.cpp
   textured_bands.cpp
   filter_bounds.cpp
-  baselines.cpp
+  baseline.cpp
   levels.cpp
   quality.cpp
-  quality_verdict.cpp
-  filter_comparison.cpp)
+  quality_sharpness.cpp
+  quality_motion.cpp
+  quality_verdict.cpp)

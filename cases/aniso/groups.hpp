@@ -1,13 +1,13 @@
 #pragma once
-// The aniso groups after limits, in cases/aniso/<group>.cpp; register.cpp adds them in order.
+// The aniso groups, each in cases/aniso/<group>.cpp; register.cpp adds them in report order.
 #include "harness/registry.hpp"
 
-namespace glassay::cases {
+namespace glassay::cases::aniso {
 
-void addAnisoState(Registry& r);
-void addAnisoBaselines(Registry& r);
-void addAnisoLevels(Registry& r);
-void addAnisoQuality(Registry& r);
-void addAnisoFilterComparison(Registry& r);
+void addLimits(Registry& r);
+void addState(Registry& r);
+void addBaseline(Registry& r);
+void addLevels(Registry& r);
+void addQuality(Registry& r);
 
-}  // namespace glassay::cases
+}  // namespace glassay::cases::aniso

@@ -6,6 +6,7 @@
 // read carry blue, so any weight given to one shows as blue in that pixel.
 #include <algorithm>
 #include <set>
+#include <string>
 
 #include <fmt/format.h>
 
@@ -14,11 +15,9 @@
 #include "cases/aniso/requirements.hpp"
 #include "cases/aniso/textured_bands.hpp"
 
-namespace glassay::cases {
+namespace glassay::cases::aniso {
 
 namespace {
-
-using namespace aniso;
 
 constexpr const char* kLevelSource = "EXT_texture_filter_anisotropic 3.8.5 (levels it may access)";
 constexpr int kTextureSize = 64;
@@ -156,11 +155,7 @@ Verdict explicitOne(CaseContext& ctx, ref::MinFilter filter) {
     const auto bands = layoutBands(kFootprints, w, h);
     auto render = [&](bool setExplicitly) {
         auto t = ctx.phase(Phase::Render);
-        gl::Texture tex = uploadMipChain(gl, chain);
-        gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER,
-                         static_cast<GLint>(glMinFilter(filter)));
-        gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER,
-                         static_cast<GLint>(glMagFilter(filter)));
+        gl::Texture tex = uploadFilteredMipChain(gl, chain, filter);
         if (setExplicitly) {
             gl.TexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY,
                              std::min(4.0f, anisotropyToUse(gl)));
@@ -191,41 +186,66 @@ Verdict explicitOne(CaseContext& ctx, ref::MinFilter filter) {
     return v;
 }
 
-}  // namespace
+// One check of the levels a filter reads: that only BASE_LEVEL .. MAX_LEVEL are (levelRange), or
+// that anisotropy set back to 1.0 is the isotropic filter (explicitOne, base and max unused).
+struct LevelsCase {
+    enum class Check { ReadsOnlyAllowedLevels, ExplicitOneIsIsotropic } check;
+    LevelRun run;
 
-void addAnisoLevels(Registry& r) {
-    const struct {
-        const char* id;
-        const char* description;
-        LevelRun run;
-    } runs[] = {
-        {"aniso.levels.trilinear_base_to_max",
-         "Anisotropic LINEAR_MIPMAP_LINEAR reads only levels BASE_LEVEL 1 .. MAX_LEVEL 3",
-         {ref::MinFilter::LinearMipmapLinear, 1, 3}},
-        {"aniso.levels.nearest_level_base_to_max",
-         "Anisotropic LINEAR_MIPMAP_NEAREST reads only levels BASE_LEVEL 2 .. MAX_LEVEL 4",
-         {ref::MinFilter::LinearMipmapNearest, 2, 4}},
-        {"aniso.levels.linear_reads_base_only",
-         "Anisotropic LINEAR (no mipmapping) reads only level 0",
-         {ref::MinFilter::Linear, 0, 1000}},
-        {"aniso.levels.nearest_reads_base_only",
-         "Anisotropic NEAREST (no mipmapping) reads only BASE_LEVEL 1",
-         {ref::MinFilter::Nearest, 1, 1000}},
-    };
-    for (const auto& run : runs) {
-        const LevelRun lr = run.run;
-        r.add({run.id, run.description, kAnyAniso},
-              [lr](CaseContext& ctx) { return levelRange(ctx, lr); });
+    // The filter as the ids name it.
+    std::string filterName() const {
+        switch (run.filter) {
+            case ref::MinFilter::Nearest:
+                return "nearest";
+            case ref::MinFilter::Linear:
+                return "linear";
+            case ref::MinFilter::LinearMipmapNearest:
+                return "nearest_level";
+            case ref::MinFilter::LinearMipmapLinear:
+                return "trilinear";
+        }
+        return "?";
     }
-    r.add({"aniso.levels.explicit_one_is_isotropic_trilinear",
-           "LINEAR_MIPMAP_LINEAR with TEXTURE_MAX_ANISOTROPY set to 1.0 is bit-identical to it "
-           "never set",
-           kAnyAniso},
-          [](CaseContext& ctx) { return explicitOne(ctx, ref::MinFilter::LinearMipmapLinear); });
-    r.add({"aniso.levels.explicit_one_is_isotropic_linear",
-           "LINEAR with TEXTURE_MAX_ANISOTROPY set to 1.0 is bit-identical to it never set",
-           kAnyAniso},
-          [](CaseContext& ctx) { return explicitOne(ctx, ref::MinFilter::Linear); });
+    std::string id() const {
+        if (check == Check::ExplicitOneIsIsotropic)
+            return "aniso.levels.explicit_one_is_isotropic_" + filterName();
+        return fmt::format("aniso.levels.{}_{}", filterName(),
+                           ref::mipmaps(run.filter) ? "base_to_max" : "reads_base_only");
+    }
+    std::string description() const {
+        const char* name = ref::minFilterName(run.filter);
+        if (check == Check::ExplicitOneIsIsotropic)
+            return fmt::format(
+                "{} with TEXTURE_MAX_ANISOTROPY set to 1.0 is bit-identical to it never set", name);
+        if (ref::mipmaps(run.filter))
+            return fmt::format("Anisotropic {} reads only levels BASE_LEVEL {} .. MAX_LEVEL {}",
+                               name, run.base, run.max);
+        return fmt::format(
+            "Anisotropic {} (no mipmapping) reads only {}", name,
+            run.base == 0 ? std::string("level 0") : fmt::format("BASE_LEVEL {}", run.base));
+    }
+    Requirements requirements() const { return kAnyAniso; }
+};
+
+using Check = LevelsCase::Check;
+constexpr LevelsCase kLevels[] = {
+    {Check::ReadsOnlyAllowedLevels, {ref::MinFilter::LinearMipmapLinear, 1, 3}},
+    {Check::ReadsOnlyAllowedLevels, {ref::MinFilter::LinearMipmapNearest, 2, 4}},
+    {Check::ReadsOnlyAllowedLevels, {ref::MinFilter::Linear, 0, 1000}},
+    {Check::ReadsOnlyAllowedLevels, {ref::MinFilter::Nearest, 1, 1000}},
+    {Check::ExplicitOneIsIsotropic, {ref::MinFilter::LinearMipmapLinear, 0, 0}},
+    {Check::ExplicitOneIsIsotropic, {ref::MinFilter::Linear, 0, 0}},
+};
+
+Verdict checkLevels(CaseContext& ctx, const LevelsCase& c) {
+    return c.check == Check::ExplicitOneIsIsotropic ? explicitOne(ctx, c.run.filter)
+                                                    : levelRange(ctx, c.run);
 }
 
-}  // namespace glassay::cases
+}  // namespace
+
+void addLevels(Registry& r) {
+    addRows(r, kLevels, checkLevels);
+}
+
+}  // namespace glassay::cases::aniso

@@ -1,24 +1,20 @@
 // The limits and queries anisotropic filtering depends on (EXT_texture_filter_anisotropic,
 // ARB_texture_filter_anisotropic / GL 4.6).
 #include <algorithm>
+#include <string>
 
 #include <fmt/format.h>
 
-#include "cases/all_cases.hpp"
+#include "cases/aniso/groups.hpp"
+#include "cases/aniso/requirements.hpp"
 #include "cases/common/rules.hpp"
 #include "harness/gl/objects.hpp"
 #include "reference/spec_minimums.hpp"
 
-namespace glassay::cases {
+namespace glassay::cases::aniso {
 
 namespace {
 
-const std::vector<Requirement> kExt = {{{1, 0}, {"GL_EXT_texture_filter_anisotropic"}}};
-const std::vector<Requirement> kArb = {{{4, 6}, {}},
-                                       {{1, 0}, {"GL_ARB_texture_filter_anisotropic"}}};
-const std::vector<Requirement> kAny = {{{4, 6}, {}},
-                                       {{1, 0}, {"GL_ARB_texture_filter_anisotropic"}},
-                                       {{1, 0}, {"GL_EXT_texture_filter_anisotropic"}}};
 constexpr const char* kStateSource = "EXT_texture_filter_anisotropic 3.8.5 and New State";
 
 float maxAnisotropy(const gl::Api& gl) {
@@ -43,8 +39,8 @@ Verdict initialValue(CaseContext& ctx) {
     gl.BindTexture(GL_TEXTURE_2D, tex.id());
     Rules rules(gl);
     GLfloat v = -1;
-    gl.GetTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY, &v);
-    rules.expectNoError("GetTexParameterfv(TEXTURE_MAX_ANISOTROPY)", kStateSource);
+    GLASSAY_EXPECT_NO_ERROR(
+        rules, gl.GetTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY, &v), kStateSource);
     rules.expectFloat("GetTexParameterfv(TEXTURE_MAX_ANISOTROPY) of a new texture", v,
                       reference::kInitialMaxAnisotropy, kStateSource);
     Verdict verdict = rules.verdict("a new texture's TEXTURE_MAX_ANISOTROPY is 1.0");
@@ -60,9 +56,9 @@ Verdict parameterRoundTrip(CaseContext& ctx) {
     gl.BindTexture(GL_TEXTURE_2D, tex.id());
     Rules rules(gl);
     const float wanted = std::max(1.0f, std::min(4.0f, maxAnisotropy(gl)));
-    gl.TexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY, wanted);
-    rules.expectNoError(fmt::format("TexParameterf(TEXTURE_MAX_ANISOTROPY, {})", wanted),
-                        kStateSource);
+    GLASSAY_EXPECT_ERROR_AT(rules, GL_NO_ERROR,
+                            gl.TexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY, wanted),
+                            fmt::format("wanted = {}", wanted), kStateSource);
     GLfloat got = 0;
     gl.GetTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY, &got);
     rules.expectFloat("GetTexParameterfv(TEXTURE_MAX_ANISOTROPY)", got, wanted, kStateSource);
@@ -75,9 +71,9 @@ Verdict belowOneIsInvalid(CaseContext& ctx) {
     gl::Texture tex(gl);
     gl.BindTexture(GL_TEXTURE_2D, tex.id());
     Rules rules(gl);
-    gl.TexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY, 0.5f);
-    rules.expectError(GL_INVALID_VALUE, "TexParameterf(TEXTURE_MAX_ANISOTROPY, 0.5)",
-                      "EXT_texture_filter_anisotropic, Errors");
+    GLASSAY_EXPECT_ERROR(rules, GL_INVALID_VALUE,
+                         gl.TexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY, 0.5f),
+                         "EXT_texture_filter_anisotropic, Errors");
     GLfloat got = 0;
     gl.GetTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY, &got);
     rules.expectFloat("GetTexParameterfv(TEXTURE_MAX_ANISOTROPY) after the rejected 0.5", got,
@@ -86,26 +82,37 @@ Verdict belowOneIsInvalid(CaseContext& ctx) {
     return rules.verdict("TEXTURE_MAX_ANISOTROPY 0.5 is rejected with INVALID_VALUE");
 }
 
+// One limit or query, checked by `check` where `needs` holds.
+struct LimitsCase {
+    const char* variant;
+    const char* summary;
+    const Requirements* needs;
+    Verdict (*check)(CaseContext&);
+
+    std::string id() const { return fmt::format("aniso.limits.{}", variant); }
+    std::string description() const { return summary; }
+    Requirements requirements() const { return *needs; }
+};
+
+const LimitsCase kLimits[] = {
+    {"max_anisotropy_ext",
+     "MAX_TEXTURE_MAX_ANISOTROPY_EXT is at least 2.0 under EXT_texture_filter_anisotropic",
+     &kExtAniso, maxUnderExt},
+    {"max_anisotropy_arb",
+     "MAX_TEXTURE_MAX_ANISOTROPY is at least 16.0 under ARB_texture_filter_anisotropic / GL 4.6",
+     &kArbAniso, maxUnderArb},
+    {"initial_value", "A new texture's TEXTURE_MAX_ANISOTROPY is 1.0", &kAnyAniso, initialValue},
+    {"parameter_round_trip", "TEXTURE_MAX_ANISOTROPY set with TexParameterf reads back unchanged",
+     &kAnyAniso, parameterRoundTrip},
+    {"below_one_is_invalid",
+     "TEXTURE_MAX_ANISOTROPY below 1.0 gives INVALID_VALUE and changes nothing", &kAnyAniso,
+     belowOneIsInvalid},
+};
+
 }  // namespace
 
-void addAnisoLimits(Registry& r) {
-    r.add({"aniso.limits.max_anisotropy_ext",
-           "MAX_TEXTURE_MAX_ANISOTROPY_EXT is at least 2.0 under EXT_texture_filter_anisotropic",
-           kExt},
-          maxUnderExt);
-    r.add({"aniso.limits.max_anisotropy_arb",
-           "MAX_TEXTURE_MAX_ANISOTROPY is at least 16.0 under ARB_texture_filter_anisotropic / "
-           "GL 4.6",
-           kArb},
-          maxUnderArb);
-    r.add({"aniso.limits.initial_value", "A new texture's TEXTURE_MAX_ANISOTROPY is 1.0", kAny},
-          initialValue);
-    r.add({"aniso.limits.parameter_round_trip",
-           "TEXTURE_MAX_ANISOTROPY set with TexParameterf reads back unchanged", kAny},
-          parameterRoundTrip);
-    r.add({"aniso.limits.below_one_is_invalid",
-           "TEXTURE_MAX_ANISOTROPY below 1.0 gives INVALID_VALUE and changes nothing", kAny},
-          belowOneIsInvalid);
+void addLimits(Registry& r) {
+    addRows(r, kLimits, [](CaseContext& ctx, const LimitsCase& c) { return c.check(ctx); });
 }
 
-}  // namespace glassay::cases
+}  // namespace glassay::cases::aniso

@@ -1,6 +1,7 @@
 #pragma once
-// The verdict of the aniso quality cases when a bar is missed: the filtering scheme is
-// implementation-defined (EXT_texture_filter_anisotropic 3.8.5), so a miss warns, never fails.
+// What the two aniso quality cases share: the verdict when a bar is missed (the filtering scheme
+// is implementation-defined, EXT_texture_filter_anisotropic 3.8.5, so a miss warns, never fails)
+// and the cost of a draw, which both report.
 #include <string>
 #include <string_view>
 #include <vector>
@@ -13,5 +14,19 @@ namespace glassay::cases::aniso {
 // miss on its own line, then `details`.
 void warnQualityMissed(Verdict& v, std::string_view where, const std::vector<std::string>& missed,
                        const std::string& details);
+
+// Runs `draw` in a Render phase of its own and returns that phase's milliseconds: the phase ends
+// with glFinish, so the draw's GL work is in them. Opened inside another phase, the time of that
+// one is charged to it before `draw` starts.
+template <typename Draw>
+double renderMs(CaseContext& ctx, Draw&& draw) {
+    double before = 0;
+    {
+        auto t = ctx.phase(Phase::Render);
+        before = ctx.timing().render_s;
+        draw();
+    }
+    return (ctx.timing().render_s - before) * 1000.0;
+}
 
 }  // namespace glassay::cases::aniso

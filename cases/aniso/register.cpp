@@ -1,21 +1,14 @@
 #include "cases/all_cases.hpp"
 #include "cases/aniso/groups.hpp"
 
-namespace glassay::cases {
-
-void addAnisoLimits(Registry& r);  // cases/aniso/limits.cpp
-
-namespace aniso {
+namespace glassay::cases::aniso {
 
 void addAll(Registry& r) {
-    addAnisoLimits(r);
-    addAnisoState(r);
-    addAnisoBaselines(r);
-    addAnisoLevels(r);
-    addAnisoQuality(r);
-    addAnisoFilterComparison(r);
+    addLimits(r);
+    addState(r);
+    addBaseline(r);
+    addLevels(r);
+    addQuality(r);
 }
 
-}  // namespace aniso
-
-}  // namespace glassay::cases
+}  // namespace glassay::cases::aniso

@@ -1,25 +1,24 @@
 #pragma once
-// What the aniso cases need from the GL.
-#include <vector>
-
-#include "harness/case.hpp"
+// What the aniso cases need from the GL. Skip messages name the alternatives in this order.
+#include "harness/requirements.hpp"
 
 namespace glassay::cases::aniso {
 
-// Either extension, or GL 4.6 where the ARB one is core.
-inline const std::vector<Requirement> kAnyAniso = {{{4, 6}, {}},
-                                                   {{1, 0}, {"GL_ARB_texture_filter_anisotropic"}},
-                                                   {{1, 0}, {"GL_EXT_texture_filter_anisotropic"}}};
+// The ARB extension, or GL 4.6 where it is core.
+inline const Requirements kArbAniso =
+    anyOf(glVersion(4, 6), extension("GL_ARB_texture_filter_anisotropic"));
+inline const Requirements kExtAniso = extension("GL_EXT_texture_filter_anisotropic");
 
-// Anisotropy and sampler objects (GL 3.3 or ARB_sampler_objects).
-inline const std::vector<Requirement> kAnisoWithSamplers = {
-    {{4, 6}, {}},
-    {{3, 3}, {"GL_ARB_texture_filter_anisotropic"}},
-    {{3, 3}, {"GL_EXT_texture_filter_anisotropic"}},
-    {{1, 0}, {"GL_ARB_sampler_objects", "GL_ARB_texture_filter_anisotropic"}},
-    {{1, 0}, {"GL_ARB_sampler_objects", "GL_EXT_texture_filter_anisotropic"}}};
+// Either extension, or GL 4.6.
+inline const Requirements kAnyAniso = anyOf(kArbAniso, kExtAniso);
+
+// Anisotropy on sampler objects: GL 4.6, or sampler objects (GL 3.3 or ARB_sampler_objects) with
+// either extension.
+inline const Requirements kAnisoWithSamplers =
+    anyOf(glVersion(4, 6), allOf(anyOf(glVersion(3, 3), extension("GL_ARB_sampler_objects")),
+                                 anyOf(extension("GL_ARB_texture_filter_anisotropic"), kExtAniso)));
 
 // Mipmapped 2D textures with BASE_LEVEL / MAX_LEVEL (GL 1.2) and REPLACE: the baselines.
-inline const std::vector<Requirement> kGl12 = {{{1, 2}, {}}};
+inline const Requirements kGl12 = glVersion(1, 2);
 
 }  // namespace glassay::cases::aniso

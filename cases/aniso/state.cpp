@@ -5,16 +5,17 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <string>
 
 #include <fmt/format.h>
 
-#include "cases/all_cases.hpp"
+#include "cases/aniso/groups.hpp"
 #include "cases/aniso/requirements.hpp"
 #include "cases/common/rules.hpp"
 #include "harness/gl/objects.hpp"
 #include "reference/spec_minimums.hpp"
 
-namespace glassay::cases {
+namespace glassay::cases::aniso {
 
 namespace {
 
@@ -29,6 +30,7 @@ constexpr const char* kConversionSource =
 // The texture-object or sampler-object form of the same eight calls.
 struct ParameterPath {
     const char* object;  // "Tex" or "Sampler", for messages
+    std::string where;   // which entry points the setters call, for the messages of the rules
     const char* source;
     std::function<void(GLfloat)> setf;
     std::function<void(GLint)> seti;
@@ -41,6 +43,7 @@ struct ParameterPath {
 ParameterPath texturePath(const gl::Api& gl) {
     constexpr GLenum t = GL_TEXTURE_2D, p = GL_TEXTURE_MAX_ANISOTROPY;
     return {"Tex",
+            "path = TexParameter{f,i,fv,iv}",
             kTextureSource,
             [&gl](GLfloat v) { gl.TexParameterf(t, p, v); },
             [&gl](GLint v) { gl.TexParameteri(t, p, v); },
@@ -61,6 +64,7 @@ ParameterPath texturePath(const gl::Api& gl) {
 ParameterPath samplerPath(const gl::Api& gl, GLuint s) {
     constexpr GLenum p = GL_TEXTURE_MAX_ANISOTROPY;
     return {"Sampler",
+            "path = SamplerParameter{f,i,fv,iv}",
             kSamplerSource,
             [&gl, s](GLfloat v) { gl.SamplerParameterf(s, p, v); },
             [&gl, s](GLint v) { gl.SamplerParameteri(s, p, v); },
@@ -84,55 +88,48 @@ float maxAnisotropy(const gl::Api& gl) {
     return v;
 }
 
-void expectBoth(Rules& rules, const ParameterPath& p, const std::string& after, float wanted) {
+void expectBoth(Rules& rules, const ParameterPath& path, const std::string& after, float wanted) {
     rules.expectFloat(
-        fmt::format("Get{}Parameterfv(TEXTURE_MAX_ANISOTROPY) after {}", p.object, after), p.getf(),
-        wanted, p.source);
+        fmt::format("Get{}Parameterfv(TEXTURE_MAX_ANISOTROPY) after {}", path.object, after),
+        path.getf(), wanted, path.source);
     rules.expectInt(
-        fmt::format("Get{}Parameteriv(TEXTURE_MAX_ANISOTROPY) after {}", p.object, after), p.geti(),
-        static_cast<GLint>(std::lround(wanted)), kConversionSource);
+        fmt::format("Get{}Parameteriv(TEXTURE_MAX_ANISOTROPY) after {}", path.object, after),
+        path.geti(), static_cast<GLint>(std::lround(wanted)), kConversionSource);
 }
 
 // Each entry point in turn changes the value; every value is at most 2.0, the least maximum any
 // implementation has, so none may be clamped. Above the maximum, the stored value may be the one
 // set or the maximum ("implementations are free to clamp", Overview): reported, not judged.
-Verdict roundTrip(const gl::Api& gl, const ParameterPath& p) {
+Verdict roundTrip(const gl::Api& gl, const ParameterPath& path) {
     Rules rules(gl);
-    rules.expectFloat(fmt::format("Get{}Parameterfv(TEXTURE_MAX_ANISOTROPY) initially", p.object),
-                      p.getf(), reference::kInitialMaxAnisotropy, p.source);
-    p.setf(1.75f);
-    rules.expectNoError(fmt::format("{}Parameterf(TEXTURE_MAX_ANISOTROPY, 1.75)", p.object),
-                        p.source);
-    expectBoth(rules, p, fmt::format("{}Parameterf(1.75)", p.object), 1.75f);
-    p.seti(2);
-    rules.expectNoError(fmt::format("{}Parameteri(TEXTURE_MAX_ANISOTROPY, 2)", p.object), p.source);
-    expectBoth(rules, p, fmt::format("{}Parameteri(2)", p.object), 2.0f);
-    p.setfv(1.25f);
-    rules.expectNoError(fmt::format("{}Parameterfv(TEXTURE_MAX_ANISOTROPY, {{1.25}})", p.object),
-                        p.source);
-    expectBoth(rules, p, fmt::format("{}Parameterfv({{1.25}})", p.object), 1.25f);
-    p.setiv(2);
-    rules.expectNoError(fmt::format("{}Parameteriv(TEXTURE_MAX_ANISOTROPY, {{2}})", p.object),
-                        p.source);
-    expectBoth(rules, p, fmt::format("{}Parameteriv({{2}})", p.object), 2.0f);
+    rules.expectFloat(
+        fmt::format("Get{}Parameterfv(TEXTURE_MAX_ANISOTROPY) initially", path.object), path.getf(),
+        reference::kInitialMaxAnisotropy, path.source);
+    GLASSAY_EXPECT_ERROR_AT(rules, GL_NO_ERROR, path.setf(1.75f), path.where, path.source);
+    expectBoth(rules, path, fmt::format("{}Parameterf(1.75)", path.object), 1.75f);
+    GLASSAY_EXPECT_ERROR_AT(rules, GL_NO_ERROR, path.seti(2), path.where, path.source);
+    expectBoth(rules, path, fmt::format("{}Parameteri(2)", path.object), 2.0f);
+    GLASSAY_EXPECT_ERROR_AT(rules, GL_NO_ERROR, path.setfv(1.25f), path.where, path.source);
+    expectBoth(rules, path, fmt::format("{}Parameterfv({{1.25}})", path.object), 1.25f);
+    GLASSAY_EXPECT_ERROR_AT(rules, GL_NO_ERROR, path.setiv(2), path.where, path.source);
+    expectBoth(rules, path, fmt::format("{}Parameteriv({{2}})", path.object), 2.0f);
 
     const float max = maxAnisotropy(gl);
     const float above = max + 3.5f;
-    p.setf(above);
-    rules.expectNoError(fmt::format("{}Parameterf(TEXTURE_MAX_ANISOTROPY, {}) above the maximum {}",
-                                    p.object, above, max),
-                        p.source);
-    const float stored = p.getf();
+    GLASSAY_EXPECT_ERROR_AT(
+        rules, GL_NO_ERROR, path.setf(above),
+        fmt::format("above = {} (the maximum {} + 3.5), {}", above, max, path.where), path.source);
+    const float stored = path.getf();
     rules.expectTrue(
         stored == above || stored == max,
         fmt::format("Get{}Parameterfv(TEXTURE_MAX_ANISOTROPY) after setting {} above "
                     "the maximum {} returned {}, neither the value set nor the maximum",
-                    p.object, above, max, stored),
-        p.source);
+                    path.object, above, max, stored),
+        path.source);
     Verdict v = rules.verdict(fmt::format(
         "{}Parameter{{f,i,fv,iv}} set TEXTURE_MAX_ANISOTROPY and Get{}Parameter{{fv,iv}} read "
         "it back",
-        p.object, p.object));
+        path.object, path.object));
     v.info["value above the maximum"] =
         stored == above ? "stored as set (clamped when filtering)" : "clamped to the maximum";
     v.metrics["max_texture_max_anisotropy"] = max;
@@ -140,85 +137,79 @@ Verdict roundTrip(const gl::Api& gl, const ParameterPath& p) {
 }
 
 // Every entry point rejects a value below 1.0 and leaves the value set before (2.0) alone.
-Verdict belowOne(const gl::Api& gl, const ParameterPath& p) {
+Verdict belowOne(const gl::Api& gl, const ParameterPath& path) {
     Rules rules(gl);
-    p.seti(2);
-    rules.expectNoError(fmt::format("{}Parameteri(TEXTURE_MAX_ANISOTROPY, 2)", p.object), p.source);
-    struct Attempt {
-        std::string call;
-        std::function<void()> run;
+    GLASSAY_EXPECT_ERROR_AT(rules, GL_NO_ERROR, path.seti(2), path.where, path.source);
+    const auto keptAfter = [&](const std::string& rejected) {
+        rules.expectFloat(
+            fmt::format("Get{}Parameterfv(TEXTURE_MAX_ANISOTROPY) after the rejected {}{}",
+                        path.object, path.object, rejected),
+            path.getf(), 2.0f, "glspec21 2.5: a command that generates an error has no effect");
     };
-    const Attempt attempts[] = {
-        {fmt::format("{}Parameterf(TEXTURE_MAX_ANISOTROPY, 0.5)", p.object), [&] { p.setf(0.5f); }},
-        {fmt::format("{}Parameterf(TEXTURE_MAX_ANISOTROPY, 0.999)", p.object),
-         [&] { p.setf(0.999f); }},
-        {fmt::format("{}Parameteri(TEXTURE_MAX_ANISOTROPY, 0)", p.object), [&] { p.seti(0); }},
-        {fmt::format("{}Parameterfv(TEXTURE_MAX_ANISOTROPY, {{-1.0}})", p.object),
-         [&] { p.setfv(-1.0f); }},
-        {fmt::format("{}Parameteriv(TEXTURE_MAX_ANISOTROPY, {{-3}})", p.object),
-         [&] { p.setiv(-3); }},
-    };
-    for (const Attempt& a : attempts) {
-        a.run();
-        rules.expectError(GL_INVALID_VALUE, a.call, kErrorSource);
-        rules.expectFloat(fmt::format("Get{}Parameterfv(TEXTURE_MAX_ANISOTROPY) after the "
-                                      "rejected {}",
-                                      p.object, a.call),
-                          p.getf(), 2.0f,
-                          "glspec21 2.5: a command that generates an error has no effect");
+    for (const float v : {0.5f, 0.999f}) {
+        GLASSAY_EXPECT_ERROR_AT(rules, GL_INVALID_VALUE, path.setf(v),
+                                fmt::format("v = {}, {}", v, path.where), kErrorSource);
+        keptAfter(fmt::format("Parameterf({})", v));
     }
+    GLASSAY_EXPECT_ERROR_AT(rules, GL_INVALID_VALUE, path.seti(0), path.where, kErrorSource);
+    keptAfter("Parameteri(0)");
+    GLASSAY_EXPECT_ERROR_AT(rules, GL_INVALID_VALUE, path.setfv(-1.0f), path.where, kErrorSource);
+    keptAfter("Parameterfv({-1.0})");
+    GLASSAY_EXPECT_ERROR_AT(rules, GL_INVALID_VALUE, path.setiv(-3), path.where, kErrorSource);
+    keptAfter("Parameteriv({-3})");
     return rules.verdict(fmt::format(
         "{}Parameter{{f,i,fv,iv}} reject TEXTURE_MAX_ANISOTROPY below 1.0 with INVALID_VALUE and "
         "keep the value",
-        p.object));
+        path.object));
 }
 
-Verdict textureRoundTrip(CaseContext& ctx) {
+// One check on the parameter of one kind of object.
+struct StateCase {
+    enum class Check { RoundTrip, BelowOne } check;
+    enum class Object { Texture, Sampler } object;
+
+    bool onSampler() const { return object == Object::Sampler; }
+    const char* entryPoint() const { return onSampler() ? "Sampler" : "Tex"; }
+    std::string id() const {
+        return fmt::format("aniso.state.{}_{}", onSampler() ? "sampler" : "texture",
+                           check == Check::RoundTrip ? "round_trip" : "below_one");
+    }
+    std::string description() const {
+        if (check == Check::BelowOne)
+            return fmt::format(
+                "{}Parameter{{f,i,fv,iv}}(TEXTURE_MAX_ANISOTROPY) below 1.0 give INVALID_VALUE and "
+                "change nothing",
+                entryPoint());
+        return fmt::format(
+            "{0}Parameter{{f,i,fv,iv}}(TEXTURE_MAX_ANISOTROPY) read back through "
+            "Get{0}Parameter{{fv,iv}}{1}",
+            entryPoint(), onSampler() ? "; a new sampler's value is 1.0" : "");
+    }
+    Requirements requirements() const { return onSampler() ? kAnisoWithSamplers : kAnyAniso; }
+};
+
+using Check = StateCase::Check;
+using Object = StateCase::Object;
+constexpr StateCase kState[] = {{Check::RoundTrip, Object::Texture},
+                                {Check::RoundTrip, Object::Sampler},
+                                {Check::BelowOne, Object::Texture},
+                                {Check::BelowOne, Object::Sampler}};
+
+Verdict checkState(CaseContext& ctx, const StateCase& c) {
+    const auto check = c.check == Check::RoundTrip ? roundTrip : belowOne;
+    if (c.onSampler()) {
+        gl::Sampler s(ctx.gl);
+        return check(ctx.gl, samplerPath(ctx.gl, s.id()));
+    }
     gl::Texture tex(ctx.gl);
     ctx.gl.BindTexture(GL_TEXTURE_2D, tex.id());
-    return roundTrip(ctx.gl, texturePath(ctx.gl));
-}
-
-Verdict samplerRoundTrip(CaseContext& ctx) {
-    gl::Sampler s(ctx.gl);
-    return roundTrip(ctx.gl, samplerPath(ctx.gl, s.id()));
-}
-
-Verdict textureBelowOne(CaseContext& ctx) {
-    gl::Texture tex(ctx.gl);
-    ctx.gl.BindTexture(GL_TEXTURE_2D, tex.id());
-    return belowOne(ctx.gl, texturePath(ctx.gl));
-}
-
-Verdict samplerBelowOne(CaseContext& ctx) {
-    gl::Sampler s(ctx.gl);
-    return belowOne(ctx.gl, samplerPath(ctx.gl, s.id()));
+    return check(ctx.gl, texturePath(ctx.gl));
 }
 
 }  // namespace
 
-void addAnisoState(Registry& r) {
-    using namespace aniso;
-    r.add({"aniso.state.texture_round_trip",
-           "TexParameter{f,i,fv,iv}(TEXTURE_MAX_ANISOTROPY) read back through "
-           "GetTexParameter{fv,iv}",
-           kAnyAniso},
-          textureRoundTrip);
-    r.add({"aniso.state.sampler_round_trip",
-           "SamplerParameter{f,i,fv,iv}(TEXTURE_MAX_ANISOTROPY) read back through "
-           "GetSamplerParameter{fv,iv}; a new sampler's value is 1.0",
-           kAnisoWithSamplers},
-          samplerRoundTrip);
-    r.add({"aniso.state.texture_below_one",
-           "TexParameter{f,i,fv,iv}(TEXTURE_MAX_ANISOTROPY) below 1.0 give INVALID_VALUE and "
-           "change nothing",
-           kAnyAniso},
-          textureBelowOne);
-    r.add({"aniso.state.sampler_below_one",
-           "SamplerParameter{f,i,fv,iv}(TEXTURE_MAX_ANISOTROPY) below 1.0 give INVALID_VALUE and "
-           "change nothing",
-           kAnisoWithSamplers},
-          samplerBelowOne);
+void addState(Registry& r) {
+    addRows(r, kState, checkState);
 }
 
-}  // namespace glassay::cases
+}  // namespace glassay::cases::aniso

@@ -24,9 +24,21 @@ std::vector<Band> layoutBands(const std::vector<Footprint>& footprints, int widt
 }
 
 const Band* judgedBand(const std::vector<Band>& bands, int y) {
-    for (const Band& b : bands)
-        if (y >= b.y0 + 2 && y < b.y1 - 2) return &b;
+    for (const Band& b : bands) {
+        const analysis::aniso::RowSpan rows = judgedRows(b);
+        if (y >= rows.y0 && y < rows.y1) return &b;
+    }
     return nullptr;
+}
+
+analysis::aniso::RowSpan judgedRows(const Band& b) {
+    return {b.y0 + 2, b.y1 - 2};
+}
+
+std::vector<analysis::aniso::RowSpan> judgedRows(const std::vector<Band>& bands) {
+    std::vector<analysis::aniso::RowSpan> rows;
+    for (const Band& b : bands) rows.push_back(judgedRows(b));
+    return rows;
 }
 
 gl::Texture uploadMipChain(const gl::Api& gl, const ref::MipChain& chain) {
@@ -40,6 +52,14 @@ gl::Texture uploadMipChain(const gl::Api& gl, const ref::MipChain& chain) {
     }
     gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
     gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    return tex;
+}
+
+gl::Texture uploadFilteredMipChain(const gl::Api& gl, const ref::MipChain& chain,
+                                   ref::MinFilter filter) {
+    gl::Texture tex = uploadMipChain(gl, chain);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, static_cast<GLint>(glMinFilter(filter)));
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, static_cast<GLint>(glMagFilter(filter)));
     return tex;
 }
 

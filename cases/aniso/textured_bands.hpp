@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/aniso/band_quality.hpp"
 #include "core/image.hpp"
 #include "harness/gl/api.hpp"
 #include "harness/gl/objects.hpp"
@@ -36,8 +37,16 @@ std::vector<Band> layoutBands(const std::vector<Footprint>& footprints, int widt
 // (rows whose 2x2 quad may reach into the neighbouring band are not judged).
 const Band* judgedBand(const std::vector<Band>& bands, int y);
 
+// The rows judgedBand judges: of one band, and of each band in turn.
+analysis::aniso::RowSpan judgedRows(const Band& b);
+std::vector<analysis::aniso::RowSpan> judgedRows(const std::vector<Band>& bands);
+
 // Uploads every level of the chain to a new TEXTURE_2D, REPEAT in s and t.
 gl::Texture uploadMipChain(const gl::Api& gl, const ref::MipChain& chain);
+
+// uploadMipChain, filtered by `filter` in minification and glMagFilter(filter) in magnification.
+gl::Texture uploadFilteredMipChain(const gl::Api& gl, const ref::MipChain& chain,
+                                   ref::MinFilter filter);
 
 // Window coordinates in pixels through an orthographic projection (identity modelview), and
 // TEXTURE_2D enabled under REPLACE, so a fragment's color is its filtered texel unchanged.

@@ -3,6 +3,9 @@
 // definition in glspec21 3.8.8 and 3.8.9, within the freedom the spec gives the level of detail.
 // The texture's levels hold unrelated random texels, so a wrong level, a wrong pair of levels or
 // a nearest-level pick in place of the blend moves a pixel by tens of units.
+#include <cctype>
+#include <string>
+
 #include <fmt/format.h>
 
 #include "analysis/compare.hpp"
@@ -10,11 +13,9 @@
 #include "cases/aniso/groups.hpp"
 #include "cases/aniso/requirements.hpp"
 
-namespace glassay::cases {
+namespace glassay::cases::aniso {
 
 namespace {
-
-using namespace aniso;
 
 constexpr int kTextureSize = 64;
 
@@ -45,11 +46,7 @@ Verdict baseline(CaseContext& ctx, ref::MinFilter filter, const std::vector<Foot
     sampling.minFilter = filter;
     {
         auto t = ctx.phase(Phase::Setup);
-        gl::Texture tex = uploadMipChain(gl, chain);
-        gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER,
-                         static_cast<GLint>(glMinFilter(filter)));
-        gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER,
-                         static_cast<GLint>(glMagFilter(filter)));
+        gl::Texture tex = uploadFilteredMipChain(gl, chain, filter);
         auto r = ctx.phase(Phase::Render);
         drawBands(gl, bands, w, h, kTextureSize, kTextureSize);
     }
@@ -93,36 +90,52 @@ Verdict baseline(CaseContext& ctx, ref::MinFilter filter, const std::vector<Foot
     return v;
 }
 
-}  // namespace
+// One isotropic filter on the eight tilts, or (narrowest) LINEAR_MIPMAP_LINEAR where the
+// spec's freedom in lambda is narrowest, judged to 1/256 of a level.
+struct BaselineCase {
+    ref::MinFilter filter;
+    bool narrowest = false;
 
-void addAnisoBaselines(Registry& r) {
-    for (auto f : {ref::MinFilter::Nearest, ref::MinFilter::Linear,
-                   ref::MinFilter::LinearMipmapNearest, ref::MinFilter::LinearMipmapLinear}) {
-        std::string variant = ref::minFilterName(f);
+    std::string id() const {
+        if (narrowest) return "aniso.baseline.lambda_precision";
+        std::string variant = ref::minFilterName(filter);
         for (auto& ch : variant) ch = static_cast<char>(std::tolower(ch));
-        r.add({"aniso.baseline." + variant,
-               fmt::format("{} on planes at eight tilts matches glspec21 3.8.8 pixel by pixel",
-                           ref::minFilterName(f)),
-               kGl12},
-              [f](CaseContext& ctx) {
-                  return baseline(ctx, f, kFootprints, ref::kLambdaApproximateLog2);
-              });
+        return "aniso.baseline." + variant;
     }
-    r.add({"aniso.baseline.lambda_precision",
-           "LINEAR_MIPMAP_LINEAR where rho's freedom is narrowest: lambda = log2(rho) to 1/256 "
-           "of a level (glspec21 3.8.8 eq. 3.18, 2.1.1)",
-           kGl12},
-          [](CaseContext& ctx) {
-              Verdict v = baseline(ctx, ref::MinFilter::LinearMipmapLinear, kNarrowFootprints,
-                                   ref::kLambdaStrict);
-              if (v.status == Status::Fail)
-                  v.message +=
-                      "\nThe allowed lambda interval here is log2 of [max(mu, mv), mu + mv], a "
-                      "few hundredths of a level wide; an implementation whose log2 is an "
-                      "approximation (for example a linear mantissa) lands below it. "
-                      "aniso.baseline.linear_mipmap_linear allows 1/16 of a level for that.";
-              return v;
-          });
+    std::string description() const {
+        if (narrowest)
+            return "LINEAR_MIPMAP_LINEAR where rho's freedom is narrowest: lambda = log2(rho) to "
+                   "1/256 of a level (glspec21 3.8.8 eq. 3.18, 2.1.1)";
+        return fmt::format("{} on planes at eight tilts matches glspec21 3.8.8 pixel by pixel",
+                           ref::minFilterName(filter));
+    }
+    Requirements requirements() const { return kGl12; }
+};
+
+constexpr BaselineCase kBaseline[] = {
+    {ref::MinFilter::Nearest},
+    {ref::MinFilter::Linear},
+    {ref::MinFilter::LinearMipmapNearest},
+    {ref::MinFilter::LinearMipmapLinear},
+    {ref::MinFilter::LinearMipmapLinear, true},
+};
+
+Verdict checkBaseline(CaseContext& ctx, const BaselineCase& c) {
+    if (!c.narrowest) return baseline(ctx, c.filter, kFootprints, ref::kLambdaApproximateLog2);
+    Verdict v = baseline(ctx, c.filter, kNarrowFootprints, ref::kLambdaStrict);
+    if (v.status == Status::Fail)
+        v.message +=
+            "\nThe allowed lambda interval here is log2 of [max(mu, mv), mu + mv], a few "
+            "hundredths of a level wide; an implementation whose log2 is an approximation (for "
+            "example a linear mantissa) lands below it. aniso.baseline.linear_mipmap_linear "
+            "allows 1/16 of a level for that.";
+    return v;
 }
 
-}  // namespace glassay::cases
+}  // namespace
+
+void addBaseline(Registry& r) {
+    addRows(r, kBaseline, checkBaseline);
+}
+
+}  // namespace glassay::cases::aniso
