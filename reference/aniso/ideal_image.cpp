@@ -26,9 +26,10 @@ bool isGrey(const MipLevel& t) {
     return true;
 }
 
-// The definition: the mean of nx x ny bilinear samples, summed in exactly this order. The
-// separable path below must round to the same floats; where it cannot promise that, it asks
-// this function.
+// One pixel of the definition (idealImageByDefinition): the mean of nx x ny bilinear samples,
+// summed in exactly this order; on a grey texture red alone, copied to green and blue, with
+// the texture's one alpha. The separable path below must round to the same floats; where it
+// cannot promise that, it asks this function.
 void supersampledPixel(const MipLevel& tex, const IdealBand& b, int x, int y, bool grey,
                        core::ImageF& out) {
     const int channels = grey ? 1 : 4;
@@ -152,8 +153,17 @@ void separableBand(const MipLevel& tex, const IdealBand& b, int width, bool grey
 
 }  // namespace
 
+core::ImageF idealImageByDefinition(const MipLevel& level0, const std::vector<IdealBand>& bands,
+                                    int width, int height) {
+    core::ImageF out(width, height, 4, 0.0f);
+    for (const IdealBand& b : bands)
+        for (int y = b.y0; y < b.y1; ++y)
+            for (int x = 0; x < width; ++x) supersampledPixel(level0, b, x, y, /*grey=*/false, out);
+    return out;
+}
+
 core::ImageF idealImage(const MipLevel& level0, const std::vector<IdealBand>& bands, int width,
-                            int height) {
+                        int height) {
     core::ImageF out(width, height, 4, 0.0f);
     const bool grey = isGrey(level0);
     for (const IdealBand& b : bands) {

@@ -19,10 +19,17 @@ struct IdealBand {
     int y0 = 0, y1 = 0;  // rows [y0, y1)
 };
 
-// RGBA as floats in texel units (0..255). Rows outside every band stay 0. Bands whose footprint
-// is axis-aligned are integrated separably (weights per column and per row), rounding to the
-// same floats as the supersampled definition.
+// The definition: every pixel of every band the mean of its nx x ny bilinear samples of level 0
+// (at least 8 along each axis, a quarter texel apart), summed row of samples by row of samples,
+// in each of the four channels. RGBA as floats in texel units (0..255); rows outside every band
+// stay 0. Plain and slow: what idealImage must reproduce bit for bit.
+core::ImageF idealImageByDefinition(const MipLevel& level0, const std::vector<IdealBand>& bands,
+                                    int width, int height);
+
+// idealImageByDefinition, computed faster: bands whose footprint is axis-aligned are integrated
+// separably (weights per column and per row), a grey texture on one channel, and a pixel whose
+// faster sum could round to another float is computed by the definition.
 core::ImageF idealImage(const MipLevel& level0, const std::vector<IdealBand>& bands, int width,
-                            int height);
+                        int height);
 
 }  // namespace glassay::reference::aniso

@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <cstring>
+#include <random>
+#include <vector>
 
 #include "analysis/aniso/band_quality.hpp"
 #include "reference/aniso/ideal_image.hpp"
@@ -34,40 +36,11 @@ TEST(IdealImage, ABoxPixelAttenuatesAGratingBySinc) {
     EXPECT_LT(q.rmsError, 0.6);  // rounding only
 }
 
-// The definition the separable integration must reproduce bit for bit: the mean of nx x ny
-// bilinear samples of level 0, summed row of samples by row of samples.
-core::ImageF supersampled(const MipLevel& tex, const std::vector<IdealBand>& bands, int width,
-                              int height) {
-    core::ImageF out(width, height, 4, 0.0f);
-    const auto wrap = [](int i, int n) { return ((i % n) + n) % n; };
-    for (const IdealBand& b : bands) {
-        const auto along = [](glm::dvec2 axis) {
-            return std::max(8, static_cast<int>(std::ceil(4.0 * glm::length(axis))));
-        };
-        const int nx = along(b.map.dx), ny = along(b.map.dy);
-        const double inv = 1.0 / (static_cast<double>(nx) * ny);
-        for (int y = b.y0; y < b.y1; ++y)
-            for (int x = 0; x < width; ++x) {
-                double sum[4] = {0, 0, 0, 0};
-                for (int j = 0; j < ny; ++j)
-                    for (int i = 0; i < nx; ++i) {
-                        const glm::dvec2 uv = b.map.at(x + (i + 0.5) / nx, y + (j + 0.5) / ny);
-                        const double fu = std::floor(uv.x - 0.5), fv = std::floor(uv.y - 0.5);
-                        const double a = uv.x - 0.5 - fu, c = uv.y - 0.5 - fv;
-                        const int i0 = wrap(static_cast<int>(fu), tex.width);
-                        const int i1 = wrap(i0 + 1, tex.width);
-                        const int j0 = wrap(static_cast<int>(fv), tex.height);
-                        const int j1 = wrap(j0 + 1, tex.height);
-                        for (int ch = 0; ch < 4; ++ch)
-                            sum[ch] += (1 - a) * (1 - c) * tex.texel(i0, j0, ch) +
-                                       a * (1 - c) * tex.texel(i1, j0, ch) +
-                                       (1 - a) * c * tex.texel(i0, j1, ch) +
-                                       a * c * tex.texel(i1, j1, ch);
-                    }
-                for (int ch = 0; ch < 4; ++ch) out.at(x, y, ch) = static_cast<float>(sum[ch] * inv);
-            }
-    }
-    return out;
+// The first float where two images differ, for the failure message; -1 when none does.
+long firstDifference(const core::ImageF& a, const core::ImageF& b) {
+    for (std::size_t i = 0; i < a.data.size(); ++i)
+        if (std::memcmp(&a.data[i], &b.data[i], sizeof(float)) != 0) return static_cast<long>(i);
+    return -1;
 }
 
 TEST(IdealImage, AxisAlignedBandsRoundToTheSupersampledFloatsBitForBit) {
@@ -83,10 +56,9 @@ TEST(IdealImage, AxisAlignedBandsRoundToTheSupersampledFloatsBitForBit) {
     };
     for (const MipChain* c : {&grey, &colour}) {
         const auto fast = idealImage(c->levels[0], bands, 23, 15);
-        const auto ref = supersampled(c->levels[0], bands, 23, 15);
-        ASSERT_EQ(fast.data.size(), ref.data.size());
-        EXPECT_EQ(std::memcmp(fast.data.data(), ref.data.data(), ref.data.size() * sizeof(float)),
-                  0);
+        const auto definition = idealImageByDefinition(c->levels[0], bands, 23, 15);
+        ASSERT_EQ(fast.data.size(), definition.data.size());
+        EXPECT_EQ(firstDifference(fast, definition), -1);
     }
 }
 
@@ -94,8 +66,55 @@ TEST(IdealImage, RotatedBandsAreTheSupersampledDefinition) {
     const MipChain c = randomMipChain(16, 3);
     const std::vector<IdealBand> bands = {{footprint(1.5, 4.0, 30, {0.3, 0.1}), 0, 4}};
     const auto fast = idealImage(c.levels[0], bands, 6, 4);
-    const auto ref = supersampled(c.levels[0], bands, 6, 4);
-    EXPECT_EQ(std::memcmp(fast.data.data(), ref.data.data(), ref.data.size() * sizeof(float)), 0);
+    EXPECT_EQ(firstDifference(fast, idealImageByDefinition(c.levels[0], bands, 6, 4)), -1);
+}
+
+// A level of random texels, of any size (wrapping at sizes that are not powers of two); grey:
+// red, green and blue agree and alpha is one value, the case idealImage computes on red alone.
+MipLevel randomLevel(std::mt19937& rng, int width, int height, bool grey) {
+    std::uniform_int_distribution<int> texel(0, 255);
+    MipLevel l{width, height,
+               std::vector<std::uint8_t>(static_cast<std::size_t>(width) * height * 4)};
+    const auto alpha = static_cast<std::uint8_t>(texel(rng));
+    for (std::size_t i = 0; i < l.rgba.size(); i += 4) {
+        for (int c = 0; c < 4; ++c) l.rgba[i + c] = static_cast<std::uint8_t>(texel(rng));
+        if (grey) l.rgba[i + 1] = l.rgba[i + 2] = l.rgba[i], l.rgba[i + 3] = alpha;
+    }
+    return l;
+}
+
+// Bands of three rows with random footprints: half axis-aligned (the separable path, mirrored
+// along either axis at random), half turned; magnified to minified 12:1, origins far from zero.
+std::vector<IdealBand> randomBands(std::mt19937& rng, int count) {
+    std::uniform_real_distribution<double> scale(0.3, 12.0), origin(-300.0, 300.0),
+        angle(0.0, 360.0), coin(0.0, 1.0);
+    std::vector<IdealBand> bands;
+    for (int i = 0; i < count; ++i) {
+        const double sx = scale(rng), sy = scale(rng);
+        const glm::dvec2 o{origin(rng), origin(rng)};
+        AffineMap m = footprint(sx, sy, angle(rng), o);
+        if (i % 2 == 0)
+            m = {o, {coin(rng) < 0.3 ? -sx : sx, 0.0}, {0.0, coin(rng) < 0.3 ? -sy : sy}};
+        bands.push_back({m, 3 * i, 3 * i + 3});
+    }
+    return bands;
+}
+
+TEST(IdealImage, IsTheDefinitionBitForBitOnRandomTexturesAndFootprints) {
+    std::mt19937 rng(20011);
+    std::uniform_int_distribution<int> size(3, 40);
+    for (int trial = 0; trial < 24; ++trial) {
+        const MipLevel level = randomLevel(rng, size(rng), size(rng), trial % 3 == 0);
+        const std::vector<IdealBand> bands = randomBands(rng, 4);
+        const int width = 17, height = 12;
+        const auto fast = idealImage(level, bands, width, height);
+        const auto definition = idealImageByDefinition(level, bands, width, height);
+        ASSERT_EQ(fast.data.size(), definition.data.size());
+        const long at = firstDifference(fast, definition);
+        EXPECT_EQ(at, -1) << "trial " << trial << ": " << (at < 0 ? 0.0f : fast.data[at])
+                          << " where the definition gives "
+                          << (at < 0 ? 0.0f : definition.data[at]);
+    }
 }
 
 }  // namespace
