@@ -16,8 +16,8 @@ void warnQualityMissed(Verdict& v, std::string_view where, const std::vector<std
                        const std::string& details);
 
 // Runs `draw` in a Render phase of its own and returns that phase's milliseconds: the phase ends
-// with glFinish, so the draw's GL work is in them. Opened inside another phase, the time of that
-// one is charged to it before `draw` starts.
+// with glFinish, so the draw's GL work is in them. Inside another open phase it still counts
+// `draw` alone: opening this phase charges the outer one's time before the start is read.
 template <typename Draw>
 double renderMs(CaseContext& ctx, Draw&& draw) {
     double before = 0;
