@@ -9,4 +9,5 @@ target_sources(glassay_reference PRIVATE
   scene.cpp
   cube_map.cpp
   coverage.cpp
-  texel_lookup.cpp)
+  texel_lookup.cpp
+  chain_by_spec.cpp)

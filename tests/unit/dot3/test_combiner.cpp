@@ -32,23 +32,29 @@ double specDot(int a0r, int a0g, int a0b, int a1r, int a1g, int a1b) {
     return 4 * (t(a0r, a1r) + t(a0g, a1g) + t(a0b, a1b));
 }
 
-TEST(Combiner, Dot3FollowsTheSpecFormulaAndScalesWithArbTokens) {
-    Stage s = dot3Stage(Function::Dot3Rgb, TokenSet::Arb, 2, 4);
+// One DOT3 stage of texture 0 (180, 150, 90, 255) and the constant (200, 140, 100, 40), and the
+// two colors' dot product by the spec's formula.
+struct Dot3Sample {
+    ColorInterval out;
+    double dot;
+};
+Dot3Sample sampleDot3(Function fn, TokenSet tokens, double rgbScale, double alphaScale) {
+    Stage s = dot3Stage(fn, tokens, rgbScale, alphaScale);
     s.constant = bytesColor(200, 140, 100, 40);
-    const ColorInterval out = evaluateStage(s, 0, withTextures(bytesColor(180, 150, 90, 255)),
-                                            bytesColor(0, 0, 0, 0), {});
-    const double d = specDot(180, 150, 90, 200, 140, 100);
+    return {evaluateStage(s, 0, withTextures(bytesColor(180, 150, 90, 255)),
+                          bytesColor(0, 0, 0, 0), {}),
+            specDot(180, 150, 90, 200, 140, 100)};
+}
+
+TEST(Combiner, Dot3FollowsTheSpecFormulaAndScalesWithArbTokens) {
+    const auto [out, d] = sampleDot3(Function::Dot3Rgb, TokenSet::Arb, 2, 4);
     EXPECT_NEAR(out[0].lo, std::min(1.0, 2 * d), 1e-12);
     EXPECT_NEAR(out[2].hi, std::min(1.0, 2 * d), 1e-12);
     EXPECT_NEAR(out[3].lo, std::min(1.0, 4 * 40 / 255.0), 1e-12);  // COMBINE_ALPHA, ALPHA_SCALE
 }
 
 TEST(Combiner, ExtDot3IgnoresTheScales) {
-    Stage s = dot3Stage(Function::Dot3Rgba, TokenSet::Ext, 4, 4);
-    s.constant = bytesColor(200, 140, 100, 40);
-    const ColorInterval out = evaluateStage(s, 0, withTextures(bytesColor(180, 150, 90, 255)),
-                                            bytesColor(0, 0, 0, 0), {});
-    const double d = specDot(180, 150, 90, 200, 140, 100);
+    const auto [out, d] = sampleDot3(Function::Dot3Rgba, TokenSet::Ext, 4, 4);
     EXPECT_NEAR(out[0].lo, d, 1e-12);
     EXPECT_NEAR(out[3].lo, d, 1e-12);  // DOT3_RGBA: the dot product in alpha, unscaled
 }

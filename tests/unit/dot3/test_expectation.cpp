@@ -6,6 +6,7 @@
 #include <cstring>
 #include <random>
 
+#include "random_chain.hpp"
 #include "reference/dot3/expectation.hpp"
 #include "reference/dot3/precision.hpp"
 #include "reference/dot3/raster.hpp"
@@ -30,41 +31,13 @@ std::array<double, 4> exactByIntervals(const std::vector<Stage>& stages, const F
     return {r[0].lo, r[1].lo, r[2].lo, r[3].lo};
 }
 
-struct Random {
-    std::mt19937 gen{1234};
-    int upTo(int n) { return std::uniform_int_distribution<int>(0, n - 1)(gen); }
-    double unit() { return std::uniform_real_distribution<double>(0, 1)(gen); }
-    Interval interval() {
-        if (upTo(3) == 0) return Interval::byte(upTo(256));
-        const double a = unit(), w = upTo(2) ? 4e-5 : unit() * 0.1;
-        return {a, std::min(1.0, a + w)};
-    }
-    ColorInterval color() { return {interval(), interval(), interval(), interval()}; }
-    Stage stage(int unit) {
-        Stage s;
-        s.rgb = static_cast<Function>(upTo(8));
-        s.alpha = static_cast<Function>(upTo(6));
-        for (int i = 0; i < 3; ++i) {
-            for (Argument* a : {&s.rgbArgs[i], &s.alphaArgs[i]}) {
-                a->source = static_cast<Source>(upTo(5));
-                a->unit = upTo(2);
-                a->operand = static_cast<Operand>(a == &s.rgbArgs[i] ? upTo(4) : 2 + upTo(2));
-            }
-        }
-        s.rgbScale = 1 << upTo(3);
-        s.alphaScale = 1 << upTo(3);
-        s.tokens = upTo(2) ? TokenSet::Arb : TokenSet::Ext;
-        s.constant = upTo(4) ? bytesColor(upTo(256), upTo(256), upTo(256), upTo(256)) : color();
-        (void)unit;
-        return s;
-    }
-};
+using random_inputs::Random;
 
 TEST(Expectation, ExactChainAgreesWithTheIntervalChainToTheBit) {
     Random r;
     for (int n = 0; n < 20000; ++n) {
         std::vector<Stage> stages;
-        for (int u = 0; u < 1 + r.upTo(3); ++u) stages.push_back(r.stage(u));
+        for (int u = 0; u < 1 + r.upTo(3); ++u) stages.push_back(r.stage());
         Fragment f;
         for (auto& t : f.textures) t = r.color();
         f.primary = r.color();
@@ -79,7 +52,7 @@ TEST(Expectation, ExactChainAgreesWithTheIntervalChainToTheBit) {
 TEST(Expectation, ChainInTwoStepsIsTheChain) {
     Random r;
     for (int n = 0; n < 5000; ++n) {
-        const std::vector<Stage> stages = {r.stage(0), r.stage(1)};
+        const std::vector<Stage> stages = {r.stage(), r.stage()};
         Fragment f;
         for (auto& t : f.textures) t = r.color();
         f.primary = r.color();
@@ -88,169 +61,6 @@ TEST(Expectation, ChainInTwoStepsIsTheChain) {
         const ColorInterval a = evaluateChain(stages, f, {});
         const ColorInterval b = evaluateChainFromRounded(stages, rounded, {});
         ASSERT_EQ(std::memcmp(&a, &b, sizeof(a)), 0) << n;
-    }
-}
-
-// The chain on plain numbers, written from glspec21 3.8.13 (tables 3.23-3.25) and the DOT3
-// extensions independently of ChainPlan: the oracle the plan is checked against.
-using Rgba = std::array<double, 4>;
-struct PointFragment {
-    std::array<Rgba, kMaxUnits> textures{};
-    Rgba primary{};
-    std::vector<Rgba> constants;  // per stage
-};
-
-Rgba chainBySpec(const std::vector<Stage>& stages, const PointFragment& f, const Freedom& freedom) {
-    Rgba previous = f.primary;  // PREVIOUS on unit 0 is the primary color
-    for (size_t u = 0; u < stages.size(); ++u) {
-        const Stage& st = stages[u];
-        auto source = [&](const Argument& a) -> const Rgba& {
-            switch (a.source) {
-                case Source::Texture:
-                    return f.textures[u];
-                case Source::TextureUnit:
-                    return f.textures[size_t(a.unit)];
-                case Source::Constant:
-                    return f.constants[u];
-                case Source::PrimaryColor:
-                    return f.primary;
-                case Source::Previous:
-                    return previous;
-            }
-            return previous;
-        };
-        auto arg = [&](const Argument& a, int channel) {
-            const Rgba& c = source(a);
-            switch (a.operand) {
-                case Operand::SrcColor:
-                    return c[size_t(channel)];
-                case Operand::OneMinusSrcColor:
-                    return 1 - c[size_t(channel)];
-                case Operand::SrcAlpha:
-                    return c[3];
-                case Operand::OneMinusSrcAlpha:
-                    return 1 - c[3];
-            }
-            return 0.0;
-        };
-        auto apply = [](Function fn, double a0, double a1, double a2) {
-            switch (fn) {
-                case Function::Replace:
-                    return a0;
-                case Function::Modulate:
-                    return a0 * a1;
-                case Function::Add:
-                    return a0 + a1;
-                case Function::AddSigned:
-                    return a0 + a1 - 0.5;
-                case Function::Interpolate:
-                    return a0 * a2 + a1 * (1 - a2);
-                case Function::Subtract:
-                    return a0 - a1;
-                default:
-                    return 0.0;
-            }
-        };
-        Rgba out{};
-        const bool dot3 = st.rgb == Function::Dot3Rgb || st.rgb == Function::Dot3Rgba;
-        double dot = 0;
-        for (int c = 0; c < 3; ++c)
-            dot += (arg(st.rgbArgs[0], c) - 0.5) * (arg(st.rgbArgs[1], c) - 0.5);
-        dot *= 4;
-        for (int c = 0; c < 3; ++c)
-            out[size_t(c)] = dot3 ? dot
-                                  : apply(st.rgb, arg(st.rgbArgs[0], c), arg(st.rgbArgs[1], c),
-                                          arg(st.rgbArgs[2], c));
-        out[3] = st.rgb == Function::Dot3Rgba
-                     ? dot
-                     : apply(st.alpha, arg(st.alphaArgs[0], 3), arg(st.alphaArgs[1], 3),
-                             arg(st.alphaArgs[2], 3));
-        // The scales apply to both results (ARB_texture_env_combine), except that
-        // EXT_texture_env_dot3 does not multiply the dot product; DOT3_RGB_EXT's alpha, from
-        // COMBINE_ALPHA, per the freedom.
-        double rgbScale = st.rgbScale, alphaScale = st.alphaScale;
-        if (dot3 && st.tokens == TokenSet::Ext) {
-            rgbScale = 1;
-            if (st.rgb == Function::Dot3Rgba || !freedom.extDot3RgbScalesAlpha) alphaScale = 1;
-        }
-        for (int c = 0; c < 4; ++c)
-            out[size_t(c)] = std::clamp(out[size_t(c)] * (c < 3 ? rgbScale : alphaScale), 0.0, 1.0);
-        previous = out;
-    }
-    return previous;
-}
-
-struct RandomChain {
-    std::vector<Stage> stages;
-    Fragment fragment;
-    Freedom freedom;
-};
-RandomChain randomChain(Random& r) {
-    RandomChain c;
-    for (int u = 0; u < 1 + r.upTo(4); ++u) {
-        c.stages.push_back(r.stage(u));
-        for (Argument* a : {&c.stages.back().rgbArgs[0], &c.stages.back().alphaArgs[2]})
-            a->unit = r.upTo(kMaxUnits);  // crossbar reads of every unit
-    }
-    for (auto& t : c.fragment.textures) t = r.color();
-    c.fragment.primary = r.color();
-    c.freedom.extDot3RgbScalesAlpha = r.upTo(2) != 0;
-    return c;
-}
-
-// A point of the inputs' box: pick(i) chooses within interval i.
-template <class Pick>
-PointFragment pointOf(const RandomChain& c, Pick pick) {
-    PointFragment p;
-    for (int u = 0; u < kMaxUnits; ++u)
-        for (int k = 0; k < 4; ++k)
-            p.textures[size_t(u)][size_t(k)] = pick(c.fragment.textures[u][k]);
-    for (int k = 0; k < 4; ++k) p.primary[size_t(k)] = pick(c.fragment.primary[k]);
-    for (const Stage& st : c.stages) {
-        Rgba k{};
-        for (int i = 0; i < 4; ++i) k[size_t(i)] = pick(st.constant[i]);
-        p.constants.push_back(k);
-    }
-    return p;
-}
-
-TEST(Expectation, ChainPlansExactValueIsTheSpecsFormulas) {
-    Random r;
-    for (int n = 0; n < 20000; ++n) {
-        const RandomChain c = randomChain(r);
-        const ChainPlan plan(c.stages, c.freedom);
-        const auto mid = [](Interval i) { return 0.5 * (i.lo + i.hi); };
-        const Rgba want = chainBySpec(c.stages, pointOf(c, mid), c.freedom);
-        const auto got = plan.exact(c.fragment);
-        for (int k = 0; k < 4; ++k) ASSERT_NEAR(got[size_t(k)], want[size_t(k)], 1e-12) << n;
-    }
-}
-
-TEST(Expectation, ChainPlansIntervalHoldsTheSpecsValueAtEveryPointOfItsInputs) {
-    Random r;
-    for (int n = 0; n < 5000; ++n) {
-        RandomChain c = randomChain(r);
-        c.freedom.roundSteps = false;  // unrounded: the interval must hold the formula itself
-        const ChainPlan plan(c.stages, c.freedom);
-        const ColorInterval range = plan.fromRounded(c.fragment);
-        for (int p = 0; p < 16; ++p) {
-            const auto pick = [&](Interval i) {
-                // The ends as often as inside: the extremes of a product lie at corners.
-                switch (r.upTo(3)) {
-                    case 0:
-                        return i.lo;
-                    case 1:
-                        return i.hi;
-                    default:
-                        return i.lo + (i.hi - i.lo) * r.unit();
-                }
-            };
-            const Rgba v = chainBySpec(c.stages, pointOf(c, pick), c.freedom);
-            for (int k = 0; k < 4; ++k) {
-                ASSERT_GE(v[size_t(k)], range[k].lo - 1e-12) << n << " channel " << k;
-                ASSERT_LE(v[size_t(k)], range[k].hi + 1e-12) << n << " channel " << k;
-            }
-        }
     }
 }
 
@@ -318,7 +128,7 @@ core::ByteBounds expectEachPixel(int width, int height, const PixelSetupFn& setu
 
 TEST(Expectation, NeighboursResultsAreReusedExactly) {
     Random r;
-    const std::vector<Stage> a = {r.stage(0), r.stage(1)}, b = {r.stage(0)};
+    const std::vector<Stage> a = {r.stage(), r.stage()}, b = {r.stage()};
     // Blocks of equal texels, a primary color that is sometimes exact and sometimes
     // interpolated, two chains and empty pixels.
     std::vector<ColorInterval> texels;
