@@ -1,6 +1,6 @@
 #pragma once
 // Quality of encoded unit vectors as a driver drew them: how much interpolated light vectors
-// shorten between vertices (the talk's "keeping the vectors normalized"), and how far the DOT3
+// shorten between vertices (to cos(angle / 2) at the middle), and how far the DOT3
 // lighting drawn with them lies from lighting with the vector normalized at every pixel.
 // Reported as metrics and plots, never judged: the shortening is the technique's, not the GL's.
 #include <vector>

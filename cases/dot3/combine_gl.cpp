@@ -61,6 +61,12 @@ GLenum glSource(const ref::Argument& a) {
     return GL_NONE;
 }
 
+GLint texEnvInt(const gl::Api& gl, GLenum pname) {
+    GLint v = -1;
+    gl.GetTexEnviv(GL_TEXTURE_ENV, pname, &v);
+    return v;
+}
+
 std::string tokenName(GLenum e) {
     switch (e) {
         case GL_REPLACE:

@@ -22,6 +22,9 @@ std::string tokenName(GLenum e);
 // "DOT3_RGB(TEXTURE SRC_COLOR, PREVIOUS ONE_MINUS_SRC_COLOR) x2 / alpha MODULATE(...) x4".
 std::string describeStage(const ref::Stage& s);
 
+// The integer texture-environment parameter `pname` of the active unit (-1 if the GL writes none).
+GLint texEnvInt(const gl::Api& gl, GLenum pname);
+
 // TEXTURE_ENV_MODE COMBINE and every parameter of `s` on texture unit `unit`.
 void applyStage(const gl::Api& gl, int unit, const ref::Stage& s);
 

@@ -4,8 +4,8 @@
 
 namespace glassay::cases::dot3 {
 
-Verdict judge(CaseContext& ctx, const core::Image8& actual,
-              const core::ByteBounds& bounds, const Judgement& j) {
+Verdict judge(CaseContext& ctx, const core::Image8& actual, const core::ByteBounds& bounds,
+              const Judgement& j) {
     analysis::dot3::BoundsReport r;
     {
         auto t = ctx.phase(Phase::Analysis);

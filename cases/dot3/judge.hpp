@@ -17,7 +17,7 @@ struct Judgement {
 
 // Compares, saves actual / expected / error (heat map) / difference, returns pass or fail with
 // the first failing pixel, its channel, exact value, interval and distance.
-Verdict judge(CaseContext& ctx, const core::Image8& actual,
-              const core::ByteBounds& bounds, const Judgement& j);
+Verdict judge(CaseContext& ctx, const core::Image8& actual, const core::ByteBounds& bounds,
+              const Judgement& j);
 
 }  // namespace glassay::cases::dot3

@@ -11,7 +11,7 @@ ref::Stage replaceStage(ref::Source rgbSource) {
 }
 
 core::Image8 LightVectorView::render(CaseContext& ctx, bool flat,
-                                         const std::function<void()>& draw) const {
+                                     const std::function<void()>& draw) const {
     const auto& gl = ctx.gl;
     // The texture environment applies only on a unit with texturing enabled, so unit 0 gets a
     // white texel the stage never reads.

@@ -1,21 +1,55 @@
-// The limits and texture-environment state DOT3 bump mapping depends on (ARB/EXT
-// texture_env_combine and texture_env_dot3; glspec21 3.8.13, table 3.20).
+// The group dot3.limits: the limits and texture-environment state DOT3 bump mapping depends on
+// (ARB/EXT texture_env_combine and texture_env_dot3; glspec21 3.8.13, table 3.20).
 #include <fmt/format.h>
 
-#include "cases/all_cases.hpp"
 #include "cases/common/rules.hpp"
+#include "cases/dot3/groups.hpp"
+#include "cases/dot3/requirements.hpp"
+#include "cases/dot3/rows.hpp"
 #include "harness/gl/enum_names.hpp"
 #include "reference/spec_minimums.hpp"
 
-namespace glassay::cases {
+namespace glassay::cases::dot3 {
 
 namespace {
 
-const std::vector<Requirement> kMultitexture = {{{1, 3}, {}}, {{1, 0}, {"GL_ARB_multitexture"}}};
-const std::vector<Requirement> kArbDot3 = {
-    {{1, 3}, {}}, {{1, 0}, {"GL_ARB_texture_env_combine", "GL_ARB_texture_env_dot3"}}};
-const std::vector<Requirement> kExtDot3 = {
-    {{1, 0}, {"GL_EXT_texture_env_combine", "GL_EXT_texture_env_dot3"}}};
+enum class LimitCheck {
+    TextureUnits,  // MAX_TEXTURE_UNITS against the spec's minimum
+    Tokens,        // COMBINE_RGB takes and returns one token set's DOT3 functions
+    ScaleValues,   // RGB_SCALE and ALPHA_SCALE take 1, 2, 4 and nothing else
+};
+
+// The DOT3 function tokens of one token set and where the spec defines them.
+struct Dot3Tokens {
+    GLenum rgb, rgba;
+    const char* source;
+};
+constexpr Dot3Tokens kArbTokens = {GL_DOT3_RGB, GL_DOT3_RGBA,
+                                   "ARB_texture_env_dot3; glspec21 3.8.13"};
+constexpr Dot3Tokens kExtTokens = {GL_DOT3_RGB_EXT, GL_DOT3_RGBA_EXT, "EXT_texture_env_dot3"};
+
+struct LimitCase : GroupRow<LimitCase> {
+    static constexpr const char* kGroup = "limits";
+    LimitCheck check;
+    const Dot3Tokens* tokens = nullptr;  // Tokens
+};
+
+constexpr LimitCase kLimitCases[] = {
+    {{"texture_units", "MAX_TEXTURE_UNITS is at least 2, enough for the two-stage DOT3 pipeline",
+      multitextureRequirements},
+     LimitCheck::TextureUnits},
+    {{"arb_tokens", "COMBINE_RGB accepts DOT3_RGB and DOT3_RGBA (ARB tokens) and reads them back",
+      arbDot3Requirements},
+     LimitCheck::Tokens,
+     &kArbTokens},
+    {{"ext_tokens", "COMBINE_RGB_EXT accepts DOT3_RGB_EXT and DOT3_RGBA_EXT and reads them back",
+      extDot3Requirements},
+     LimitCheck::Tokens,
+     &kExtTokens},
+    {{"scale_values", "RGB_SCALE and ALPHA_SCALE accept 1, 2 and 4 and reject other values",
+      arbDot3Requirements},
+     LimitCheck::ScaleValues},
+};
 
 Verdict textureUnits(CaseContext& ctx) {
     GLint units = 0;
@@ -25,28 +59,22 @@ Verdict textureUnits(CaseContext& ctx) {
 }
 
 // COMBINE with each DOT3 function is accepted and reads back, for one token set.
-Verdict combineTokens(CaseContext& ctx, GLenum dot3Rgb, GLenum dot3Rgba, const char* source) {
+Verdict combineTokens(CaseContext& ctx, const Dot3Tokens& tokens) {
     const auto& gl = ctx.gl;
     Rules rules(gl);
-    gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_COMBINE);
-    rules.expectNoError("TexEnvi(TEXTURE_ENV_MODE, COMBINE)", source);
-    for (GLenum fn : {dot3Rgb, dot3Rgba}) {
-        const std::string call = fmt::format("TexEnvi(COMBINE_RGB, {})", gl::enumName(fn));
-        gl.TexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB, static_cast<GLint>(fn));
-        rules.expectNoError(call, source);
+    GLASSAY_EXPECT_NO_ERROR(rules, gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_COMBINE),
+                            tokens.source);
+    for (GLenum fn : {tokens.rgb, tokens.rgba}) {
+        GLASSAY_EXPECT_ERROR_AT(rules, GL_NO_ERROR,
+                                gl.TexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB, static_cast<GLint>(fn)),
+                                "fn = " + gl::enumName(fn), tokens.source);
         GLint got = 0;
         gl.GetTexEnviv(GL_TEXTURE_ENV, GL_COMBINE_RGB, &got);
-        rules.expectEnum("GetTexEnviv(COMBINE_RGB) after " + call, got, fn, source);
+        rules.expectEnum(fmt::format("GetTexEnviv(COMBINE_RGB) after TexEnvi(COMBINE_RGB, {})",
+                                     gl::enumName(fn)),
+                         got, fn, tokens.source);
     }
     return rules.verdict("COMBINE_RGB accepts and returns DOT3_RGB and DOT3_RGBA");
-}
-
-Verdict arbTokens(CaseContext& ctx) {
-    return combineTokens(ctx, GL_DOT3_RGB, GL_DOT3_RGBA, "ARB_texture_env_dot3; glspec21 3.8.13");
-}
-
-Verdict extTokens(CaseContext& ctx) {
-    return combineTokens(ctx, GL_DOT3_RGB_EXT, GL_DOT3_RGBA_EXT, "EXT_texture_env_dot3");
 }
 
 // RGB_SCALE and ALPHA_SCALE take 1, 2 or 4 and nothing else.
@@ -58,35 +86,35 @@ Verdict scaleValues(CaseContext& ctx) {
     for (GLenum pname : {GL_RGB_SCALE, GL_ALPHA_SCALE}) {
         const char* name = pname == GL_RGB_SCALE ? "RGB_SCALE" : "ALPHA_SCALE";
         for (float scale : reference::kCombineScales) {
-            gl.TexEnvf(GL_TEXTURE_ENV, pname, scale);
-            rules.expectNoError(fmt::format("TexEnvf({}, {})", name, scale), kSource);
+            GLASSAY_EXPECT_ERROR_AT(rules, GL_NO_ERROR, gl.TexEnvf(GL_TEXTURE_ENV, pname, scale),
+                                    fmt::format("pname = {}, scale = {}", name, scale), kSource);
             GLfloat got = 0;
             gl.GetTexEnvfv(GL_TEXTURE_ENV, pname, &got);
             rules.expectFloat(fmt::format("GetTexEnvfv({}) after setting {}", name, scale), got,
                               scale, kSource);
         }
-        gl.TexEnvf(GL_TEXTURE_ENV, pname, 3.0f);
-        rules.expectError(GL_INVALID_VALUE, fmt::format("TexEnvf({}, 3.0)", name), kSource);
+        GLASSAY_EXPECT_ERROR_AT(rules, GL_INVALID_VALUE, gl.TexEnvf(GL_TEXTURE_ENV, pname, 3.0f),
+                                fmt::format("pname = {}", name), kSource);
     }
     return rules.verdict("RGB_SCALE and ALPHA_SCALE accept 1, 2, 4 and reject 3");
 }
 
-}  // namespace
-
-void addDot3Limits(Registry& r) {
-    r.add(
-        {"dot3.limits.texture_units",
-         "MAX_TEXTURE_UNITS is at least 2, enough for the two-stage DOT3 pipeline", kMultitexture},
-        textureUnits);
-    r.add({"dot3.limits.arb_tokens",
-           "COMBINE_RGB accepts DOT3_RGB and DOT3_RGBA (ARB tokens) and reads them back", kArbDot3},
-          arbTokens);
-    r.add({"dot3.limits.ext_tokens",
-           "COMBINE_RGB_EXT accepts DOT3_RGB_EXT and DOT3_RGBA_EXT and reads them back", kExtDot3},
-          extTokens);
-    r.add({"dot3.limits.scale_values",
-           "RGB_SCALE and ALPHA_SCALE accept 1, 2 and 4 and reject other values", kArbDot3},
-          scaleValues);
+Verdict runLimit(CaseContext& ctx, const LimitCase& c) {
+    switch (c.check) {
+        case LimitCheck::TextureUnits:
+            return textureUnits(ctx);
+        case LimitCheck::Tokens:
+            return combineTokens(ctx, *c.tokens);
+        case LimitCheck::ScaleValues:
+            break;
+    }
+    return scaleValues(ctx);
 }
 
-}  // namespace glassay::cases
+}  // namespace
+
+void addLimits(Registry& r) {
+    addRows(r, kLimitCases, runLimit);
+}
+
+}  // namespace glassay::cases::dot3

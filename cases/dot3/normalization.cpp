@@ -1,11 +1,11 @@
-// Keeping light vectors normalized (the talk: "there are issues about keeping the vectors
-// normalized"). Seven bands, each a quad whose left and right vertices carry unit light vectors an
-// angle of 0 to 170 degrees apart. Interpolated as the primary color they shorten towards the
-// middle (to cos(angle / 2)); looked up in a normalization cube map with the interpolated vector as
-// texture coordinates they stay unit length to texel precision. The bottom half shows the vectors
-// (REPLACE), the top half lights a normal map with them (DOT3_RGB). Both are checked per pixel
-// against the spec; the shortening and the lighting error against the per-pixel normalized
-// vector are measured, plotted and reported, not judged.
+// Keeping light vectors normalized: interpolated between vertices they shorten. Seven bands, each a
+// quad whose left and right vertices carry unit light vectors an angle of 0 to 170 degrees apart.
+// Interpolated as the primary color they shorten towards the middle (to cos(angle / 2)); looked up
+// in a normalization cube map with the interpolated vector as texture coordinates they stay unit
+// length to texel precision. The bottom half shows the vectors (REPLACE), the top half lights a
+// normal map with them (DOT3_RGB). Both are checked per pixel against the spec; the shortening and
+// the lighting error against the per-pixel normalized vector are measured, plotted and reported,
+// not judged.
 #include <cmath>
 
 #include <fmt/format.h>
@@ -13,21 +13,18 @@
 #include <glm/trigonometric.hpp>
 
 #include "analysis/dot3/vector_quality.hpp"
+#include "cases/dot3/bodies.hpp"
 #include "cases/dot3/combine_gl.hpp"
-#include "cases/dot3/groups.hpp"
 #include "cases/dot3/judge.hpp"
 #include "cases/dot3/light_vector_view.hpp"
-#include "cases/dot3/requirements.hpp"
 #include "reference/dot3/cube_map.hpp"
 #include "reference/dot3/expectation.hpp"
 #include "reference/dot3/normal_map.hpp"
 #include "reference/dot3/tangent_space.hpp"
 
-namespace glassay::cases {
+namespace glassay::cases::dot3 {
 
 namespace {
-
-using namespace dot3;
 
 constexpr double kAnglesDeg[] = {0, 30, 60, 90, 120, 150, 170};
 constexpr int kBands = 7;
@@ -115,8 +112,8 @@ gl::Texture bindCubeMap(const gl::Api& gl, int unit, const ref::CubeMap& map) {
 }
 
 // The shortening and lighting-error figures of the drawn image.
-void addQuality(Verdict& v, const core::Image8& actual, const core::Image8& normals,
-                bool cubeMap, int w, int h) {
+void addQuality(Verdict& v, const core::Image8& actual, const core::Image8& normals, bool cubeMap,
+                int w, int h) {
     reports::Plot lengths{cubeMap ? "Light vector length across each band after the "
                                     "normalization cube map (1 = normalized)"
                                   : "Interpolated light vector length across each band "
@@ -169,81 +166,89 @@ void addQuality(Verdict& v, const core::Image8& actual, const core::Image8& norm
     v.metrics["lighting_error_max_ulp"] = e.max;
 }
 
-Verdict normalizationCase(CaseContext& ctx, bool cubeMap) {
-    const auto& gl = ctx.gl;
-    const int w = ctx.width(), h = ctx.height();
-    const core::Image8 normals =
-        ref::normalMapFromHeights(ref::bumpyHeights(kNormalMapSize, kNormalMapSize), kBumpiness);
-    const ref::CubeMap cube = cubeMap ? ref::normalizationCubeMap(kCubeSize) : ref::CubeMap{};
-    const Span top = halfSpan(true, w, h);
-    std::vector<ref::Mesh> meshes[2];
-    for (int half = 0; half < 2; ++half)
-        for (int k = 0; k < kBands; ++k)
-            meshes[half].push_back(bandMesh(bandSpan(k, half, w, h), k));
-
-    // Without the cube map: the primary color is the light vector, the normal map is on unit 0.
-    // With it: unit 0 looks the light vector up in the cube map, unit 1 holds the normal map and
-    // only passes stage 0's result on.
-    const ref::Source light = cubeMap ? ref::Source::Texture : ref::Source::PrimaryColor;
-    const ref::Argument normal =
-        cubeMap ? ref::Argument{ref::Source::TextureUnit, ref::Operand::SrcColor, 1}
-                : ref::Argument{ref::Source::Texture};
-    const ref::Stage pass = replaceStage(ref::Source::Previous);
-    std::vector<ref::Stage> chains[2] = {{replaceStage(light)},
-                                         {dot3Of({light, ref::Operand::SrcColor}, normal)}};
-    if (cubeMap)
-        for (auto& c : chains) c.push_back(pass);
-    const std::vector<UnitCoords> coords = cubeMap
-                                               ? std::vector<UnitCoords>{{true, {}}, {false, top}}
-                                               : std::vector<UnitCoords>{{false, top}};
-
-    core::Image8 actual;
-    {
-        auto t = ctx.phase(Phase::Render);
-        windowProjection(gl, w, h);
-        gl::Texture cubeTex = cubeMap ? bindCubeMap(gl, 0, cube) : gl::Texture(gl);
-        gl::Texture normalTex = bindTexture(gl, cubeMap ? 1 : 0, normals);
-        if (cubeMap) applyStage(gl, 1, pass);
-        for (int half = 0; half < 2; ++half) {
-            applyStage(gl, 0, chains[half][0]);
-            for (const auto& m : meshes[half]) drawMesh(gl, m, coords);
-        }
-        actual = ctx.readColor();
-    }
-    core::ByteBounds bounds;
-    {
-        auto t = ctx.phase(Phase::Reference);
-        std::vector<ref::MeshIndex> located[2];  // each band's mesh over its band
+// What the bands draw with. Without the cube map: the primary color is the light vector, the
+// normal map is on unit 0. With it: unit 0 looks the light vector up in the cube map, unit 1 holds
+// the normal map and only passes stage 0's result on.
+struct BandSetup {
+    BandSetup(bool cubeMap, int w, int h)
+        : cubeMap(cubeMap),
+          normals(ref::normalMapFromHeights(ref::bumpyHeights(kNormalMapSize, kNormalMapSize),
+                                            kBumpiness)),
+          cube(cubeMap ? ref::normalizationCubeMap(kCubeSize) : ref::CubeMap{}),
+          top(halfSpan(true, w, h)) {
         for (int half = 0; half < 2; ++half)
-            for (int k = 0; k < kBands; ++k) {
-                const Span s = bandSpan(k, half, w, h);
-                located[half].emplace_back(meshes[half][k], s.x0, s.y0, s.w, s.h);
-            }
-        std::vector<Band> bandOfRow;  // bandAt per row, not per pixel
-        for (int y = 0; y < h; ++y) bandOfRow.push_back(bandAt(y, w, h));
-        const ref::NearestTexels normalTexels(normals, top, w, h);
-        bounds = ref::expectChain(w, h,
-                                  [&](int x, int y) {
-                                      ref::PixelSetup p;
-                                      const Band b = bandOfRow[y];
-                                      if (b.k < 0) return p;
-                                      const ref::Mesh& m = meshes[b.top][b.k];
-                                      const auto at = located[b.top][b.k].locate(x, y);
-                                      if (!at) return p;
-                                      p.stages = &chains[b.top];
-                                      p.fragment.primary = ref::interpolatedColor(m, *at, false);
-                                      const ref::ColorInterval n = normalTexels.at(x, y);
-                                      if (cubeMap) {
-                                          p.fragment.textures[0] = ref::cubeNearest(
-                                              cube, ref::interpolatedTexcoord(m, *at));
-                                          p.fragment.textures[1] = n;
-                                      } else {
-                                          p.fragment.textures[0] = n;
-                                      }
-                                      return p;
-                                  },
-                                  {});
+            for (int k = 0; k < kBands; ++k)
+                meshes[half].push_back(bandMesh(bandSpan(k, half, w, h), k));
+        const ref::Source light = cubeMap ? ref::Source::Texture : ref::Source::PrimaryColor;
+        const ref::Argument normal =
+            cubeMap ? ref::Argument{ref::Source::TextureUnit, ref::Operand::SrcColor, 1}
+                    : ref::Argument{ref::Source::Texture};
+        chains[0] = {replaceStage(light)};
+        chains[1] = {dot3Of({light, ref::Operand::SrcColor}, normal)};
+        if (cubeMap)
+            for (auto& c : chains) c.push_back(pass);
+        coords = cubeMap ? std::vector<UnitCoords>{{true, {}}, {false, top}}
+                         : std::vector<UnitCoords>{{false, top}};
     }
+
+    bool cubeMap;
+    core::Image8 normals;
+    ref::CubeMap cube;
+    Span top;
+    std::vector<ref::Mesh> meshes[2];  // per half, one per band
+    ref::Stage pass = replaceStage(ref::Source::Previous);
+    std::vector<ref::Stage> chains[2];  // per half
+    std::vector<UnitCoords> coords;
+};
+
+core::Image8 renderBands(CaseContext& ctx, const BandSetup& b) {
+    const auto& gl = ctx.gl;
+    auto t = ctx.phase(Phase::Render);
+    windowProjection(gl, ctx.width(), ctx.height());
+    gl::Texture cubeTex = b.cubeMap ? bindCubeMap(gl, 0, b.cube) : gl::Texture(gl);
+    gl::Texture normalTex = bindTexture(gl, b.cubeMap ? 1 : 0, b.normals);
+    if (b.cubeMap) applyStage(gl, 1, b.pass);
+    for (int half = 0; half < 2; ++half) {
+        applyStage(gl, 0, b.chains[half][0]);
+        for (const auto& m : b.meshes[half]) drawMesh(gl, m, b.coords);
+    }
+    return ctx.readColor();
+}
+
+core::ByteBounds bandBounds(const BandSetup& b, int w, int h) {
+    std::vector<ref::MeshIndex> located[2];  // each band's mesh over its band
+    for (int half = 0; half < 2; ++half)
+        for (int k = 0; k < kBands; ++k) {
+            const Span s = bandSpan(k, half, w, h);
+            located[half].emplace_back(b.meshes[half][k], s.x0, s.y0, s.w, s.h);
+        }
+    std::vector<Band> bandOfRow;  // bandAt per row, not per pixel
+    for (int y = 0; y < h; ++y) bandOfRow.push_back(bandAt(y, w, h));
+    const ref::NearestTexels normalTexels(b.normals, b.top, w, h);
+    return ref::expectChain(w, h,
+                            [&](int x, int y) {
+                                ref::PixelSetup p;
+                                const Band band = bandOfRow[y];
+                                if (band.k < 0) return p;
+                                const ref::Mesh& m = b.meshes[band.top][band.k];
+                                const auto at = located[band.top][band.k].locate(x, y);
+                                if (!at) return p;
+                                p.stages = &b.chains[band.top];
+                                p.fragment.primary = ref::interpolatedColor(m, *at, false);
+                                const ref::ColorInterval n = normalTexels.at(x, y);
+                                if (b.cubeMap) {
+                                    p.fragment.textures[0] =
+                                        ref::cubeNearest(b.cube, ref::interpolatedTexcoord(m, *at));
+                                    p.fragment.textures[1] = n;
+                                } else {
+                                    p.fragment.textures[0] = n;
+                                }
+                                return p;
+                            },
+                            {});
+}
+
+Judgement bandJudgement(bool cubeMap, int w, int h) {
     Judgement j;
     j.rule = cubeMap
                  ? "light vectors looked up in a normalization cube map (unit 0, NEAREST, the "
@@ -255,31 +260,29 @@ Verdict normalizationCase(CaseContext& ctx, bool cubeMap) {
     j.section = cubeMap ? "glspec21 3.8.6 and table 3.19 (face and face coordinates), 3.8.8 "
                           "(NEAREST), 3.8.13 tables 3.23-3.24; ARB_texture_env_crossbar"
                         : "glspec21 3.5.1 equation 3.8; 3.8.13 tables 3.23-3.24";
-    j.drawnAt = [&](int, int y) {
+    j.drawnAt = [w, h](int, int y) {
         const Band b = bandAt(y, w, h);
         return fmt::format("{} half, band {} (vertex vectors {:.0f} degrees apart)",
                            b.top ? "top (DOT3 lighting)" : "bottom (vectors)", b.k,
                            kAnglesDeg[b.k]);
     };
-    Verdict v = judge(ctx, actual, bounds, j);
-    addQuality(v, actual, normals, cubeMap, w, h);
-    return v;
+    return j;
 }
 
 }  // namespace
 
-void addDot3Normalization(Registry& r) {
-    r.add({"dot3.interpolation.vector_shortening",
-           "Interpolated light vectors 0-170 degrees apart, shown and used for DOT3, per pixel; "
-           "their shortening and the lighting error against per-pixel normalization measured",
-           combineDot3Requirements()},
-          [](CaseContext& ctx) { return normalizationCase(ctx, false); });
-    r.add({"dot3.interpolation.normalization_cube_map",
-           "Light vectors renormalized by a normalization cube map on unit 0 and dotted with the "
-           "normal map of unit 1 through crossbar, per pixel; shortening and lighting error "
-           "measured",
-           cubeMapCrossbarRequirements()},
-          [](CaseContext& ctx) { return normalizationCase(ctx, true); });
+Verdict vectorBands(CaseContext& ctx, bool cubeMap) {
+    const int w = ctx.width(), h = ctx.height();
+    const BandSetup setup(cubeMap, w, h);
+    const core::Image8 actual = renderBands(ctx, setup);
+    core::ByteBounds bounds;
+    {
+        auto t = ctx.phase(Phase::Reference);
+        bounds = bandBounds(setup, w, h);
+    }
+    Verdict v = judge(ctx, actual, bounds, bandJudgement(cubeMap, w, h));
+    addQuality(v, actual, setup.normals, cubeMap, w, h);
+    return v;
 }
 
-}  // namespace glassay::cases
+}  // namespace glassay::cases::dot3

@@ -8,20 +8,17 @@
 // a context either reading passes and the one taken is reported as a choice.
 #include <fmt/format.h>
 
-#include "cases/dot3/combine_gl.hpp"
-#include "cases/dot3/groups.hpp"
+#include "cases/dot3/bodies.hpp"
+#include "cases/dot3/bump_mapping.hpp"
 #include "cases/dot3/judge.hpp"
 #include "cases/dot3/lattice_textures.hpp"
-#include "cases/dot3/requirements.hpp"
 #include "reference/dot3/expectation.hpp"
 #include "reference/dot3/normal_map.hpp"
 #include "reference/dot3/scene.hpp"
 
-namespace glassay::cases {
+namespace glassay::cases::dot3 {
 
 namespace {
-
-using namespace dot3;
 
 // Frustum(-0.5, 0.5, -0.5, 0.5, 0.5, 16): x_clip = x_eye, y_clip = y_eye, w_clip = -z_eye, all
 // exact in floating point. The eye coordinates are chosen so that every vertex lands on a whole
@@ -94,7 +91,67 @@ ref::Stage replaceOf(ref::Source src) {
     return s;
 }
 
-Verdict perspectiveCase(CaseContext& ctx) {
+// Where a quad lies: each over its half of the framebuffer (x < w / 2 reads the left quad).
+std::array<ref::MeshIndex, 2> locateQuads(const PerspectiveQuad (&quads)[2], int w, int h) {
+    return {ref::MeshIndex(quads[0].mesh, 0, 0, w / 2, h),
+            ref::MeshIndex(quads[1].mesh, w / 2, 0, w - w / 2, h)};
+}
+
+// The texels NEAREST may pick for the mesh's texture coordinates at every location `all` of a pixel
+// (a pixel on a shared edge may belong to either triangle): their hull.
+ref::ColorInterval texelsOver(const core::Image8& tex, const ref::Mesh& mesh,
+                              std::span<const ref::Barycentric> all, ref::Interpolation how) {
+    ref::ColorInterval out = texelsAt(tex, ref::interpolatedTexcoord(mesh, all[0], how));
+    for (std::size_t i = 1; i < all.size(); ++i) {
+        const auto other = texelsAt(tex, ref::interpolatedTexcoord(mesh, all[i], how));
+        for (int c = 0; c < 4; ++c) out[c] = ref::hull(out[c], other[c]);
+    }
+    return out;
+}
+
+// The two quads' bounds when every attribute interpolates `how`.
+core::ByteBounds perspectiveBounds(const PerspectiveQuad (&quads)[2],
+                                   const std::vector<ref::Stage> (&chains)[2],
+                                   const core::Image8& tex, ref::Interpolation how,
+                                   const std::array<ref::MeshIndex, 2>& located, int w, int h) {
+    return ref::expectChain(w, h,
+                            [&](int x, int y) {
+                                ref::PixelSetup p;
+                                const int k = x < w / 2 ? 0 : 1;
+                                const auto all = located[k].all(x, y);
+                                if (all.empty()) return p;
+                                p.stages = &chains[k];
+                                p.fragment.primary =
+                                    *ref::primaryColorOf(quads[k].mesh, all, false, how);
+                                p.fragment.textures[0] = texelsOver(tex, quads[k].mesh, all, how);
+                                return p;
+                            },
+                            {});
+}
+
+Judgement perspectiveJudgement(bool linearAllowed, int w) {
+    Judgement j;
+    j.rule = linearAllowed
+                 ? "under a perspective projection the primary color (left quad) and texture "
+                   "coordinates (right quad) interpolate per equation 3.8 or, before GL 2.1, "
+                   "linearly in window coordinates"
+                 : "under a perspective projection the primary color (left quad) and the texture "
+                   "coordinates (right quad) interpolate perspective-correctly";
+    j.section =
+        "glspec21 3.5.1 equation 3.8 (each datum divided by its vertex's clip w); appendix J.5 "
+        "(required for all attributes but depth from 2.1); 3.8.8 (NEAREST)";
+    j.drawnAt = [w](int x, int) {
+        return x < w / 2 ? std::string("left quad, REPLACE(PRIMARY_COLOR): the interpolated color")
+                         : std::string(
+                               "right quad, REPLACE(TEXTURE): the texel at the "
+                               "interpolated texture coordinates");
+    };
+    return j;
+}
+
+}  // namespace
+
+Verdict perspectiveInterpolation(CaseContext& ctx) {
     const auto& gl = ctx.gl;
     const int w = ctx.width(), h = ctx.height();
     const core::Image8 tex = byteLattice(7);
@@ -113,39 +170,14 @@ Verdict perspectiveCase(CaseContext& ctx) {
         }
         actual = ctx.readColor();
     }
-    // Each quad over its half of the framebuffer (x < w / 2 reads the left quad).
-    auto locateQuads = [&] {
-        return std::array<ref::MeshIndex, 2>{ref::MeshIndex(quads[0].mesh, 0, 0, w / 2, h),
-                                             ref::MeshIndex(quads[1].mesh, w / 2, 0, w - w / 2, h)};
-    };
-    auto boundsFor = [&](ref::Interpolation how, const std::array<ref::MeshIndex, 2>& located) {
-        return ref::expectChain(
-            w, h,
-            [&](int x, int y) {
-                ref::PixelSetup p;
-                const int k = x < w / 2 ? 0 : 1;
-                const auto all = located[k].all(x, y);
-                if (all.empty()) return p;
-                p.stages = &chains[k];
-                p.fragment.primary = *ref::primaryColorOf(quads[k].mesh, all, false, how);
-                p.fragment.textures[0] =
-                    texelsAt(tex, ref::interpolatedTexcoord(quads[k].mesh, all[0], how));
-                for (std::size_t i = 1; i < all.size(); ++i) {
-                    const auto other =
-                        texelsAt(tex, ref::interpolatedTexcoord(quads[k].mesh, all[i], how));
-                    for (int c = 0; c < 4; ++c)
-                        p.fragment.textures[0][c] = ref::hull(p.fragment.textures[0][c], other[c]);
-                }
-                return p;
-            },
-            {});
-    };
     core::ByteBounds correct, linear;
     {
         auto t = ctx.phase(Phase::Reference);
-        const auto located = locateQuads();
-        correct = boundsFor(ref::Interpolation::PerspectiveCorrect, located);
-        linear = boundsFor(ref::Interpolation::ScreenLinear, located);
+        const auto located = locateQuads(quads, w, h);
+        correct = perspectiveBounds(quads, chains, tex, ref::Interpolation::PerspectiveCorrect,
+                                    located, w, h);
+        linear =
+            perspectiveBounds(quads, chains, tex, ref::Interpolation::ScreenLinear, located, w, h);
     }
     // Before GL 2.1 the screen-linear reading is allowed too (see the top of the file).
     const bool linearAllowed = !ctx.glInfo.atLeast(2, 1);
@@ -155,23 +187,8 @@ Verdict perspectiveCase(CaseContext& ctx) {
         useLinear = analysis::dot3::checkBounds(actual, linear).failing <
                     analysis::dot3::checkBounds(actual, correct).failing;
     }
-    Judgement j;
-    j.rule = linearAllowed
-                 ? "under a perspective projection the primary color (left quad) and texture "
-                   "coordinates (right quad) interpolate per equation 3.8 or, before GL 2.1, "
-                   "linearly in window coordinates"
-                 : "under a perspective projection the primary color (left quad) and the texture "
-                   "coordinates (right quad) interpolate perspective-correctly";
-    j.section =
-        "glspec21 3.5.1 equation 3.8 (each datum divided by its vertex's clip w); appendix J.5 "
-        "(required for all attributes but depth from 2.1); 3.8.8 (NEAREST)";
-    j.drawnAt = [&](int x, int) {
-        return x < w / 2 ? std::string("left quad, REPLACE(PRIMARY_COLOR): the interpolated color")
-                         : std::string(
-                               "right quad, REPLACE(TEXTURE): the texel at the "
-                               "interpolated texture coordinates");
-    };
-    Verdict v = judge(ctx, actual, useLinear ? linear : correct, j);
+    Verdict v =
+        judge(ctx, actual, useLinear ? linear : correct, perspectiveJudgement(linearAllowed, w));
     // How many pixels tell the two readings apart: the case's power to see the difference.
     v.metrics["pixels_where_screen_linear_is_outside"] = static_cast<double>(
         analysis::dot3::checkBounds(analysis::dot3::exactImage(linear), correct).failing);
@@ -182,56 +199,42 @@ Verdict perspectiveCase(CaseContext& ctx) {
     return v;
 }
 
-// The seed's two stages on the receding quad: per-vertex light vectors (the tilted quad's, light
-// at one position on its circle), normal map and base texture, all perspective-correct.
-Verdict perspectivePipeline(CaseContext& ctx) {
+// The two stages of the bump mapping on the receding quad: per-vertex light vectors (the tilted
+// quad's, light at one position on its circle), normal map and base texture, all
+// perspective-correct.
+Verdict perspectiveBumpMapping(CaseContext& ctx) {
     const auto& gl = ctx.gl;
     const int w = ctx.width(), h = ctx.height();
-    constexpr int kTextureSize = 64;
-    const core::Image8 normals =
-        ref::normalMapFromHeights(ref::bumpyHeights(kTextureSize, kTextureSize), 0.3);
-    const core::Image8 base = ref::checkerBase(kTextureSize, kTextureSize, 4);
+    const BumpTextures textures = bumpTextures();
+    const core::Image8 &normals = textures.normals, &base = textures.base;
     PerspectiveQuad q = quad(0, w, w, h);
     const ref::BumpScene scene = ref::tiltedQuad();
     q.mesh.colors = ref::vertexLightColors(scene, ref::circlingLight(scene, 0.9), 1);
     const std::vector<ref::Stage> stages = ref::bumpThenModulate();
 
-    core::Image8 actual;
-    {
-        auto t = ctx.phase(Phase::Render);
-        frustumProjection(gl, w, h);
-        gl::Texture t0 = bindTexture(gl, 0, normals), t1 = bindTexture(gl, 1, base);
-        applyStage(gl, 0, stages[0]);
-        applyStage(gl, 1, stages[1]);
-        drawMesh(gl, q.mesh, {{true, {}}, {true, {}}}, q.eye);
-        actual = ctx.readColor();
-    }
+    const core::Image8 actual = renderBumpMapping(
+        ctx, textures, stages, [&] { frustumProjection(gl, w, h); },
+        [&] {
+            drawMesh(gl, q.mesh, {{true, {}}, {true, {}}}, q.eye);
+        });
     core::ByteBounds bounds;
     {
         auto t = ctx.phase(Phase::Reference);
         const ref::MeshIndex located(q.mesh, 0, 0, w, h);
-        bounds = ref::expectChain(
-            w, h,
-            [&](int x, int y) {
-                ref::PixelSetup p;
-                const auto all = located.all(x, y);
-                if (all.empty()) return p;
-                p.stages = &stages;
-                p.fragment.primary = *ref::primaryColorOf(q.mesh, all, false);
-                for (int u = 0; u < 2; ++u) {
-                    const core::Image8& tex = u ? base : normals;
-                    p.fragment.textures[u] =
-                        texelsAt(tex, ref::interpolatedTexcoord(q.mesh, all[0]));
-                    for (std::size_t i = 1; i < all.size(); ++i) {
-                        const auto other = texelsAt(tex, ref::interpolatedTexcoord(q.mesh, all[i]));
-                        for (int c = 0; c < 4; ++c)
-                            p.fragment.textures[u][c] =
-                                ref::hull(p.fragment.textures[u][c], other[c]);
-                    }
-                }
-                return p;
-            },
-            {});
+        bounds = ref::expectChain(w, h,
+                                  [&](int x, int y) {
+                                      ref::PixelSetup p;
+                                      const auto all = located.all(x, y);
+                                      if (all.empty()) return p;
+                                      p.stages = &stages;
+                                      p.fragment.primary = *ref::primaryColorOf(q.mesh, all, false);
+                                      for (int u = 0; u < 2; ++u)
+                                          p.fragment.textures[u] =
+                                              texelsOver(u ? base : normals, q.mesh, all,
+                                                         ref::Interpolation::PerspectiveCorrect);
+                                      return p;
+                                  },
+                                  {});
     }
     Judgement j;
     j.rule =
@@ -244,21 +247,4 @@ Verdict perspectivePipeline(CaseContext& ctx) {
     return judge(ctx, actual, bounds, j);
 }
 
-}  // namespace
-
-void addDot3Perspective(Registry& r) {
-    r.add({"dot3.pipeline.perspective_quad",
-           "Two-stage DOT3 bump mapping of a quad receding under Frustum: light vectors and both "
-           "units' texture coordinates perspective-correct, per pixel",
-           // GL 2.1: before it the light vectors could interpolate linearly in window coordinates
-           // (dot3.interpolation.perspective accepts and reports that on older contexts).
-           {{{2, 1}, {}}}},
-          [](CaseContext& ctx) { return perspectivePipeline(ctx); });
-    r.add({"dot3.interpolation.perspective",
-           "A quad receding under Frustum: primary color and texture coordinates interpolated "
-           "perspective-correctly (equation 3.8), per pixel",
-           combineDot3Requirements()},
-          [](CaseContext& ctx) { return perspectiveCase(ctx); });
-}
-
-}  // namespace glassay::cases
+}  // namespace glassay::cases::dot3

@@ -8,20 +8,17 @@
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
 
+#include "cases/dot3/bodies.hpp"
 #include "cases/dot3/combine_gl.hpp"
-#include "cases/dot3/groups.hpp"
 #include "cases/dot3/judge.hpp"
 #include "cases/dot3/light_vector_view.hpp"
-#include "cases/dot3/requirements.hpp"
+#include "core/hash.hpp"
 #include "reference/dot3/expectation.hpp"
 #include "reference/dot3/tangent_space.hpp"
-#include "core/hash.hpp"
 
-namespace glassay::cases {
+namespace glassay::cases::dot3 {
 
 namespace {
-
-using namespace dot3;
 
 constexpr GLenum kModes[] = {GL_TRIANGLES, GL_TRIANGLE_STRIP, GL_TRIANGLE_FAN,
                              GL_QUADS,     GL_QUAD_STRIP,     GL_POLYGON};
@@ -161,7 +158,9 @@ std::optional<ref::ColorInterval> colorAt(const Panel& p, std::span<const ref::B
     return out;
 }
 
-Verdict primitivesCase(CaseContext& ctx, bool flat) {
+}  // namespace
+
+Verdict primitivePanels(CaseContext& ctx, bool flat) {
     const auto& gl = ctx.gl;
     const int w = ctx.width(), h = ctx.height();
     std::vector<Panel> panels;
@@ -222,19 +221,4 @@ Verdict primitivesCase(CaseContext& ctx, bool flat) {
     return judge(ctx, actual, bounds, j);
 }
 
-}  // namespace
-
-void addDot3Primitives(Registry& r) {
-    r.add({"dot3.interpolation.flat_primitives",
-           "ShadeModel(FLAT) light vectors for all six polygon modes: the provoking vertex of "
-           "table 2.12 per primitive, per pixel",
-           combineDot3Requirements()},
-          [](CaseContext& ctx) { return primitivesCase(ctx, true); });
-    r.add({"dot3.interpolation.smooth_primitives",
-           "ShadeModel(SMOOTH) light vectors for all six polygon modes: barycentric on "
-           "triangles, convex combinations on quads and polygons, per pixel",
-           combineDot3Requirements()},
-          [](CaseContext& ctx) { return primitivesCase(ctx, false); });
-}
-
-}  // namespace glassay::cases
+}  // namespace glassay::cases::dot3

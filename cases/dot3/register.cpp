@@ -1,23 +1,17 @@
 #include "cases/all_cases.hpp"
 #include "cases/dot3/groups.hpp"
 
-namespace glassay::cases {
-
-void addDot3Limits(Registry& r);  // cases/dot3/limits.cpp
-
-namespace dot3 {
+namespace glassay::cases::dot3 {
 
 void addAll(Registry& r) {
-    addDot3Limits(r);
-    addDot3TokenSets(r);
-    addDot3Pipeline(r);
-    addDot3Lattice(r);
-    addDot3State(r);
-    addDot3Normalization(r);
-    addDot3Perspective(r);
-    addDot3Primitives(r);
+    addLimits(r);
+    addArb(r);
+    addExt(r);
+    addPipeline(r);
+    addInterpolation(r);
+    addLattice(r);
+    addState(r);
+    addErrors(r);
 }
 
-}  // namespace dot3
-
-}  // namespace glassay::cases
+}  // namespace glassay::cases::dot3

@@ -62,7 +62,7 @@ struct Freedom {
     bool extDot3RgbScalesAlpha = true;
 };
 
-// The talk's two-stage bump mapping: unit 0 DOT3_RGB(PRIMARY_COLOR light vector, TEXTURE normal
+// The two-stage DOT3 bump mapping: unit 0 DOT3_RGB(PRIMARY_COLOR light vector, TEXTURE normal
 // map) with alpha REPLACE(PRIMARY_COLOR), unit 1 MODULATE(TEXTURE base, PREVIOUS), the initial
 // state.
 std::vector<Stage> bumpThenModulate();

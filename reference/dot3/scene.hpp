@@ -1,5 +1,5 @@
 #pragma once
-// The seed's bump-mapped scene: a quad tilted in object space, seen face-on through an
+// The scene DOT3 bump mapping is drawn on: a quad tilted in object space, seen face-on through an
 // orthographic camera, lit by a positional light circling above it. Per vertex the light vector is
 // rotated into the quad's tangent space (tangent_space.hpp) and encoded as the primary color.
 #include <array>

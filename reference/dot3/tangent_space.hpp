@@ -1,6 +1,6 @@
 #pragma once
 // The light vector of DOT3 bump mapping: per vertex, from the vertex to a positional light,
-// rotated into the polygon's tangent space with a quaternion (the talk's approach, GLM's quat) and
+// rotated into the polygon's tangent space with a quaternion (GLM's quat) and
 // encoded into the primary color bytes.
 #include <array>
 

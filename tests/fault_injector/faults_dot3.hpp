@@ -36,7 +36,7 @@ GlCalls calls(const Next<E>& next) {
 
 // Hooks of the rasterizer faults (faults_dot3_raster.cpp), which keep to draws with some unit in
 // COMBINE, so other features' fixed-function draws are left alone.
-std::span<const Hook> flatFirstVertexHooks();   // flat-shading-first-vertex
+std::span<const Hook> flatFirstVertexHooks();    // flat-shading-first-vertex
 std::span<const Hook> colorScreenLinearHooks();  // color-screen-linear
 
 }  // namespace glassay::fault_injector::dot3

@@ -75,6 +75,21 @@ struct ClientArray {
     }
 };
 
+// Vertices first .. first + count - 1 through the modelview and projection matrices: their
+// normalized device coordinates (w 1) and 1 / clip w.
+void projectVertices(const ClientArray& vertex, const Matrix& view, const Matrix& proj, GLint first,
+                     GLsizei count, std::vector<GLfloat>& ndc, std::vector<GLfloat>& invW) {
+    for (GLint i = first; i < first + count; ++i) {
+        const GLfloat in[4] = {vertex.at(i, 0), vertex.at(i, 1), vertex.at(i, 2), vertex.at(i, 3)};
+        GLfloat eye[4], clip[4];
+        view.apply(in, eye);
+        proj.apply(eye, clip);
+        invW[i] = 1.f / clip[3];
+        for (int k = 0; k < 3; ++k) ndc[4 * i + k] = clip[k] * invW[i];
+        ndc[4 * i + 3] = 1.f;
+    }
+}
+
 void colorScreenLinear(Next<ep::glDrawArrays> next, GLenum mode, GLint first, GLsizei count) {
     const GlCalls gl = calls(next);
     const auto getFloatv = next.real<ep::glGetFloatv>();
@@ -108,15 +123,7 @@ void colorScreenLinear(Next<ep::glDrawArrays> next, GLenum mode, GLint first, GL
 
     const std::size_t n = static_cast<std::size_t>(first) + static_cast<std::size_t>(count);
     std::vector<GLfloat> ndc(4 * n, 0.f), invW(n, 1.f);
-    for (GLint i = first; i < first + count; ++i) {
-        const GLfloat in[4] = {vertex.at(i, 0), vertex.at(i, 1), vertex.at(i, 2), vertex.at(i, 3)};
-        GLfloat eye[4], clip[4];
-        view.apply(in, eye);
-        proj.apply(eye, clip);
-        invW[i] = 1.f / clip[3];
-        for (int k = 0; k < 3; ++k) ndc[4 * i + k] = clip[k] * invW[i];
-        ndc[4 * i + 3] = 1.f;
-    }
+    projectVertices(vertex, view, proj, first, count, ndc, invW);
     GLint clientUnit = GL_TEXTURE0, units = 1;
     gl.getIntegerv(GL_CLIENT_ACTIVE_TEXTURE, &clientUnit);
     gl.getIntegerv(GL_MAX_TEXTURE_COORDS, &units);

@@ -1,6 +1,7 @@
 #pragma once
 // Random texture-environment chains and fragments for the tests that hold the fast paths of
-// reference/dot3 to their plain definitions. Seeded: every run draws the same inputs.
+// reference/dot3 to their plain definitions. A fixed generator state: every run draws the same
+// inputs.
 #include <algorithm>
 #include <random>
 #include <vector>

@@ -41,8 +41,8 @@ struct Dot3Sample {
 Dot3Sample sampleDot3(Function fn, TokenSet tokens, double rgbScale, double alphaScale) {
     Stage s = dot3Stage(fn, tokens, rgbScale, alphaScale);
     s.constant = bytesColor(200, 140, 100, 40);
-    return {evaluateStage(s, 0, withTextures(bytesColor(180, 150, 90, 255)),
-                          bytesColor(0, 0, 0, 0), {}),
+    return {evaluateStage(s, 0, withTextures(bytesColor(180, 150, 90, 255)), bytesColor(0, 0, 0, 0),
+                          {}),
             specDot(180, 150, 90, 200, 140, 100)};
 }
 

@@ -101,7 +101,7 @@ TEST(Expectation, ModulateRangeIsTheCornerEnumeration) {
 
 // The expectation pixel by pixel, without reusing neighbours' results.
 core::ByteBounds expectEachPixel(int width, int height, const PixelSetupFn& setup,
-                                           const Freedom& freedom) {
+                                 const Freedom& freedom) {
     core::ByteBounds b(width, height);
     for (int y = 0; y < height; ++y)
         for (int x = 0; x < width; ++x) {
