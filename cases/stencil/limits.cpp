@@ -1,34 +1,35 @@
-// The stencil state and buffers shadow volumes depend on (glspec21 4.1.5, 4.2.2, 4.2.3, 4.3.2;
-// EXT_stencil_wrap, EXT_stencil_two_side, ATI_separate_stencil).
+// stencil.limits.*: the stencil state and buffers shadow volumes depend on (glspec21 4.1.5, 4.2.2,
+// 4.2.3, 4.3.2; EXT_stencil_wrap, EXT_stencil_two_side, ATI_separate_stencil), and the errors and
+// state queries of the stencil commands (limit_queries.cpp).
 #include <fmt/format.h>
 
 #include "analysis/compare.hpp"
-#include "cases/all_cases.hpp"
 #include "cases/common/rules.hpp"
+#include "cases/stencil/groups.hpp"
+#include "cases/stencil/limit_queries.hpp"
+#include "cases/stencil/requirements.hpp"
 #include "cases/stencil/state_queries.hpp"
-#include "harness/gl/enum_names.hpp"
 #include "reference/spec_minimums.hpp"
 #include "reference/stencil_write.hpp"
 
-namespace glassay::cases {
+namespace glassay::cases::stencil {
 
 namespace {
-
-const std::vector<Requirement> kFramebufferQueries = {{{3, 0}, {}},
-                                                      {{1, 0}, {"GL_ARB_framebuffer_object"}}};
-
-using stencil::integer;
 
 Verdict fboStencilBits(CaseContext& ctx) {
     const auto& gl = ctx.gl;
     Rules rules(gl);
     GLint stencil = -1, depth = -1;
-    gl.GetFramebufferAttachmentParameteriv(GL_FRAMEBUFFER, GL_STENCIL_ATTACHMENT,
-                                           GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE, &stencil);
-    gl.GetFramebufferAttachmentParameteriv(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT,
-                                           GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE, &depth);
-    rules.expectNoError("GetFramebufferAttachmentParameteriv(STENCIL_SIZE, DEPTH_SIZE)",
-                        "GL 3.0 6.1.3");
+    GLASSAY_EXPECT_NO_ERROR(
+        rules,
+        gl.GetFramebufferAttachmentParameteriv(GL_FRAMEBUFFER, GL_STENCIL_ATTACHMENT,
+                                               GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE, &stencil),
+        "GL 3.0 6.1.3");
+    GLASSAY_EXPECT_NO_ERROR(
+        rules,
+        gl.GetFramebufferAttachmentParameteriv(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT,
+                                               GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE, &depth),
+        "GL 3.0 6.1.3");
     rules.expectInt("FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE of the DEPTH24_STENCIL8 attachment",
                     stencil, reference::kHarnessStencilBits, "GL 3.0 table 3.17");
     rules.expectInt("FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE of the DEPTH24_STENCIL8 attachment", depth,
@@ -95,111 +96,149 @@ Verdict clearReadback(CaseContext& ctx) {
     return v;
 }
 
-Verdict wrapOps(CaseContext& ctx) {
-    const auto& gl = ctx.gl;
-    Rules rules(gl);
+void acceptsWrapOps(const gl::Api& gl, Rules& rules) {
     constexpr const char* kSource = "EXT_stencil_wrap; glspec21 4.1.5";
-    gl.StencilOp(GL_INCR_WRAP, GL_DECR_WRAP, GL_INCR_WRAP);
-    rules.expectNoError("StencilOp(INCR_WRAP, DECR_WRAP, INCR_WRAP)", kSource);
-    stencil::expectOps(rules, gl, "", GL_INCR_WRAP, GL_DECR_WRAP, GL_INCR_WRAP, kSource);
-    return rules.verdict("StencilOp accepts INCR_WRAP and DECR_WRAP and reads them back");
+    GLASSAY_EXPECT_NO_ERROR(rules, gl.StencilOp(GL_INCR_WRAP, GL_DECR_WRAP, GL_INCR_WRAP), kSource);
+    expectOps(rules, gl, "", GL_INCR_WRAP, GL_DECR_WRAP, GL_INCR_WRAP, kSource);
 }
 
 // With two-sided stencil, ActiveStencilFaceEXT picks which face's state the ordinary stencil
 // commands and queries address.
-Verdict twoSideState(CaseContext& ctx) {
-    const auto& gl = ctx.gl;
-    Rules rules(gl);
+void twoSideState(const gl::Api& gl, Rules& rules) {
     constexpr const char* kSource = "EXT_stencil_two_side 4.1.5 and New State";
     rules.expectTrue(gl.IsEnabled(GL_STENCIL_TEST_TWO_SIDE_EXT) == GL_FALSE,
                      "STENCIL_TEST_TWO_SIDE_EXT is enabled in a new context", kSource);
     rules.expectEnum("GetIntegerv(ACTIVE_STENCIL_FACE_EXT) initially",
                      integer(gl, GL_ACTIVE_STENCIL_FACE_EXT), GL_FRONT, kSource);
     gl.Enable(GL_STENCIL_TEST_TWO_SIDE_EXT);
-    gl.ActiveStencilFaceEXT(GL_BACK);
-    gl.StencilFunc(GL_LESS, 3, 0x7F);
-    gl.StencilOp(GL_INVERT, GL_INCR, GL_DECR);
-    rules.expectNoError("ActiveStencilFaceEXT(BACK); StencilFunc; StencilOp", kSource);
-    rules.expectEnum("GetIntegerv(STENCIL_FUNC) with the back face active",
-                     integer(gl, GL_STENCIL_FUNC), GL_LESS, kSource);
-    rules.expectEnum("GetIntegerv(STENCIL_FAIL) with the back face active",
-                     integer(gl, GL_STENCIL_FAIL), GL_INVERT, kSource);
+    GLASSAY_EXPECT_NO_ERROR(rules, gl.ActiveStencilFaceEXT(GL_BACK), kSource);
+    GLASSAY_EXPECT_NO_ERROR(rules, gl.StencilFunc(GL_LESS, 3, 0x7F), kSource);
+    GLASSAY_EXPECT_NO_ERROR(rules, gl.StencilOp(GL_INVERT, GL_INCR, GL_DECR), kSource);
+    constexpr ExpectedState kBack[] = {{"STENCIL_FUNC", GL_STENCIL_FUNC, GL_LESS},
+                                       {"STENCIL_FAIL", GL_STENCIL_FAIL, GL_INVERT}};
+    expectState(rules, gl, kBack, "with the back face active", kSource);
     gl.ActiveStencilFaceEXT(GL_FRONT);
-    rules.expectEnum("GetIntegerv(STENCIL_FUNC) of the front face after setting the back",
-                     integer(gl, GL_STENCIL_FUNC), GL_ALWAYS, kSource);
-    rules.expectEnum("GetIntegerv(STENCIL_FAIL) of the front face after setting the back",
-                     integer(gl, GL_STENCIL_FAIL), GL_KEEP, kSource);
-    return rules.verdict("front and back stencil state are separate under ActiveStencilFaceEXT");
+    constexpr ExpectedState kFront[] = {{"STENCIL_FUNC", GL_STENCIL_FUNC, GL_ALWAYS},
+                                        {"STENCIL_FAIL", GL_STENCIL_FAIL, GL_KEEP}};
+    expectState(rules, gl, kFront, "of the front face after setting the back", kSource);
 }
 
-// Setting the back face's ops and function leaves the front face's alone. `setBack` sets the
-// back face to ops (INCR_WRAP, DECR_WRAP, INVERT) and function (GEQUAL, 5, 0x3F), front ALWAYS.
-Verdict separateState(CaseContext& ctx, void (*setBack)(const gl::Api&), const char* call,
-                      const char* source) {
-    const auto& gl = ctx.gl;
-    Rules rules(gl);
-    setBack(gl);
-    rules.expectNoError(call, source);
-    rules.expectEnum("GetIntegerv(STENCIL_BACK_FAIL)", integer(gl, GL_STENCIL_BACK_FAIL),
-                     GL_INCR_WRAP, source);
-    rules.expectEnum("GetIntegerv(STENCIL_BACK_PASS_DEPTH_FAIL)",
-                     integer(gl, GL_STENCIL_BACK_PASS_DEPTH_FAIL), GL_DECR_WRAP, source);
-    rules.expectEnum("GetIntegerv(STENCIL_BACK_PASS_DEPTH_PASS)",
-                     integer(gl, GL_STENCIL_BACK_PASS_DEPTH_PASS), GL_INVERT, source);
-    rules.expectEnum("GetIntegerv(STENCIL_BACK_FUNC)", integer(gl, GL_STENCIL_BACK_FUNC), GL_GEQUAL,
-                     source);
+// After the back face's ops were set to (INCR_WRAP, DECR_WRAP, INVERT) and its function to
+// (GEQUAL, 5, 0x3F), the back state reads back so and the front face's is untouched.
+void expectBackStateApart(Rules& rules, const gl::Api& gl, const char* source) {
+    constexpr ExpectedState kBack[] = {
+        {"STENCIL_BACK_FAIL", GL_STENCIL_BACK_FAIL, GL_INCR_WRAP},
+        {"STENCIL_BACK_PASS_DEPTH_FAIL", GL_STENCIL_BACK_PASS_DEPTH_FAIL, GL_DECR_WRAP},
+        {"STENCIL_BACK_PASS_DEPTH_PASS", GL_STENCIL_BACK_PASS_DEPTH_PASS, GL_INVERT},
+        {"STENCIL_BACK_FUNC", GL_STENCIL_BACK_FUNC, GL_GEQUAL}};
+    expectState(rules, gl, kBack, "", source);
     rules.expectEnum("GetIntegerv(STENCIL_FAIL) of the untouched front face",
                      integer(gl, GL_STENCIL_FAIL), GL_KEEP, source);
     rules.expectEnum("GetIntegerv(STENCIL_FUNC) of the front face", integer(gl, GL_STENCIL_FUNC),
                      GL_ALWAYS, source);
-    return rules.verdict("back-face stencil ops and function are set apart from the front face");
 }
 
-void setBackGl20(const gl::Api& gl) {
-    gl.StencilOpSeparate(GL_BACK, GL_INCR_WRAP, GL_DECR_WRAP, GL_INVERT);
-    gl.StencilFuncSeparate(GL_BACK, GL_GEQUAL, 5, 0x3F);
+void separateStateGl20(const gl::Api& gl, Rules& rules) {
+    constexpr const char* kSource = "glspec21 4.1.5, table 6.20";
+    GLASSAY_EXPECT_NO_ERROR(
+        rules, gl.StencilOpSeparate(GL_BACK, GL_INCR_WRAP, GL_DECR_WRAP, GL_INVERT), kSource);
+    GLASSAY_EXPECT_NO_ERROR(rules, gl.StencilFuncSeparate(GL_BACK, GL_GEQUAL, 5, 0x3F), kSource);
+    expectBackStateApart(rules, gl, kSource);
 }
 
-void setBackAti(const gl::Api& gl) {
-    gl.StencilOpSeparateATI(GL_BACK, GL_INCR_WRAP, GL_DECR_WRAP, GL_INVERT);
-    gl.StencilFuncSeparateATI(GL_ALWAYS, GL_GEQUAL, 5, 0x3F);
+// ATI_separate_stencil sets the back function with StencilFuncSeparateATI(front, back, ...).
+void separateStateAti(const gl::Api& gl, Rules& rules) {
+    constexpr const char* kSource = "ATI_separate_stencil, New State";
+    GLASSAY_EXPECT_NO_ERROR(
+        rules, gl.StencilOpSeparateATI(GL_BACK, GL_INCR_WRAP, GL_DECR_WRAP, GL_INVERT), kSource);
+    GLASSAY_EXPECT_NO_ERROR(rules, gl.StencilFuncSeparateATI(GL_ALWAYS, GL_GEQUAL, 5, 0x3F),
+                            kSource);
+    expectBackStateApart(rules, gl, kSource);
 }
+
+// One case of stencil.limits.*: a check of its own (`check`), or rules (`rules`) that pass with
+// `passMessage` when none breaks.
+struct LimitCase {
+    const char* name;
+    const char* text;
+    Requirements (*needs)();
+    Verdict (*check)(CaseContext&) = nullptr;
+    void (*rules)(const gl::Api&, Rules&) = nullptr;
+    const char* passMessage = nullptr;
+
+    std::string id() const { return std::string("stencil.limits.") + name; }
+    std::string description() const { return text; }
+    Requirements requirements() const { return needs(); }
+};
+
+Verdict runLimitCase(CaseContext& ctx, const LimitCase& c) {
+    if (c.check) return c.check(ctx);
+    Rules rules(ctx.gl);
+    c.rules(ctx.gl, rules);
+    return rules.verdict(c.passMessage);
+}
+
+// The state and buffers, reported first.
+constexpr LimitCase kStateAndBuffers[] = {
+    {"fbo_stencil_bits",
+     "The harness FBO's DEPTH24_STENCIL8 attachment has 8 stencil and 24 depth bits",
+     framebufferQueries, fboStencilBits},
+    {"clear_readback",
+     "Scissored, masked stencil clears read back exactly through ReadPixels(STENCIL_INDEX)", none,
+     clearReadback},
+    {"wrap_ops", "StencilOp accepts INCR_WRAP and DECR_WRAP", wrapOps, nullptr, acceptsWrapOps,
+     "StencilOp accepts INCR_WRAP and DECR_WRAP and reads them back"},
+    {"two_side_state",
+     "EXT_stencil_two_side keeps separate front and back state under ActiveStencilFaceEXT",
+     twoSideExt, nullptr, twoSideState,
+     "front and back stencil state are separate under ActiveStencilFaceEXT"},
+    {"separate_state_gl20",
+     "StencilOpSeparate and StencilFuncSeparate set the back face apart from the front",
+     separateStencil, nullptr, separateStateGl20,
+     "back-face stencil ops and function are set apart from the front face"},
+    {"separate_state_ati",
+     "StencilOpSeparateATI and StencilFuncSeparateATI set the back face apart from the front",
+     atiSeparate, nullptr, separateStateAti,
+     "back-face stencil ops and function are set apart from the front face"},
+};
+
+// The errors and state queries (limit_queries.cpp), reported after the other stencil groups.
+constexpr LimitCase kErrorsAndQueries[] = {
+    {"invalid_enums",
+     "StencilFunc and StencilOp give INVALID_ENUM for bad enums and keep their state", none,
+     nullptr, invalidEnums, "StencilFunc and StencilOp reject bad enums and keep their state"},
+    {"invalid_enums_gl20",
+     "StencilOpSeparate, StencilFuncSeparate and StencilMaskSeparate reject bad enums",
+     separateStencil, nullptr, invalidEnumsGl20,
+     "StencilOpSeparate, StencilFuncSeparate and StencilMaskSeparate reject bad faces and enums "
+     "and keep their state"},
+    {"invalid_enums_ext",
+     "ActiveStencilFaceEXT gives INVALID_ENUM for faces other than FRONT and BACK", twoSideExt,
+     nullptr, invalidEnumsExt, "ActiveStencilFaceEXT rejects faces other than FRONT and BACK"},
+    {"invalid_enums_ati",
+     "StencilOpSeparateATI and StencilFuncSeparateATI give INVALID_ENUM for bad enums", atiSeparate,
+     nullptr, invalidEnumsAti, "StencilOpSeparateATI and StencilFuncSeparateATI reject bad enums"},
+    {"state_queries", "Stencil state queries: initial values, what was set, ref clamped", none,
+     nullptr, stateQueries,
+     "stencil state queries return the initial values, what was set, and the clamped reference"},
+    {"back_state_queries", "Back-face ref, value mask and write mask queries (GL 2.0)",
+     separateStencil, nullptr, backStateQueries,
+     "back stencil ref, value mask and write mask queries return what was set, apart from the "
+     "front"},
+    {"two_side_mask_queries",
+     "EXT_stencil_two_side: ref, value mask and write mask queries follow the active face",
+     twoSideExt, nullptr, twoSideMaskQueries,
+     "EXT_stencil_two_side ref, value mask and write mask queries follow the active face"},
+};
 
 }  // namespace
 
-void addStencilLimits(Registry& r) {
-    r.add({"stencil.limits.fbo_stencil_bits",
-           "The harness FBO's DEPTH24_STENCIL8 attachment has 8 stencil and 24 depth bits",
-           kFramebufferQueries},
-          fboStencilBits);
-    r.add({"stencil.limits.clear_readback",
-           "Scissored, masked stencil clears read back exactly through ReadPixels(STENCIL_INDEX)",
-           {}},
-          clearReadback);
-    r.add({"stencil.limits.wrap_ops",
-           "StencilOp accepts INCR_WRAP and DECR_WRAP",
-           {{{1, 4}, {}}, {{1, 0}, {"GL_EXT_stencil_wrap"}}}},
-          wrapOps);
-    r.add({"stencil.limits.two_side_state",
-           "EXT_stencil_two_side keeps separate front and back state under ActiveStencilFaceEXT",
-           {{{1, 0}, {"GL_EXT_stencil_two_side"}}}},
-          twoSideState);
-    r.add({"stencil.limits.separate_state_gl20",
-           "StencilOpSeparate and StencilFuncSeparate set the back face apart from the front",
-           {{{2, 0}, {}}}},
-          [](CaseContext& ctx) {
-              return separateState(ctx, setBackGl20,
-                                   "StencilOpSeparate(BACK, ...); StencilFuncSeparate(BACK, ...)",
-                                   "glspec21 4.1.5, table 6.20");
-          });
-    r.add({"stencil.limits.separate_state_ati",
-           "StencilOpSeparateATI and StencilFuncSeparateATI set the back face apart from the front",
-           {{{1, 0}, {"GL_ATI_separate_stencil"}}}},
-          [](CaseContext& ctx) {
-              return separateState(ctx, setBackAti,
-                                   "StencilOpSeparateATI(BACK, ...); StencilFuncSeparateATI(...)",
-                                   "ATI_separate_stencil, New State");
-          });
+void addLimitsGroup(Registry& r) {
+    addRows(r, kStateAndBuffers, runLimitCase);
 }
 
-}  // namespace glassay::cases
+void addLimitQueriesGroup(Registry& r) {
+    addRows(r, kErrorsAndQueries, runLimitCase);
+}
+
+}  // namespace glassay::cases::stencil

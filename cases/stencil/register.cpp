@@ -1,20 +1,15 @@
 #include "cases/all_cases.hpp"
-#include "cases/stencil/volume_cases.hpp"
+#include "cases/stencil/groups.hpp"
 
-namespace glassay::cases {
-
-void addStencilLimits(Registry& r);  // cases/stencil/limits.cpp
-
-namespace stencil {
+namespace glassay::cases::stencil {
 
 void addAll(Registry& r) {
-    addStencilLimits(r);
-    addStencilVolumes(r);
-    addStencilShading(r);
-    addStencilSemantics(r);
-    addStencilQueries(r);
+    addLimitsGroup(r);
+    addVolumeGroup(r);
+    addLayersGroup(r);
+    addShadeGroup(r);
+    addSemanticsGroup(r);
+    addLimitQueriesGroup(r);
 }
 
-}  // namespace stencil
-
-}  // namespace glassay::cases
+}  // namespace glassay::cases::stencil

@@ -5,6 +5,7 @@
 #include "analysis/compare.hpp"
 #include "analysis/stencil/stencil_compare.hpp"
 #include "cases/stencil/volume_draw.hpp"
+#include "reference/stencil/scenes.hpp"
 
 namespace glassay::cases::stencil {
 
@@ -12,91 +13,136 @@ namespace rs = reference::stencil;
 
 namespace {
 
+std::vector<rs::SceneSpec> scenesOf(const ShadowCase& c) {
+    return c.scenes == Scenes::EyeInside ? rs::eyeInsideScenes(c.farAtInfinity)
+                                         : rs::groundSphereBoxScenes(c.farAtInfinity);
+}
+
+// How the reference rasterizes the scene and the volumes.
+struct Raster {
+    GLint subpixelBits = 4;
+    rs::RasterSettings scene, volumes;
+};
+Raster rasterFor(CaseContext& ctx, const ShadowCase& c) {
+    Raster r;
+    ctx.gl.GetIntegerv(GL_SUBPIXEL_BITS, &r.subpixelBits);
+    r.scene = {ctx.width(), ctx.height(), rs::edgeMarginFor(r.subpixelBits), c.depthClamp, true};
+    r.volumes = r.scene;
+    r.volumes.frontFaceCcw = !c.volumesClockwise;
+    return r;
+}
+
+// The scene of one light and its volumes in the order and winding the case submits them.
+struct LightGeometry {
+    rs::ShadowScene geometry;
+    rs::ClipTriangles drawn;
+};
+LightGeometry buildLight(CaseContext& ctx, const ShadowCase& c, const rs::SceneSpec& spec) {
+    const int w = ctx.width(), h = ctx.height();
+    auto t = ctx.phase(Phase::Setup);
+    LightGeometry l;
+    l.geometry = rs::buildShadowScene(spec, c.volumes, w, h);
+    l.drawn = l.geometry.volumes;
+    if (c.order != ShadowCase::Order::AsBuilt)
+        l.drawn = rs::byFacing(l.drawn, w, h, c.order == ShadowCase::Order::EyeFacingFirst);
+    if (c.volumesClockwise) l.drawn = rs::reversedWinding(l.drawn);
+    return l;
+}
+
+void renderLight(CaseContext& ctx, const ShadowCase& c, const LightGeometry& l) {
+    const auto& gl = ctx.gl;
+    auto t = ctx.phase(Phase::Render);
+    gl.ClearStencil(0);
+    gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    if (c.depthClamp) gl.Enable(GL_DEPTH_CLAMP);
+    drawScene(gl, l.geometry.scene);
+    beginVolumes(gl);
+    if (c.volumesClockwise) gl.FrontFace(GL_CW);
+    if (c.writeMask != 0xFF) gl.StencilMask(c.writeMask);
+    drawPasses(gl, c.passes, l.drawn, c.layers);
+    endVolumes(gl);
+    gl.Disable(GL_DEPTH_CLAMP);
+}
+
 struct LightResult {
     analysis::stencil::MaskedDiff diff;
     rs::ExpectedStencil expected;
-    core::Image8 actual;
+};
+
+// Reads the light's stencil and colour back, compares the stencil with the reference and saves
+// the images under `suffix`.
+LightResult judgeLight(CaseContext& ctx, const ShadowCase& c, const Raster& raster,
+                       const LightGeometry& l, const std::string& suffix) {
+    const core::Image8 actual = ctx.readStencil();
+    const core::Image8 sceneImage = ctx.readColor();
+    LightResult r;
+    {
+        auto t = ctx.phase(Phase::Reference);
+        r.expected = rs::expectedStencil(l.geometry.scene, raster.scene, l.drawn, raster.volumes,
+                                         c.technique, c.layers, c.writeMask);
+    }
+    {
+        auto t = ctx.phase(Phase::Analysis);
+        r.diff = analysis::stencil::compareMasked(actual, r.expected.stencil, r.expected.excluded);
+    }
+    ctx.savePng("actual" + suffix, analysis::stencil::falseColor(actual));
+    ctx.savePng("expected" + suffix,
+                analysis::stencil::falseColor(r.expected.stencil, &r.expected.excluded));
+    ctx.savePng("error" + suffix, r.diff.errorMap);
+    ctx.savePng("scene" + suffix, sceneImage);
+    if (r.diff.mismatches)
+        ctx.saveExr("difference" + suffix, analysis::difference(actual, r.expected.stencil));
+    return r;
+}
+
+// The counts over all lights, written into the verdict at once.
+struct ShadowMetrics {
+    std::size_t mismatches = 0, compared = 0, edge = 0, depth = 0;
+    double edgeMargin = 0;
+    std::string firstFailure;  // the first light with wrong values, and where
+
+    void add(const LightResult& r, std::size_t light, const rs::SceneSpec& spec) {
+        mismatches += r.diff.mismatches;
+        compared += r.diff.compared;
+        edge += r.expected.edgePixels;
+        depth += r.expected.depthPixels;
+        if (r.diff.mismatches && firstFailure.empty())
+            firstFailure =
+                fmt::format("light {} at ({}, {}, {}): {}", light, spec.light.x, spec.light.y,
+                            spec.light.z, analysis::stencil::describe(r.diff));
+    }
+    void writeTo(Verdict& v) const {
+        v.metrics["mismatched_pixels"] = static_cast<double>(mismatches);
+        v.metrics["compared_pixels"] = static_cast<double>(compared);
+        v.metrics["edge_excluded_pixels"] = static_cast<double>(edge);
+        v.metrics["depth_excluded_pixels"] = static_cast<double>(depth);
+        v.metrics["edge_margin_px"] = edgeMargin;
+    }
 };
 
 }  // namespace
 
 Verdict runShadowCase(CaseContext& ctx, const ShadowCase& c) {
-    const auto& gl = ctx.gl;
-    const int w = ctx.width(), h = ctx.height();
-    GLint subpixelBits = 4;
-    gl.GetIntegerv(GL_SUBPIXEL_BITS, &subpixelBits);
-    rs::RasterSettings scene{w, h, rs::edgeMarginFor(subpixelBits), c.depthClamp, true};
-    rs::RasterSettings volumes = scene;
-    volumes.frontFaceCcw = !c.volumesClockwise;
-
-    std::string failures;
-    std::size_t mismatches = 0, compared = 0, edge = 0, depth = 0;
-    for (std::size_t li = 0; li < c.scenes.size(); ++li) {
-        rs::ShadowScene geometry;
-        rs::ClipTriangles drawn;
-        {
-            auto t = ctx.phase(Phase::Setup);
-            geometry = rs::buildShadowScene(c.scenes[li], c.volumes, w, h);
-            drawn = geometry.volumes;
-            if (c.order != ShadowCase::Order::AsBuilt)
-                drawn = rs::byFacing(drawn, w, h, c.order == ShadowCase::Order::EyeFacingFirst);
-            if (c.volumesClockwise) drawn = rs::reversedWinding(drawn);
-        }
-        {
-            auto t = ctx.phase(Phase::Render);
-            gl.ClearStencil(0);
-            gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
-            if (c.depthClamp) gl.Enable(GL_DEPTH_CLAMP);
-            drawScene(gl, geometry.scene);
-            beginVolumes(gl);
-            if (c.volumesClockwise) gl.FrontFace(GL_CW);
-            c.draw(gl, drawn, c.layers);
-            endVolumes(gl);
-            gl.Disable(GL_DEPTH_CLAMP);
-        }
-        LightResult r;
-        r.actual = ctx.readStencil();
-        const core::Image8 sceneImage = ctx.readColor();
-        {
-            auto t = ctx.phase(Phase::Reference);
-            r.expected = rs::expectedStencil(geometry.scene, scene, drawn, volumes, c.technique,
-                                             c.layers, c.writeMask);
-        }
-        {
-            auto t = ctx.phase(Phase::Analysis);
-            r.diff =
-                analysis::stencil::compareMasked(r.actual, r.expected.stencil, r.expected.excluded);
-        }
+    const Raster raster = rasterFor(ctx, c);
+    const std::vector<rs::SceneSpec> scenes = scenesOf(c);
+    ShadowMetrics m;
+    m.edgeMargin = raster.scene.edgeMargin;
+    for (std::size_t li = 0; li < scenes.size(); ++li) {
+        const LightGeometry l = buildLight(ctx, c, scenes[li]);
+        renderLight(ctx, c, l);
         const std::string suffix = li == 0 ? "" : fmt::format("_light{}", li);
-        ctx.savePng("actual" + suffix, analysis::stencil::falseColor(r.actual));
-        ctx.savePng("expected" + suffix,
-                    analysis::stencil::falseColor(r.expected.stencil, &r.expected.excluded));
-        ctx.savePng("error" + suffix, r.diff.errorMap);
-        ctx.savePng("scene" + suffix, sceneImage);
-        if (r.diff.mismatches)
-            ctx.saveExr("difference" + suffix, analysis::difference(r.actual, r.expected.stencil));
-        mismatches += r.diff.mismatches;
-        compared += r.diff.compared;
-        edge += r.expected.edgePixels;
-        depth += r.expected.depthPixels;
-        if (r.diff.mismatches && failures.empty())
-            failures = fmt::format("light {} at ({}, {}, {}): {}", li, c.scenes[li].light.x,
-                                   c.scenes[li].light.y, c.scenes[li].light.z,
-                                   analysis::stencil::describe(r.diff));
+        m.add(judgeLight(ctx, c, raster, l, suffix), li, scenes[li]);
     }
-    Verdict v = mismatches == 0
-                    ? Verdict::pass(fmt::format(
-                          "stencil matches the reference at all {} compared pixels of {} light "
-                          "positions; {} excluded at edges (margin {:.4f} px, SUBPIXEL_BITS {}), "
-                          "{} at depth ties",
-                          compared, c.scenes.size(), edge, scene.edgeMargin, subpixelBits, depth))
-                    : Verdict::fail(fmt::format("{} stencil values wrong; {}: {}; {}", mismatches,
-                                                failures, rs::ruleText(c.technique), c.source));
-    v.metrics["mismatched_pixels"] = static_cast<double>(mismatches);
-    v.metrics["compared_pixels"] = static_cast<double>(compared);
-    v.metrics["edge_excluded_pixels"] = static_cast<double>(edge);
-    v.metrics["depth_excluded_pixels"] = static_cast<double>(depth);
-    v.metrics["edge_margin_px"] = scene.edgeMargin;
+    Verdict v =
+        m.mismatches == 0
+            ? Verdict::pass(fmt::format(
+                  "stencil matches the reference at all {} compared pixels of {} light "
+                  "positions; {} excluded at edges (margin {:.4f} px, SUBPIXEL_BITS {}), "
+                  "{} at depth ties",
+                  m.compared, scenes.size(), m.edge, m.edgeMargin, raster.subpixelBits, m.depth))
+            : Verdict::fail(fmt::format("{} stencil values wrong; {}: {}; {}", m.mismatches,
+                                        m.firstFailure, rs::ruleText(c.technique), c.source));
+    m.writeTo(v);
     return v;
 }
 

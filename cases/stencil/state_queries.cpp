@@ -10,18 +10,25 @@ GLint integer(const gl::Api& gl, GLenum pname) {
     return v;
 }
 
+void expectState(Rules& rules, const gl::Api& gl, std::span<const ExpectedState> queries,
+                 std::string_view when, std::string_view source) {
+    for (const ExpectedState& q : queries) {
+        const std::string name =
+            fmt::format("GetIntegerv({}){}{}", q.name, when.empty() ? "" : " ", when);
+        if (q.isEnum)
+            rules.expectEnum(name, integer(gl, q.pname), static_cast<GLenum>(q.value), source);
+        else
+            rules.expectInt(name, integer(gl, q.pname), q.value, source);
+    }
+}
+
 void expectOps(Rules& rules, const gl::Api& gl, std::string_view when, GLenum sfail, GLenum dpfail,
                GLenum dppass, std::string_view source) {
-    struct Query {
-        const char* name;
-        GLenum pname, expected;
-    };
-    const Query queries[] = {{"STENCIL_FAIL", GL_STENCIL_FAIL, sfail},
-                             {"STENCIL_PASS_DEPTH_FAIL", GL_STENCIL_PASS_DEPTH_FAIL, dpfail},
-                             {"STENCIL_PASS_DEPTH_PASS", GL_STENCIL_PASS_DEPTH_PASS, dppass}};
-    for (const Query& q : queries)
-        rules.expectEnum(fmt::format("GetIntegerv({}){}{}", q.name, when.empty() ? "" : " ", when),
-                         integer(gl, q.pname), q.expected, source);
+    const ExpectedState queries[] = {
+        {"STENCIL_FAIL", GL_STENCIL_FAIL, static_cast<GLint>(sfail)},
+        {"STENCIL_PASS_DEPTH_FAIL", GL_STENCIL_PASS_DEPTH_FAIL, static_cast<GLint>(dpfail)},
+        {"STENCIL_PASS_DEPTH_PASS", GL_STENCIL_PASS_DEPTH_PASS, static_cast<GLint>(dppass)}};
+    expectState(rules, gl, queries, when, source);
 }
 
 }  // namespace glassay::cases::stencil

@@ -1,13 +1,15 @@
-// The stencil test and ops underneath every shadow-volume technique, one draw per state over a
-// lattice of every starting value (glspec21 4.1.5 stencil test, 4.1.6 depth test, 4.2.2 write
-// mask, 2.14.1 and 3.5.1 facing; EXT_stencil_wrap; EXT_stencil_two_side; ATI_separate_stencil).
+// stencil.semantics.*: the stencil test and ops underneath every shadow-volume technique, one draw
+// per state over a lattice of every starting value (glspec21 4.1.5 stencil test, 4.1.6 depth
+// test, 4.2.2 write mask, 2.14.1 and 3.5.1 facing; EXT_stencil_wrap; EXT_stencil_two_side;
+// ATI_separate_stencil).
 #include <fmt/format.h>
 
+#include "cases/stencil/groups.hpp"
 #include "cases/stencil/lattice_case.hpp"
 #include "cases/stencil/lattice_draw.hpp"
-#include "cases/stencil/volume_cases.hpp"
+#include "cases/stencil/requirements.hpp"
 
-namespace glassay::cases {
+namespace glassay::cases::stencil {
 
 namespace {
 
@@ -15,10 +17,6 @@ namespace rs = reference::stencil;
 using rs::FaceState;
 using rs::Func;
 using rs::Op;
-using stencil::LatticeCase;
-using stencil::TileDraw;
-
-const std::vector<Requirement> kWrap = {{{1, 4}, {}}, {{1, 0}, {"GL_EXT_stencil_wrap"}}};
 
 // Each op once in each slot over eight draws: sfail op k, dpfail op k+3, dppass op k+5 (mod 8), so
 // the three slots of a draw always hold different ops and a slot mix-up shows.
@@ -35,7 +33,7 @@ FaceState cycled(int k, Func f) {
 // A case whose draws start from the state of a fresh context.
 LatticeCase freshStateCase(const char* source) {
     LatticeCase c;
-    c.reset = stencil::resetStencilState;
+    c.reset = resetStencilState;
     c.source = source;
     return c;
 }
@@ -46,32 +44,26 @@ LatticeCase opsCase() {
         "glspec21 4.1.5 (sfail, dpfail and dppass ops; INCR and DECR saturate), "
         "4.1.6, EXT_stencil_wrap (INCR_WRAP, DECR_WRAP wrap modulo 2^s)");
     for (int k = 0; k < 8; ++k) {
-        c.draws.push_back(stencil::plainDraw(cycled(k, Func::Never)));
-        c.draws.push_back(stencil::plainDraw(cycled(k, Func::Always)));
+        c.draws.push_back(plainDraw(cycled(k, Func::Never)));
+        c.draws.push_back(plainDraw(cycled(k, Func::Always)));
     }
     return c;
 }
 
 // Every op on dpfail and on dppass under a write mask: draw k has dpfail op k and dppass op k + 1,
 // the masks alternating between 0x5A and 0x81 (given with bits above s, which are ignored); one
-// NEVER draw with INVERT on sfail.
+// NEVER draw with INVERT on sfail; one INVERT draw with write mask 0, which writes nothing.
 LatticeCase writeMaskCase() {
     LatticeCase c = freshStateCase(
         "glspec21 4.2.2 (StencilMask: only the bits set in the mask are written), 4.1.5");
-    for (int k = 0; k < 8; ++k) {
-        FaceState s;
-        s.ref = 0xC3;
-        s.sfail = Op::Keep;
-        s.dpfail = rs::kAllOps[k];
-        s.dppass = rs::kAllOps[(k + 1) % 8];
-        s.writeMask = k % 2 ? 0xFFFFFF81u : 0x5Au;
-        c.draws.push_back(stencil::plainDraw(s));
-    }
-    FaceState never;
-    never.func = Func::Never;
-    never.sfail = Op::Invert;
-    never.writeMask = 0x5A;
-    c.draws.push_back(stencil::plainDraw(never));
+    for (int k = 0; k < 8; ++k)
+        c.draws.push_back(plainDraw({.ref = 0xC3,
+                                     .dpfail = rs::kAllOps[k],
+                                     .dppass = rs::kAllOps[(k + 1) % 8],
+                                     .writeMask = k % 2 ? 0xFFFFFF81u : 0x5Au}));
+    c.draws.push_back(plainDraw({.func = Func::Never, .sfail = Op::Invert, .writeMask = 0x5A}));
+    c.draws.push_back(plainDraw(
+        {.sfail = Op::Invert, .dpfail = Op::Invert, .dppass = Op::Invert, .writeMask = 0}));
     return c;
 }
 
@@ -88,15 +80,10 @@ LatticeCase funcsCase() {
     // drivers) down; 300 and -5 still compare differently clamped and unclamped under both.
     constexpr RefMask kRefs[] = {{0x5A, ~0u}, {300, ~0u}, {0x5A, 0xFFFFFF3Cu}, {-5, 0xFFFFFF3Cu}};
     for (Func f : rs::kAllFuncs) {
-        for (const RefMask& rm : kRefs) {
-            FaceState s;
-            s.func = f;
-            s.ref = rm.ref;
-            s.valueMask = rm.mask;
-            // INVERT never equals KEEP, so the stored value tells pass from fail on every value.
-            s.sfail = Op::Invert;
-            c.draws.push_back(stencil::plainDraw(s));
-        }
+        // INVERT never equals KEEP, so the stored value tells pass from fail on every value.
+        for (const RefMask& rm : kRefs)
+            c.draws.push_back(
+                plainDraw({.func = f, .ref = rm.ref, .valueMask = rm.mask, .sfail = Op::Invert}));
     }
     return c;
 }
@@ -110,15 +97,15 @@ LatticeCase replaceRefCase() {
         s.ref = ref;
         s.func = ref == 1000 ? Func::Never : Func::Always;
         s.sfail = s.dpfail = s.dppass = Op::Replace;
-        TileDraw d = stencil::plainDraw(s);
+        TileDraw d = plainDraw(s);
         d.replaceChoice = rs::clampedRef(ref) != ref;
         c.draws.push_back(d);
     }
-    FaceState masked;
-    masked.ref = 0x5A;
-    masked.valueMask = 0x0F;
-    masked.sfail = masked.dpfail = masked.dppass = Op::Replace;
-    c.draws.push_back(stencil::plainDraw(masked));
+    c.draws.push_back(plainDraw({.ref = 0x5A,
+                                 .valueMask = 0x0F,
+                                 .sfail = Op::Replace,
+                                 .dpfail = Op::Replace,
+                                 .dppass = Op::Replace}));
     return c;
 }
 
@@ -139,9 +126,8 @@ std::vector<FacePair> facePairs() {
 }
 
 void funcSeparate(const gl::Api& gl, GLenum face, const FaceState& s) {
-    gl.StencilFuncSeparate(face, stencil::glFunc(s.func), s.ref, s.valueMask);
-    gl.StencilOpSeparate(face, stencil::glOp(s.sfail), stencil::glOp(s.dpfail),
-                         stencil::glOp(s.dppass));
+    gl.StencilFuncSeparate(face, glFunc(s.func), s.ref, s.valueMask);
+    gl.StencilOpSeparate(face, glOp(s.sfail), glOp(s.dpfail), glOp(s.dppass));
     gl.StencilMaskSeparate(face, s.writeMask);
 }
 
@@ -153,7 +139,7 @@ void addFacing(LatticeCase& c, const FacePair& p, const std::string& how,
             TileDraw d;
             d.label = fmt::format("{}, {}-facing under FrontFace({}); front {} / back {}", how,
                                   backFacing ? "back" : "front", cw ? "CW" : "CCW",
-                                  stencil::describe(p.front), stencil::describe(p.back));
+                                  describe(p.front), describe(p.back));
             d.expected = backFacing ? p.back : p.front;
             // Under FrontFace(CW) a clockwise triangle is the front-facing one.
             d.clockwise = backFacing != cw;
@@ -194,7 +180,7 @@ LatticeCase facesGl20Case() {
         d.expected = p.back;
         d.set = [p](const gl::Api& gl) {
             funcSeparate(gl, GL_BACK, p.front);
-            stencil::setBothFaces(gl, p.back);
+            setBothFaces(gl, p.back);
         };
         c.draws.push_back(d);
     }
@@ -203,9 +189,9 @@ LatticeCase facesGl20Case() {
 
 void resetTwoSide(const gl::Api& gl) {
     gl.ActiveStencilFaceEXT(GL_BACK);
-    stencil::resetStencilState(gl);
+    resetStencilState(gl);
     gl.ActiveStencilFaceEXT(GL_FRONT);
-    stencil::resetStencilState(gl);
+    resetStencilState(gl);
     gl.Disable(GL_STENCIL_TEST_TWO_SIDE_EXT);
 }
 
@@ -220,9 +206,9 @@ LatticeCase facesExtCase() {
         auto set = [p](const gl::Api& gl) {
             gl.Enable(GL_STENCIL_TEST_TWO_SIDE_EXT);
             gl.ActiveStencilFaceEXT(GL_FRONT);
-            stencil::setBothFaces(gl, p.front);
+            setBothFaces(gl, p.front);
             gl.ActiveStencilFaceEXT(GL_BACK);
-            stencil::setBothFaces(gl, p.back);
+            setBothFaces(gl, p.back);
             gl.ActiveStencilFaceEXT(GL_FRONT);
         };
         addFacing(c, p, "two-side enabled, ActiveStencilFaceEXT(FRONT) then (BACK)", set);
@@ -230,7 +216,7 @@ LatticeCase facesExtCase() {
         d.label = fmt::format(
             "the same state with STENCIL_TEST_TWO_SIDE_EXT disabled, "
             "back-facing; front {}",
-            stencil::describe(p.front));
+            describe(p.front));
         d.expected = p.front;
         d.clockwise = true;
         d.set = [set](const gl::Api& gl) {
@@ -253,61 +239,55 @@ LatticeCase facesAtiCase() {
         p.back.writeMask = p.front.writeMask;
         addFacing(c, p, "StencilFuncSeparateATI, StencilOpSeparateATI(FRONT) then (BACK)",
                   [p](const gl::Api& gl) {
-                      gl.StencilFuncSeparateATI(stencil::glFunc(p.front.func),
-                                                stencil::glFunc(p.back.func), p.front.ref,
-                                                p.front.valueMask);
-                      gl.StencilOpSeparateATI(GL_FRONT, stencil::glOp(p.front.sfail),
-                                              stencil::glOp(p.front.dpfail),
-                                              stencil::glOp(p.front.dppass));
-                      gl.StencilOpSeparateATI(GL_BACK, stencil::glOp(p.back.sfail),
-                                              stencil::glOp(p.back.dpfail),
-                                              stencil::glOp(p.back.dppass));
+                      gl.StencilFuncSeparateATI(glFunc(p.front.func), glFunc(p.back.func),
+                                                p.front.ref, p.front.valueMask);
+                      gl.StencilOpSeparateATI(GL_FRONT, glOp(p.front.sfail), glOp(p.front.dpfail),
+                                              glOp(p.front.dppass));
+                      gl.StencilOpSeparateATI(GL_BACK, glOp(p.back.sfail), glOp(p.back.dpfail),
+                                              glOp(p.back.dppass));
                       gl.StencilMask(p.front.writeMask);
                   });
     }
     return c;
 }
 
-void add(Registry& r, const char* id, const char* description, std::vector<Requirement> req,
-         LatticeCase c) {
-    r.add({id, description, std::move(req)},
-          [c = std::move(c)](CaseContext& ctx) { return stencil::runLatticeCase(ctx, c); });
-}
+struct SemanticsCase {
+    const char* name;
+    const char* text;
+    Requirements (*needs)();
+    LatticeCase (*draws)();
+
+    std::string id() const { return std::string("stencil.semantics.") + name; }
+    std::string description() const { return text; }
+    Requirements requirements() const { return needs(); }
+};
+
+constexpr SemanticsCase kSemanticsCases[] = {
+    {"ops", "Each stencil op on each of sfail, dpfail and dppass, over all 256 start values",
+     wrapOps, opsCase},
+    {"write_masks",
+     "Each op on dpfail and dppass under write masks 0x5A, 0x81 (bits above s set) and 0", wrapOps,
+     writeMaskCase},
+    {"funcs", "Each compare function with value masks and references in and out of range", none,
+     funcsCase},
+    {"replace_ref", "REPLACE writes the reference, clamped, unmasked by the value mask", none,
+     replaceRefCase},
+    {"faces_gl20",
+     "StencilFunc/Op/MaskSeparate keep front and back state apart; facing follows FrontFace",
+     separateStencil, facesGl20Case},
+    {"faces_ext",
+     "EXT_stencil_two_side keeps front and back state apart, and uses front when disabled",
+     twoSideExtWithWrap, facesExtCase},
+    {"faces_ati", "ATI_separate_stencil keeps front and back functions and ops apart",
+     atiSeparateWithWrap, facesAtiCase},
+};
 
 }  // namespace
 
-void addStencilSemantics(Registry& r) {
-    add(r, "stencil.semantics.ops",
-        "Each stencil op on each of sfail, dpfail and dppass, over all 256 start values", kWrap,
-        opsCase());
-    {
-        LatticeCase c = writeMaskCase();
-        FaceState none;
-        none.sfail = none.dpfail = none.dppass = Op::Invert;
-        none.writeMask = 0;  // nothing written
-        c.draws.push_back(stencil::plainDraw(none));
-        add(r, "stencil.semantics.write_masks",
-            "Each op on dpfail and dppass under write masks 0x5A, 0x81 (bits above s set) and 0",
-            kWrap, c);
-    }
-    add(r, "stencil.semantics.funcs",
-        "Each compare function with value masks and references in and out of range", {},
-        funcsCase());
-    add(r, "stencil.semantics.replace_ref",
-        "REPLACE writes the reference, clamped, unmasked by the value mask", {}, replaceRefCase());
-    add(r, "stencil.semantics.faces_gl20",
-        "StencilFunc/Op/MaskSeparate keep front and back state apart; facing follows FrontFace",
-        {{{2, 0}, {}}}, facesGl20Case());
-    add(r, "stencil.semantics.faces_ext",
-        "EXT_stencil_two_side keeps front and back state apart, and uses front when disabled",
-        {{{1, 4}, {"GL_EXT_stencil_two_side"}},
-         {{1, 0}, {"GL_EXT_stencil_two_side", "GL_EXT_stencil_wrap"}}},
-        facesExtCase());
-    add(r, "stencil.semantics.faces_ati",
-        "ATI_separate_stencil keeps front and back functions and ops apart",
-        {{{1, 4}, {"GL_ATI_separate_stencil"}},
-         {{1, 0}, {"GL_ATI_separate_stencil", "GL_EXT_stencil_wrap"}}},
-        facesAtiCase());
+void addSemanticsGroup(Registry& r) {
+    addRows(r, kSemanticsCases, [](CaseContext& ctx, const SemanticsCase& c) {
+        return runLatticeCase(ctx, c.draws());
+    });
 }
 
-}  // namespace glassay::cases
+}  // namespace glassay::cases::stencil

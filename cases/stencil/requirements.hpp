@@ -1,0 +1,66 @@
+#pragma once
+// What the stencil cases need from the GL, written once for the whole family. The order of the
+// alternatives and of the extensions within each is what a skip message names, so it is part of
+// the report: a function here is changed only together with the reports that quote it.
+#include "harness/requirements.hpp"
+
+namespace glassay::cases::stencil {
+
+inline Requirements none() {
+    return {};
+}
+
+// INCR_WRAP and DECR_WRAP: core from GL 1.4, EXT_stencil_wrap before.
+inline Requirements wrapOps() {
+    return anyOf(glVersion(1, 4), extension("GL_EXT_stencil_wrap"));
+}
+
+// StencilOpSeparate, StencilFuncSeparate, StencilMaskSeparate and the back-face queries.
+inline Requirements separateStencil() {
+    return glVersion(2, 0);
+}
+
+inline Requirements twoSideExt() {
+    return extension("GL_EXT_stencil_two_side");
+}
+
+inline Requirements atiSeparate() {
+    return extension("GL_ATI_separate_stencil");
+}
+
+// DEPTH_CLAMP: core from GL 3.2, ARB_depth_clamp before.
+inline Requirements depthClamp() {
+    return anyOf(glVersion(3, 2), extension("GL_ARB_depth_clamp"));
+}
+
+// GetFramebufferAttachmentParameteriv on the harness FBO.
+inline Requirements framebufferQueries() {
+    return anyOf(glVersion(3, 0), extension("GL_ARB_framebuffer_object"));
+}
+
+// One of the two-sided extensions with the wrapping ops, the extension named before the core
+// version (the order the one-pass z-pass cases report).
+inline Requirements withWrapByExtensionFirst(const Requirements& twoSided) {
+    return allOf(twoSided, anyOf(extension("GL_EXT_stencil_wrap"), glVersion(1, 4)));
+}
+
+// One-pass z-fail: two-sided stencil with the wrapping ops of GL 1.4 and DEPTH_CLAMP.
+inline Requirements zFailTwoSidedGl20() {
+    return allOf(separateStencil(), depthClamp());
+}
+inline Requirements zFailTwoSidedExt() {
+    return allOf(twoSideExt(), glVersion(1, 4), depthClamp());
+}
+inline Requirements zFailTwoSidedAti() {
+    return allOf(atiSeparate(), glVersion(1, 4), depthClamp());
+}
+
+// Lattice cases of two-sided stencil, whose draws use every op, the wrapping ones included.
+inline Requirements twoSideExtWithWrap() {
+    return allOf(twoSideExt(), wrapOps());
+}
+inline Requirements atiSeparateWithWrap() {
+    return allOf(atiSeparate(), wrapOps());
+}
+
+}  // namespace glassay::cases::stencil
