@@ -11,59 +11,53 @@ namespace glassay::fault_injector {
 
 namespace {
 
-// One body for glStencilOp, glStencilOpSeparate and glStencilOpSeparateATI: an op translation
-// applied to all three ops.
-template <GLenum (*Translate)(GLenum)>
-void translated_op(Next<ep::glStencilOp> next, GLenum sfail, GLenum dpfail, GLenum dppass) {
-    next(Translate(sfail), Translate(dpfail), Translate(dppass));
+// One body for glStencilOp, glStencilOpSeparate and glStencilOpSeparateATI: a rewrite of the op
+// triple (sfail, dpfail, dppass) the way a driver packing them into its hardware state might get
+// it wrong.
+struct OpState {
+    GLenum sfail, dpfail, dppass;
+};
+template <OpState (*Rewrite)(OpState)>
+void rewritten_op(Next<ep::glStencilOp> next, GLenum sfail, GLenum dpfail, GLenum dppass) {
+    const OpState o = Rewrite({sfail, dpfail, dppass});
+    next(o.sfail, o.dpfail, o.dppass);
 }
-template <GLenum (*Translate)(GLenum), class E>
-void translated_op_separate(Next<E> next, GLenum face, GLenum sfail, GLenum dpfail, GLenum dppass) {
-    next(face, Translate(sfail), Translate(dpfail), Translate(dppass));
-}
-
-// A bug in the op table: one op programmed as another.
-GLenum invert_as_incr(GLenum op) {
-    return op == GL_INVERT ? GL_INCR : op;
-}
-GLenum incr_wrap_saturates(GLenum op) {
-    return op == GL_INCR_WRAP ? GL_INCR : op;
-}
-GLenum decr_wrap_saturates(GLenum op) {
-    return op == GL_DECR_WRAP ? GL_DECR : op;
-}
-GLenum incr_wraps(GLenum op) {
-    return op == GL_INCR ? GL_INCR_WRAP : op;
+template <OpState (*Rewrite)(OpState), class E>
+void rewritten_op_separate(Next<E> next, GLenum face, GLenum sfail, GLenum dpfail, GLenum dppass) {
+    const OpState o = Rewrite({sfail, dpfail, dppass});
+    next(face, o.sfail, o.dpfail, o.dppass);
 }
 
 // Function-local statics: built on first use, which may come before constructors run.
-template <GLenum (*Translate)(GLenum)>
+template <OpState (*Rewrite)(OpState)>
 std::span<const Hook> op_hooks() {
     static const Hook hooks[] = {
-        hook<ep::glStencilOp>(&translated_op<Translate>),
-        hook<ep::glStencilOpSeparate>(&translated_op_separate<Translate, ep::glStencilOpSeparate>),
+        hook<ep::glStencilOp>(&rewritten_op<Rewrite>),
+        hook<ep::glStencilOpSeparate>(&rewritten_op_separate<Rewrite, ep::glStencilOpSeparate>),
         hook<ep::glStencilOpSeparateATI>(
-            &translated_op_separate<Translate, ep::glStencilOpSeparateATI>),
+            &rewritten_op_separate<Rewrite, ep::glStencilOpSeparateATI>),
     };
     return hooks;
 }
 
-// The depth-pass op slot programmed with the depth-fail op (a copy-paste in the state packing).
-void dppass_from_dpfail(Next<ep::glStencilOp> next, GLenum sfail, GLenum dpfail, GLenum) {
-    next(sfail, dpfail, dpfail);
-}
-template <class E>
-void dppass_from_dpfail_separate(Next<E> next, GLenum face, GLenum sfail, GLenum dpfail, GLenum) {
-    next(face, sfail, dpfail, dpfail);
+// A bug in the op table: one op programmed as another, in every slot.
+template <GLenum From, GLenum To>
+OpState programmed_as(OpState o) {
+    auto translate = [](GLenum op) { return op == From ? To : op; };
+    return {translate(o.sfail), translate(o.dpfail), translate(o.dppass)};
 }
 
-// The depth-fail op never reaches the hardware: depth-failing fragments keep their stencil.
-void dpfail_dropped(Next<ep::glStencilOp> next, GLenum sfail, GLenum, GLenum dppass) {
-    next(sfail, GL_KEEP, dppass);
+// The depth-pass op slot programmed with the depth-fail op (a copy-paste in the state packing).
+OpState dppass_from_dpfail(OpState o) {
+    return {o.sfail, o.dpfail, o.dpfail};
 }
-template <class E>
-void dpfail_dropped_separate(Next<E> next, GLenum face, GLenum sfail, GLenum, GLenum dppass) {
-    next(face, sfail, GL_KEEP, dppass);
+// The depth-fail op never reaches the hardware: depth-failing fragments keep their stencil.
+OpState dpfail_dropped(OpState o) {
+    return {o.sfail, GL_KEEP, o.dppass};
+}
+// The stencil-fail op slot programmed with the depth-fail op.
+OpState sfail_from_dpfail(OpState o) {
+    return {o.dpfail, o.dpfail, o.dppass};
 }
 
 GLenum swapped_face(GLenum face) {
@@ -97,22 +91,6 @@ void faces_by_raw_winding(Next<ep::glStencilOpSeparate> next, GLenum face, GLenu
 // The stencil write mask is not applied to drawn fragments or clears: every bit is written.
 void write_mask_ignored(Next<ep::glStencilMask> next, GLuint) {
     next(0xFFFFFFFFu);
-}
-
-GLenum decr_wraps(GLenum op) {
-    return op == GL_DECR ? GL_DECR_WRAP : op;
-}
-GLenum zero_keeps(GLenum op) {
-    return op == GL_ZERO ? GL_KEEP : op;
-}
-
-// The stencil-fail op slot programmed with the depth-fail op.
-void sfail_from_dpfail(Next<ep::glStencilOp> next, GLenum, GLenum dpfail, GLenum dppass) {
-    next(dpfail, dpfail, dppass);
-}
-template <class E>
-void sfail_from_dpfail_separate(Next<E> next, GLenum face, GLenum, GLenum dpfail, GLenum dppass) {
-    next(face, dpfail, dpfail, dppass);
 }
 
 // One body for glStencilFunc, glStencilFuncSeparate and glStencilFuncSeparateATI: a rewrite of
@@ -223,16 +201,6 @@ void two_side_disable_dropped(Next<ep::glDisable> next, GLenum cap) {
 }  // namespace
 
 std::span<const Fault> stencil_faults() {
-    static const Hook dppass_hooks[] = {
-        hook<ep::glStencilOp>(&dppass_from_dpfail),
-        hook<ep::glStencilOpSeparate>(&dppass_from_dpfail_separate<ep::glStencilOpSeparate>),
-        hook<ep::glStencilOpSeparateATI>(&dppass_from_dpfail_separate<ep::glStencilOpSeparateATI>),
-    };
-    static const Hook dpfail_hooks[] = {
-        hook<ep::glStencilOp>(&dpfail_dropped),
-        hook<ep::glStencilOpSeparate>(&dpfail_dropped_separate<ep::glStencilOpSeparate>),
-        hook<ep::glStencilOpSeparateATI>(&dpfail_dropped_separate<ep::glStencilOpSeparateATI>),
-    };
     static const Hook swap_hooks[] = {
         hook<ep::glStencilOpSeparate>(&faces_swapped<ep::glStencilOpSeparate>),
         hook<ep::glStencilOpSeparateATI>(&faces_swapped<ep::glStencilOpSeparateATI>),
@@ -244,11 +212,6 @@ std::span<const Fault> stencil_faults() {
     };
     static const Hook mask_hooks[] = {hook<ep::glStencilMask>(&write_mask_ignored)};
 
-    static const Hook sfail_hooks[] = {
-        hook<ep::glStencilOp>(&sfail_from_dpfail),
-        hook<ep::glStencilOpSeparate>(&sfail_from_dpfail_separate<ep::glStencilOpSeparate>),
-        hook<ep::glStencilOpSeparateATI>(&sfail_from_dpfail_separate<ep::glStencilOpSeparateATI>),
-    };
     static const Hook invert_mask_hooks[] = {
         hook<ep::glStencilOp>(&invert_op_unmasked),
         hook<ep::glStencilMask>(&invert_mask_unmasked),
@@ -263,20 +226,21 @@ std::span<const Fault> stencil_faults() {
     static const Fault faults[] = {
         {"stencil-invert-as-incr",
          "stencil op INVERT is programmed as INCR (glStencilOp, glStencilOpSeparate[ATI])",
-         op_hooks<&invert_as_incr>()},
+         op_hooks<&programmed_as<GL_INVERT, GL_INCR>>()},
         {"stencil-incr-wrap-saturates",
          "INCR_WRAP is programmed as INCR: counts stick at 255 instead of wrapping",
-         op_hooks<&incr_wrap_saturates>()},
+         op_hooks<&programmed_as<GL_INCR_WRAP, GL_INCR>>()},
         {"stencil-decr-wrap-saturates",
          "DECR_WRAP is programmed as DECR: counts stick at 0 instead of wrapping",
-         op_hooks<&decr_wrap_saturates>()},
+         op_hooks<&programmed_as<GL_DECR_WRAP, GL_DECR>>()},
         {"stencil-incr-wraps", "INCR is programmed as INCR_WRAP: 255 + 1 becomes 0",
-         op_hooks<&incr_wraps>()},
+         op_hooks<&programmed_as<GL_INCR, GL_INCR_WRAP>>()},
         {"stencil-dppass-uses-dpfail",
-         "the depth-pass op slot receives the depth-fail op (glStencilOp*)", dppass_hooks},
+         "the depth-pass op slot receives the depth-fail op (glStencilOp*)",
+         op_hooks<&dppass_from_dpfail>()},
         {"stencil-dpfail-dropped",
          "the depth-fail op is ignored: fragments failing the depth test keep their stencil",
-         dpfail_hooks},
+         op_hooks<&dpfail_dropped>()},
         {"stencil-separate-faces-swapped",
          "glStencilOpSeparate[ATI] stores front-face ops for back faces and back for front",
          swap_hooks},
@@ -289,10 +253,12 @@ std::span<const Fault> stencil_faults() {
         {"stencil-write-mask-ignored", "glStencilMask is ignored: every stencil bit is written",
          mask_hooks},
         {"stencil-decr-wraps", "DECR is programmed as DECR_WRAP: 0 - 1 becomes 255",
-         op_hooks<&decr_wraps>()},
-        {"stencil-zero-keeps", "stencil op ZERO is programmed as KEEP", op_hooks<&zero_keeps>()},
+         op_hooks<&programmed_as<GL_DECR, GL_DECR_WRAP>>()},
+        {"stencil-zero-keeps", "stencil op ZERO is programmed as KEEP",
+         op_hooks<&programmed_as<GL_ZERO, GL_KEEP>>()},
         {"stencil-sfail-uses-dpfail",
-         "the stencil-fail op slot receives the depth-fail op (glStencilOp*)", sfail_hooks},
+         "the stencil-fail op slot receives the depth-fail op (glStencilOp*)",
+         op_hooks<&sfail_from_dpfail>()},
         {"stencil-value-mask-ignored",
          "the StencilFunc value mask is dropped: all stencil bits are compared",
          func_hooks<&value_mask_ignored>()},
