@@ -21,6 +21,22 @@ void expectAllOnes(Rules& rules, const gl::Api& gl, GLenum mask, const char* wha
     rules.expectTrue((integer(gl, mask) & 0xFF) == 0xFF, what, source);
 }
 
+// One face's reference and masks as a fresh context has them: ref 0, both masks all ones. Each
+// query is named as the message gives it.
+struct FreshFace {
+    const char* refQuery;
+    GLenum ref;
+    const char* valueMaskIsAllOnes;
+    GLenum valueMask;
+    const char* writeMaskIsAllOnes;
+    GLenum writeMask;
+};
+void expectFresh(Rules& rules, const gl::Api& gl, const FreshFace& f, const char* source) {
+    rules.expectInt(f.refQuery, integer(gl, f.ref), 0, source);
+    expectAllOnes(rules, gl, f.valueMask, f.valueMaskIsAllOnes, source);
+    expectAllOnes(rules, gl, f.writeMask, f.writeMaskIsAllOnes, source);
+}
+
 }  // namespace
 
 void invalidEnums(const gl::Api& gl, Rules& rules) {
@@ -127,12 +143,11 @@ void stateQueries(const gl::Api& gl, Rules& rules) {
 void backStateQueries(const gl::Api& gl, Rules& rules) {
     constexpr const char* kSource = "glspec21 4.1.5, tables 6.20 and 6.21 (back stencil state)";
     constexpr const char* kBoth = "glspec21 4.1.5 (StencilFunc sets front and back)";
-    rules.expectInt("GetIntegerv(STENCIL_BACK_REF) initially", integer(gl, GL_STENCIL_BACK_REF), 0,
-                    kSource);
-    expectAllOnes(rules, gl, GL_STENCIL_BACK_VALUE_MASK,
-                  "STENCIL_BACK_VALUE_MASK is all ones initially", kSource);
-    expectAllOnes(rules, gl, GL_STENCIL_BACK_WRITEMASK,
-                  "STENCIL_BACK_WRITEMASK is all ones initially", kSource);
+    expectFresh(rules, gl,
+                {"GetIntegerv(STENCIL_BACK_REF) initially", GL_STENCIL_BACK_REF,
+                 "STENCIL_BACK_VALUE_MASK is all ones initially", GL_STENCIL_BACK_VALUE_MASK,
+                 "STENCIL_BACK_WRITEMASK is all ones initially", GL_STENCIL_BACK_WRITEMASK},
+                kSource);
     GLASSAY_EXPECT_NO_ERROR(rules, gl.StencilFuncSeparate(GL_BACK, GL_NOTEQUAL, 0x21, 0x0F),
                             kSource);
     GLASSAY_EXPECT_NO_ERROR(rules, gl.StencilMaskSeparate(GL_BACK, 0x3C), kSource);
@@ -174,12 +189,11 @@ void twoSideMaskQueries(const gl::Api& gl, Rules& rules) {
         expectedInt("STENCIL_WRITEMASK", GL_STENCIL_WRITEMASK, 0x0F)};
     expectState(rules, gl, kBack, "with the back face active", kSource);
     gl.ActiveStencilFaceEXT(GL_FRONT);
-    rules.expectInt("GetIntegerv(STENCIL_REF) of the front face", integer(gl, GL_STENCIL_REF), 0,
-                    kSource);
-    expectAllOnes(rules, gl, GL_STENCIL_VALUE_MASK,
-                  "STENCIL_VALUE_MASK of the front face is all ones", kSource);
-    expectAllOnes(rules, gl, GL_STENCIL_WRITEMASK,
-                  "STENCIL_WRITEMASK of the front face is all ones", kSource);
+    expectFresh(rules, gl,
+                {"GetIntegerv(STENCIL_REF) of the front face", GL_STENCIL_REF,
+                 "STENCIL_VALUE_MASK of the front face is all ones", GL_STENCIL_VALUE_MASK,
+                 "STENCIL_WRITEMASK of the front face is all ones", GL_STENCIL_WRITEMASK},
+                kSource);
 }
 
 }  // namespace glassay::cases::stencil

@@ -38,10 +38,13 @@ inline Requirements framebufferQueries() {
     return anyOf(glVersion(3, 0), extension("GL_ARB_framebuffer_object"));
 }
 
-// One of the two-sided extensions with the wrapping ops, the extension named before the core
-// version (the order the one-pass z-pass cases report).
-inline Requirements withWrapByExtensionFirst(const Requirements& twoSided) {
-    return allOf(twoSided, anyOf(extension("GL_EXT_stencil_wrap"), glVersion(1, 4)));
+// One-pass z-pass through one of the two-sided extensions: with the wrapping ops, the extension
+// named before the core version.
+inline Requirements zPassTwoSidedExt() {
+    return allOf(twoSideExt(), anyOf(extension("GL_EXT_stencil_wrap"), glVersion(1, 4)));
+}
+inline Requirements zPassTwoSidedAti() {
+    return allOf(atiSeparate(), anyOf(extension("GL_EXT_stencil_wrap"), glVersion(1, 4)));
 }
 
 // One-pass z-fail: two-sided stencil with the wrapping ops of GL 1.4 and DEPTH_CLAMP.
