@@ -1,5 +1,5 @@
-// stencil.volume.*: shadow volumes into the stencil buffer, per technique, every technique's
-// stencil counts exactly, per pixel (glspec21 4.1.5, 2.14.1 facing, 3.5.1; EXT_stencil_wrap;
+// stencil.volume.*: shadow volumes drawn into the stencil buffer, one case per technique and API,
+// the counts compared exactly per pixel (glspec21 4.1.5, 2.14.1 facing, 3.5.1; EXT_stencil_wrap;
 // EXT_stencil_two_side; ATI_separate_stencil; ARB_depth_clamp).
 #include "cases/stencil/groups.hpp"
 #include "cases/stencil/requirements.hpp"
