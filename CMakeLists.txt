@@ -54,6 +54,15 @@ function(glassay_layer)
   target_include_directories(${L_TARGET} ${L_SCOPE} ${root})
 endfunction()
 
+# Every .cpp in <layer>/<feature>/ for each feature, where the layer has that folder: a new file
+# needs no CMake line (CONFIGURE_DEPENDS re-globs when one appears).
+function(glassay_feature_sources target)
+  foreach(feature ${GLASSAY_FEATURES})
+    file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${feature}/*.cpp)
+    target_sources(${target} PRIVATE ${sources})
+  endforeach()
+endfunction()
+
 add_subdirectory(core)
 add_subdirectory(reference)
 add_subdirectory(analysis)

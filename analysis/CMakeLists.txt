@@ -3,6 +3,4 @@
 add_library(glassay_analysis STATIC compare.cpp)
 glassay_layer(TARGET glassay_analysis SCOPE PUBLIC PATHS analysis)
 target_link_libraries(glassay_analysis PUBLIC glassay_reference fmt::fmt)
-foreach(feature ${GLASSAY_FEATURES})
-  add_subdirectory(${feature})
-endforeach()
+glassay_feature_sources(glassay_analysis)

@@ -5,6 +5,4 @@ add_library(glassay_cases STATIC
 # runner or backends.
 glassay_layer(TARGET glassay_cases SCOPE PUBLIC PATHS cases)
 target_link_libraries(glassay_cases PUBLIC glassay_harness_core glassay_analysis)
-foreach(feature ${GLASSAY_FEATURES})
-  add_subdirectory(${feature})
-endforeach()
+glassay_feature_sources(glassay_cases)

@@ -2,6 +2,4 @@
 add_library(glassay_reference STATIC stencil_write.cpp)
 glassay_layer(TARGET glassay_reference SCOPE PUBLIC PATHS reference)
 target_link_libraries(glassay_reference PUBLIC glassay_core glm::glm Threads::Threads)
-foreach(feature ${GLASSAY_FEATURES})
-  add_subdirectory(${feature})
-endforeach()
+glassay_feature_sources(glassay_reference)

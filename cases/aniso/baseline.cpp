@@ -10,8 +10,8 @@
 
 #include "analysis/compare.hpp"
 #include "cases/aniso/filter_bounds.hpp"
-#include "cases/aniso/groups.hpp"
 #include "cases/aniso/requirements.hpp"
+#include "harness/registry.hpp"
 
 namespace glassay::cases::aniso {
 

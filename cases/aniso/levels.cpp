@@ -11,9 +11,9 @@
 #include <fmt/format.h>
 
 #include "analysis/compare.hpp"
-#include "cases/aniso/groups.hpp"
 #include "cases/aniso/requirements.hpp"
 #include "cases/aniso/textured_bands.hpp"
+#include "harness/registry.hpp"
 
 namespace glassay::cases::aniso {
 

@@ -5,10 +5,10 @@
 
 #include <fmt/format.h>
 
-#include "cases/aniso/groups.hpp"
 #include "cases/aniso/requirements.hpp"
 #include "cases/common/rules.hpp"
 #include "harness/gl/objects.hpp"
+#include "harness/registry.hpp"
 #include "reference/spec_minimums.hpp"
 
 namespace glassay::cases::aniso {

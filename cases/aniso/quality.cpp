@@ -6,9 +6,9 @@
 
 #include <fmt/format.h>
 
-#include "cases/aniso/groups.hpp"
 #include "cases/aniso/quality_cases.hpp"
 #include "cases/aniso/requirements.hpp"
+#include "harness/registry.hpp"
 
 namespace glassay::cases::aniso {
 

@@ -1,14 +1,9 @@
 #include "cases/all_cases.hpp"
-#include "cases/aniso/groups.hpp"
 
 namespace glassay::cases::aniso {
 
-void addAll(Registry& r) {
-    addLimits(r);
-    addState(r);
-    addBaseline(r);
-    addLevels(r);
-    addQuality(r);
-}
+// The aniso groups in report order; add<Group> is in cases/aniso/<group>.cpp.
+#define ANISO_GROUPS(X) X(Limits) X(State) X(Baseline) X(Levels) X(Quality)
+GLASSAY_FEATURE_GROUPS(ANISO_GROUPS)
 
 }  // namespace glassay::cases::aniso

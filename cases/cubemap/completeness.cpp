@@ -8,9 +8,9 @@
 #include <fmt/format.h>
 
 #include "cases/cubemap/coded_cube.hpp"
-#include "cases/cubemap/groups.hpp"
 #include "cases/cubemap/requirements.hpp"
 #include "harness/gl/objects.hpp"
+#include "harness/registry.hpp"
 #include "reference/cubemap/explicit_scene.hpp"
 
 namespace glassay::cases::cubemap {

@@ -11,8 +11,8 @@
 #include <fmt/format.h>
 
 #include "cases/cubemap/edge_filter_scene.hpp"
-#include "cases/cubemap/groups.hpp"
 #include "cases/cubemap/requirements.hpp"
+#include "harness/registry.hpp"
 #include "reference/cubemap/explicit_scene.hpp"
 #include "reference/cubemap/face_selection.hpp"
 

@@ -5,9 +5,9 @@
 #include <fmt/format.h>
 
 #include "cases/cubemap/coded_cube.hpp"
-#include "cases/cubemap/groups.hpp"
 #include "cases/cubemap/requirements.hpp"
 #include "harness/gl/objects.hpp"
+#include "harness/registry.hpp"
 #include "reference/cubemap/explicit_scene.hpp"
 #include "reference/cubemap/perspective_scene.hpp"
 

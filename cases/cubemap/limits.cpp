@@ -3,10 +3,10 @@
 #include <fmt/format.h>
 
 #include "cases/common/rules.hpp"
-#include "cases/cubemap/groups.hpp"
 #include "cases/cubemap/requirements.hpp"
 #include "harness/gl/enum_names.hpp"
 #include "harness/gl/objects.hpp"
+#include "harness/registry.hpp"
 #include "reference/spec_minimums.hpp"
 
 namespace glassay::cases::cubemap {

@@ -1,16 +1,10 @@
 #include "cases/all_cases.hpp"
-#include "cases/cubemap/groups.hpp"
 
 namespace glassay::cases::cubemap {
 
-void addAll(Registry& r) {
-    addLimits(r);
-    addExplicit(r);
-    addTexgen(r);
-    addSpheremap(r);
-    addCompleteness(r);
-    addEdgeFilter(r);
-    addCompare(r);
-}
+// The cubemap groups in report order; add<Group> is in cases/cubemap/<group>.cpp.
+#define CUBEMAP_GROUPS(X) \
+    X(Limits) X(Explicit) X(Texgen) X(Spheremap) X(Completeness) X(EdgeFilter) X(Compare)
+GLASSAY_FEATURE_GROUPS(CUBEMAP_GROUPS)
 
 }  // namespace glassay::cases::cubemap

@@ -1,9 +1,9 @@
 // SPHERE_MAP texgen on a tessellated mirror sphere into a 2D texture (glspec21 2.11.4): the GL
 // generates (s t) per vertex, interpolates them, and every pixel must sample the texel of 3.8.8
 // for the interpolation of the per-vertex coordinates the spec's formula gives.
-#include "cases/cubemap/groups.hpp"
 #include "cases/cubemap/requirements.hpp"
 #include "cases/cubemap/texgen_sphere_case.hpp"
+#include "harness/registry.hpp"
 
 namespace glassay::cases::cubemap {
 

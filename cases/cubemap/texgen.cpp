@@ -2,9 +2,9 @@
 // ARB_texture_cube_map, NV_texgen_reflection): the GL generates (s t r) per vertex, interpolates
 // them, and every pixel must then sample the face and texel of table 3.19 for the interpolation
 // of the per-vertex coordinates the spec's formulas give.
-#include "cases/cubemap/groups.hpp"
 #include "cases/cubemap/requirements.hpp"
 #include "cases/cubemap/texgen_sphere_case.hpp"
+#include "harness/registry.hpp"
 
 namespace glassay::cases::cubemap {
 

@@ -1,7 +1,7 @@
 // The group dot3.arb: DOT3_RGB and DOT3_RGBA under the ARB tokens (ARB_texture_env_dot3), whose
 // results RGB_SCALE and ALPHA_SCALE multiply. The case body is token_sets.cpp's.
-#include "cases/dot3/groups.hpp"
 #include "cases/dot3/token_sets.hpp"
+#include "harness/registry.hpp"
 
 namespace glassay::cases::dot3 {
 

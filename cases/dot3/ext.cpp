@@ -1,7 +1,7 @@
 // The group dot3.ext: DOT3_RGB_EXT and DOT3_RGBA_EXT (EXT_texture_env_dot3), whose results
 // RGB_SCALE and ALPHA_SCALE do not multiply. The case body is token_sets.cpp's.
-#include "cases/dot3/groups.hpp"
 #include "cases/dot3/token_sets.hpp"
+#include "harness/registry.hpp"
 
 namespace glassay::cases::dot3 {
 

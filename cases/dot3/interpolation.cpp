@@ -4,9 +4,9 @@
 // polygon mode. The bodies are bump_quadrants.cpp's, perspective.cpp's, normalization.cpp's and
 // primitives.cpp's.
 #include "cases/dot3/bodies.hpp"
-#include "cases/dot3/groups.hpp"
 #include "cases/dot3/requirements.hpp"
 #include "cases/dot3/rows.hpp"
+#include "harness/registry.hpp"
 
 namespace glassay::cases::dot3 {
 

@@ -6,13 +6,13 @@
 #include <fmt/format.h>
 
 #include "cases/dot3/combine_gl.hpp"
-#include "cases/dot3/groups.hpp"
 #include "cases/dot3/judge.hpp"
 #include "cases/dot3/lattice_plan.hpp"
 #include "cases/dot3/lattice_textures.hpp"
 #include "cases/dot3/requirements.hpp"
 #include "cases/dot3/rows.hpp"
 #include "core/hash.hpp"
+#include "harness/registry.hpp"
 #include "reference/dot3/expectation.hpp"
 
 namespace glassay::cases::dot3 {

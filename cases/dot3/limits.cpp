@@ -3,10 +3,10 @@
 #include <fmt/format.h>
 
 #include "cases/common/rules.hpp"
-#include "cases/dot3/groups.hpp"
 #include "cases/dot3/requirements.hpp"
 #include "cases/dot3/rows.hpp"
 #include "harness/gl/enum_names.hpp"
+#include "harness/registry.hpp"
 #include "reference/spec_minimums.hpp"
 
 namespace glassay::cases::dot3 {

@@ -3,9 +3,9 @@
 // PREVIOUS), and the light vectors it is fed. The bodies are bump_quadrants.cpp's and
 // perspective.cpp's.
 #include "cases/dot3/bodies.hpp"
-#include "cases/dot3/groups.hpp"
 #include "cases/dot3/requirements.hpp"
 #include "cases/dot3/rows.hpp"
+#include "harness/registry.hpp"
 
 namespace glassay::cases::dot3 {
 

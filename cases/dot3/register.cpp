@@ -1,17 +1,10 @@
 #include "cases/all_cases.hpp"
-#include "cases/dot3/groups.hpp"
 
 namespace glassay::cases::dot3 {
 
-void addAll(Registry& r) {
-    addLimits(r);
-    addArb(r);
-    addExt(r);
-    addPipeline(r);
-    addInterpolation(r);
-    addLattice(r);
-    addState(r);
-    addErrors(r);
-}
+// The dot3 groups in report order; add<Group> is in cases/dot3/<group>.cpp.
+#define DOT3_GROUPS(X) \
+    X(Limits) X(Arb) X(Ext) X(Pipeline) X(Interpolation) X(Lattice) X(State) X(Errors)
+GLASSAY_FEATURE_GROUPS(DOT3_GROUPS)
 
 }  // namespace glassay::cases::dot3

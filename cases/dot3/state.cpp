@@ -4,9 +4,9 @@
 
 #include "cases/common/rules.hpp"
 #include "cases/dot3/combine_gl.hpp"
-#include "cases/dot3/groups.hpp"
 #include "cases/dot3/requirements.hpp"
 #include "cases/dot3/rows.hpp"
+#include "harness/registry.hpp"
 
 namespace glassay::cases::dot3 {
 

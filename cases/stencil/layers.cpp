@@ -2,9 +2,9 @@
 // saturating ops (glspec21 4.1.5) and the wrapping ones (EXT_stencil_wrap) part ways.
 #include <fmt/format.h>
 
-#include "cases/stencil/groups.hpp"
 #include "cases/stencil/requirements.hpp"
 #include "cases/stencil/shadow_case.hpp"
+#include "harness/registry.hpp"
 
 namespace glassay::cases::stencil {
 
@@ -46,7 +46,7 @@ constexpr LayersCase kLayersCases[] = {
 
 }  // namespace
 
-void addLayersGroup(Registry& r) {
+void addLayers(Registry& r) {
     addRows(r, kLayersCases,
             [](CaseContext& ctx, const LayersCase& c) { return runShadowCase(ctx, c.shadow()); });
 }

@@ -5,10 +5,10 @@
 
 #include "analysis/compare.hpp"
 #include "cases/common/rules.hpp"
-#include "cases/stencil/groups.hpp"
 #include "cases/stencil/limit_queries.hpp"
 #include "cases/stencil/requirements.hpp"
 #include "cases/stencil/state_queries.hpp"
+#include "harness/registry.hpp"
 #include "reference/spec_minimums.hpp"
 #include "reference/stencil_write.hpp"
 
@@ -233,11 +233,11 @@ constexpr LimitCase kErrorsAndQueries[] = {
 
 }  // namespace
 
-void addLimitsGroup(Registry& r) {
+void addLimits(Registry& r) {
     addRows(r, kStateAndBuffers, runLimitCase);
 }
 
-void addLimitQueriesGroup(Registry& r) {
+void addLimitQueries(Registry& r) {
     addRows(r, kErrorsAndQueries, runLimitCase);
 }
 

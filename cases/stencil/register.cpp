@@ -1,15 +1,10 @@
 #include "cases/all_cases.hpp"
-#include "cases/stencil/groups.hpp"
 
 namespace glassay::cases::stencil {
 
-void addAll(Registry& r) {
-    addLimitsGroup(r);
-    addVolumeGroup(r);
-    addLayersGroup(r);
-    addShadeGroup(r);
-    addSemanticsGroup(r);
-    addLimitQueriesGroup(r);
-}
+// The stencil groups in report order; add<Group> is in cases/stencil/<group>.cpp,
+// and addLimitQueries in limits.cpp too: the stencil commands' errors and queries come last.
+#define STENCIL_GROUPS(X) X(Limits) X(Volume) X(Layers) X(Shade) X(Semantics) X(LimitQueries)
+GLASSAY_FEATURE_GROUPS(STENCIL_GROUPS)
 
 }  // namespace glassay::cases::stencil

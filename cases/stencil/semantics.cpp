@@ -4,10 +4,10 @@
 // ATI_separate_stencil).
 #include <fmt/format.h>
 
-#include "cases/stencil/groups.hpp"
 #include "cases/stencil/lattice_case.hpp"
 #include "cases/stencil/lattice_draw.hpp"
 #include "cases/stencil/requirements.hpp"
+#include "harness/registry.hpp"
 
 namespace glassay::cases::stencil {
 
@@ -284,7 +284,7 @@ constexpr SemanticsCase kSemanticsCases[] = {
 
 }  // namespace
 
-void addSemanticsGroup(Registry& r) {
+void addSemantics(Registry& r) {
     addRows(r, kSemanticsCases, [](CaseContext& ctx, const SemanticsCase& c) {
         return runLatticeCase(ctx, c.draws());
     });

@@ -10,9 +10,9 @@
 #include "analysis/stencil/blend_compare.hpp"
 #include "analysis/stencil/multipass_compare.hpp"
 #include "analysis/stencil/stencil_compare.hpp"
-#include "cases/stencil/groups.hpp"
 #include "cases/stencil/requirements.hpp"
 #include "cases/stencil/volume_draw.hpp"
+#include "harness/registry.hpp"
 #include "reference/stencil/scenes.hpp"
 #include "reference/stencil/techniques.hpp"
 
@@ -303,7 +303,7 @@ constexpr ShadeCase kShadeCases[] = {
 
 }  // namespace
 
-void addShadeGroup(Registry& r) {
+void addShade(Registry& r) {
     addRows(r, kShadeCases, [](CaseContext& ctx, const ShadeCase& c) {
         return c.method == Method::Multipass ? runMultipass(ctx)
                                              : runShade(ctx, c.method, c.alphas);

@@ -1,9 +1,9 @@
 // stencil.volume.*: shadow volumes drawn into the stencil buffer, one case per technique and API,
 // the counts compared exactly per pixel (glspec21 4.1.5, 2.14.1 facing, 3.5.1; EXT_stencil_wrap;
 // EXT_stencil_two_side; ATI_separate_stencil; ARB_depth_clamp).
-#include "cases/stencil/groups.hpp"
 #include "cases/stencil/requirements.hpp"
 #include "cases/stencil/shadow_case.hpp"
+#include "harness/registry.hpp"
 
 namespace glassay::cases::stencil {
 
@@ -187,7 +187,7 @@ constexpr VolumeCase kVolumeCases[] = {
 
 }  // namespace
 
-void addVolumeGroup(Registry& r) {
+void addVolume(Registry& r) {
     addRows(r, kVolumeCases,
             [](CaseContext& ctx, const VolumeCase& c) { return runShadowCase(ctx, c.shadow); });
 }

@@ -33,6 +33,8 @@ set_tests_properties(browser.real_run_with_markup_renderer PROPERTIES
   FIXTURES_REQUIRED markup_report TIMEOUT 120)
 
 foreach(feature ${GLASSAY_FEATURES})
-  add_subdirectory(${feature})
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${feature}/CMakeLists.txt)
+    add_subdirectory(${feature})
+  endif()
 endforeach()
 add_subdirectory(bench)  # glassay bench end to end

@@ -14,5 +14,7 @@ target_link_libraries(glassay_unit_tests PRIVATE glassay_cli GTest::gtest_main)
 gtest_discover_tests(glassay_unit_tests TEST_PREFIX "unit.")
 
 foreach(feature ${GLASSAY_FEATURES})
-  add_subdirectory(${feature})
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${feature}/CMakeLists.txt)
+    add_subdirectory(${feature})
+  endif()
 endforeach()
