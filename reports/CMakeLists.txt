@@ -24,10 +24,12 @@ add_library(glassay_reports STATIC
   html_figures.cpp
   html_gate.cpp
   html_images.cpp
+  html_page.cpp
   images.cpp
   junit.cpp
   results.cpp
   results_file.cpp
+  strict_json.cpp
 )
 # reports/ depends on core/ alone.
 glassay_layer(TARGET glassay_reports SCOPE PUBLIC PATHS reports)

@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <set>
+#include <type_traits>
 #include <unordered_map>
 
 #include "reports/gate_text.hpp"
@@ -59,44 +61,53 @@ void compareMetrics(Comparison& out, const CaseResult& oldCase, const CaseResult
     }
 }
 
-void compareField(EnvironmentDiff& diff, std::string field, const std::string& oldValue,
-                  const std::string& newValue) {
-    if (oldValue != newValue) diff.fields.push_back({std::move(field), oldValue, newValue});
-}
-
 std::string limitText(const json& limits, const std::string& name) {
     if (!limits.is_object() || !limits.contains(name)) return "absent";
     return limits.at(name).dump(-1, ' ', false, json::error_handler_t::replace);
 }
 
-EnvironmentDiff compareEnvironments(const Environment& a, const Environment& b) {
-    EnvironmentDiff diff;
-    // host, started and duration differ between any two runs: they are not differences.
-    compareField(diff, "backend", a.backend, b.backend);
-    compareField(diff, "gl_vendor", a.gl_vendor, b.gl_vendor);
-    compareField(diff, "gl_renderer", a.gl_renderer, b.gl_renderer);
-    compareField(diff, "gl_version", a.gl_version, b.gl_version);
-    compareField(diff, "glsl_version", a.glsl_version, b.glsl_version);
-    compareField(diff, "glassay_version", a.glassay_version, b.glassay_version);
-
-    std::set<std::string> limitNames;
-    for (const json* limits : {&a.limits, &b.limits})
-        if (limits->is_object())
-            for (const auto& item : limits->items()) limitNames.insert(item.key());
-    for (const std::string& name : limitNames) {
-        const bool same = a.limits.is_object() && b.limits.is_object() && a.limits.contains(name) &&
-                          b.limits.contains(name) && a.limits.at(name) == b.limits.at(name);
+// One change "<key>.<name>" per name whose value differs between the objects or is absent from one.
+void appendEntryChanges(std::vector<FieldChange>& out, std::string_view key, const json& a,
+                        const json& b) {
+    std::set<std::string> names;
+    for (const json* object : {&a, &b})
+        if (object->is_object())
+            for (const auto& item : object->items()) names.insert(item.key());
+    for (const std::string& name : names) {
+        const bool same = a.is_object() && b.is_object() && a.contains(name) && b.contains(name) &&
+                          a.at(name) == b.at(name);
         if (!same)
-            diff.fields.push_back(
-                {"limits." + name, limitText(a.limits, name), limitText(b.limits, name)});
+            out.push_back({std::string(key) + "." + name, limitText(a, name), limitText(b, name)});
     }
+}
 
-    const std::set<std::string> before(a.extensions.begin(), a.extensions.end());
-    const std::set<std::string> after(b.extensions.begin(), b.extensions.end());
+void appendListChanges(EnvironmentDiff& diff, const std::vector<std::string>& a,
+                       const std::vector<std::string>& b) {
+    const std::set<std::string> before(a.begin(), a.end());
+    const std::set<std::string> after(b.begin(), b.end());
     std::set_difference(after.begin(), after.end(), before.begin(), before.end(),
                         std::back_inserter(diff.extensionsAdded));
     std::set_difference(before.begin(), before.end(), after.begin(), after.end(),
                         std::back_inserter(diff.extensionsRemoved));
+}
+
+// The comparable fields: text fields first, then the entries of object fields (the limits);
+// the list (the extensions) as added and removed names.
+EnvironmentDiff compareEnvironments(const Environment& a, const Environment& b) {
+    EnvironmentDiff diff;
+    std::vector<FieldChange> entries;
+    forEachField(a, b, [&](const EnvironmentField& f, const auto& before, const auto& after) {
+        using Value = std::decay_t<decltype(before)>;
+        if (!f.comparable) return;
+        if constexpr (std::is_same_v<Value, std::string>) {
+            if (before != after) diff.fields.push_back({std::string(f.key), before, after});
+        } else if constexpr (std::is_same_v<Value, json>) {
+            appendEntryChanges(entries, f.key, before, after);
+        } else if constexpr (std::is_same_v<Value, std::vector<std::string>>) {
+            appendListChanges(diff, before, after);
+        }
+    });
+    diff.fields.insert(diff.fields.end(), entries.begin(), entries.end());
     return diff;
 }
 

@@ -1,7 +1,7 @@
 // The page `glassay compare --out DIR` writes: what changed between two runs, with the images of
 // each regression and fix before and after, side by side. Built like index.html: self-contained
-// (images as data: URIs from both run directories), everything escaped, and a
-// Content-Security-Policy that lets only its own nonce'd style and script run.
+// (images as data: URIs from both run directories), everything escaped, and the same
+// Content-Security-Policy (html::appendHead).
 #include <algorithm>
 #include <cmath>
 #include <iterator>
@@ -30,9 +30,7 @@ table.list td { overflow-wrap: anywhere; vertical-align: top; }
 .change { font-weight: 600; }  /* not coloured: whether up is worse depends on the metric */
 )css";
 
-std::string orDash(std::string_view s) {
-    return s.empty() ? "-" : escapeHtml(s);
-}
+using html::orDash;
 
 std::string statusBadge(const std::optional<Status>& s) {
     if (!s) return "<span class=\"badge\">absent</span>";
@@ -124,7 +122,7 @@ void appendChanges(std::string& out, std::string_view id, std::string_view title
     fmt::format_to(std::back_inserter(out),
                    "<section class=\"panel\" id=\"{}\">\n<h2>{} ({})</h2>\n", id, title,
                    changes.size());
-    if (changes.empty()) out += "<p class=\"empty\">None.</p>\n";
+    html::appendNoneIfEmpty(out, changes.size());
     for (const CaseChange& c : changes) appendChange(out, c, open, runs);
     out += "</section>\n";
 }
@@ -133,11 +131,11 @@ void appendChanges(std::string& out, std::string_view id, std::string_view title
 void appendList(std::string& out, std::string_view id, std::string_view title,
                 std::string_view note, const std::vector<CaseChange>& changes) {
     fmt::format_to(std::back_inserter(out),
-                   "<section class=\"panel\" id=\"{}\">\n<h2>{} ({})</h2>\n"
-                   "<p class=\"gate-note\">{}</p>\n",
-                   id, title, changes.size(), note);
-    if (changes.empty()) {
-        out += "<p class=\"empty\">None.</p>\n</section>\n";
+                   "<section class=\"panel\" id=\"{}\">\n<h2>{} ({})</h2>\n", id, title,
+                   changes.size());
+    html::appendNote(out, note);
+    if (html::appendNoneIfEmpty(out, changes.size())) {
+        out += "</section>\n";
         return;
     }
     out +=
@@ -158,7 +156,7 @@ void appendEnvironment(std::string& out, const EnvironmentDiff& d) {
                    "<section class=\"panel\" id=\"environment\">\n<h2>Environment differences "
                    "({})</h2>\n",
                    d.size());
-    if (d.empty()) out += "<p class=\"empty\">None.</p>\n";
+    html::appendNoneIfEmpty(out, d.size());
     if (!d.fields.empty()) {
         out +=
             "<table class=\"list\"><thead><tr><th>field</th><th>before</th><th>after</th></tr>"
@@ -191,13 +189,14 @@ std::string changeText(const MetricDrift& d) {
 
 void appendDrifts(std::string& out, const Comparison& c) {
     fmt::format_to(std::back_inserter(out),
-                   "<section class=\"panel\" id=\"drifts\">\n<h2>Metric drifts ({})</h2>\n"
-                   "<p class=\"gate-note\">Metrics of cases in both runs that moved by more than "
-                   "{} % (by more than {} where the old value was 0).</p>\n",
-                   c.drifts.size(), html::formatNumber(c.threshold * 100),
-                   html::formatNumber(c.threshold));
-    if (c.drifts.empty()) {
-        out += "<p class=\"empty\">None.</p>\n</section>\n";
+                   "<section class=\"panel\" id=\"drifts\">\n<h2>Metric drifts ({})</h2>\n",
+                   c.drifts.size());
+    html::appendNote(
+        out, fmt::format("Metrics of cases in both runs that moved by more than {} % "
+                         "(by more than {} where the old value was 0).",
+                         html::formatNumber(c.threshold * 100), html::formatNumber(c.threshold)));
+    if (html::appendNoneIfEmpty(out, c.drifts.size())) {
+        out += "</section>\n";
         return;
     }
     out +=
@@ -253,16 +252,12 @@ std::string renderCompareHtml(const Comparison& c, const std::filesystem::path& 
     const Runs runs{oldDir, newDir};
     const std::string nonce = html::makeNonce();
     std::string out;
-    fmt::format_to(std::back_inserter(out),
-                   "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
-                   "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
-                   "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; "
-                   "img-src data:; style-src 'nonce-{0}'; script-src 'nonce-{0}'; "
-                   "base-uri 'none'; form-action 'none'\">\n"
-                   "<title>glassay compare: {1} &rarr; {2}</title>\n"
-                   "<style nonce=\"{0}\">{3}{4}</style>\n</head>\n<body>\n",
-                   nonce, orDash(c.oldEnvironment.gl_renderer),
-                   orDash(c.newEnvironment.gl_renderer), html::styleSheet(), kCompareStyle);
+    html::appendHead(
+        out, nonce,
+        fmt::format("glassay compare: {} &rarr; {}", orDash(c.oldEnvironment.gl_renderer),
+                    orDash(c.newEnvironment.gl_renderer)),
+        std::string(html::styleSheet()) + std::string(kCompareStyle));
+    out += "<body>\n";
     const bool regressed = hasRegressions(c);
     fmt::format_to(std::back_inserter(out),
                    "<header class=\"top\"><div class=\"brand\">glassay</div>"
@@ -287,10 +282,9 @@ std::string renderCompareHtml(const Comparison& c, const std::filesystem::path& 
     appendList(out, "removed", "Removed cases", "Only in the old run.", c.removed);
     appendEnvironment(out, c.environment);
     appendDrifts(out, c);
-    fmt::format_to(std::back_inserter(out),
-                   "</main>\n<footer>glassay {} &middot; compare</footer>\n"
-                   "<script nonce=\"{}\">{}</script>\n</body>\n</html>\n",
-                   orDash(c.newEnvironment.glassay_version), nonce, html::compareScript());
+    html::appendFoot(
+        out, fmt::format("glassay {} &middot; compare", orDash(c.newEnvironment.glassay_version)),
+        nonce, html::compareScript());
     return out;
 }
 

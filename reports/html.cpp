@@ -3,12 +3,11 @@
 // a Content-Security-Policy with a per-file nonce stops any markup that slipped through from
 // running script or loading anything from outside.
 #include <algorithm>
-#include <random>
+#include <type_traits>
 
 #include <fmt/format.h>
 
 #include "core/features.hpp"
-#include "reports/base64.hpp"
 #include "reports/escape.hpp"
 #include "reports/gate_text.hpp"
 #include "reports/html_parts.hpp"
@@ -17,26 +16,10 @@
 namespace glassay::reports {
 namespace {
 
-// Features in the order of the conformance matrix; features not listed follow alphabetically.
-
-std::string orDash(std::string_view s) {
-    return s.empty() ? "-" : escapeHtml(s);
-}
+using html::orDash;
 
 void appendFact(std::string& out, std::string_view name, std::string_view value) {
     fmt::format_to(std::back_inserter(out), "<dt>{}</dt><dd>{}</dd>", name, orDash(value));
-}
-
-void appendHead(std::string& out, const RunResults& r, const std::string& nonce) {
-    fmt::format_to(std::back_inserter(out),
-                   "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
-                   "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
-                   "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; "
-                   "img-src data:; style-src 'nonce-{0}'; script-src 'nonce-{0}'; "
-                   "base-uri 'none'; form-action 'none'\">\n"
-                   "<title>glassay report: {1}</title>\n<style nonce=\"{0}\">{2}</style>\n"
-                   "</head>\n",
-                   nonce, orDash(r.environment.gl_renderer), html::styleSheet());
 }
 
 void appendBanner(std::string& out, const RunResults& r) {
@@ -105,6 +88,7 @@ void appendSummary(std::string& out, const RunResults& r,
     out += "</section>\n";
 }
 
+// Features in the order of the conformance matrix; features not listed follow alphabetically.
 std::vector<std::string> matrixFeatures(const RunResults& r) {
     std::vector<std::string> features(std::begin(core::kFeatures), std::end(core::kFeatures));
     std::vector<std::string> others;
@@ -187,15 +171,16 @@ void appendShards(std::string& out, const nlohmann::json& shards) {
 void appendEnvironment(std::string& out, const Environment& e) {
     out +=
         "<section class=\"panel\" id=\"environment\">\n<h2>Environment</h2>\n<dl class=\"facts\">";
-    appendFact(out, "Vendor", e.gl_vendor);
-    appendFact(out, "Renderer", e.gl_renderer);
-    appendFact(out, "GL version", e.gl_version);
-    appendFact(out, "GLSL version", e.glsl_version);
-    appendFact(out, "Backend", e.backend);
-    appendFact(out, "Host", e.host);
-    appendFact(out, "glassay version", e.glassay_version);
-    appendFact(out, "Started", e.started);
-    appendFact(out, "Duration", html::formatSeconds(e.duration_s));
+    // The driver's own answers first, then how, where and when the run happened.
+    for (const bool driver : {true, false}) {
+        forEachField(e, [&](const EnvironmentField& f, const auto& value) {
+            using Value = std::decay_t<decltype(value)>;
+            if (f.label.empty() || (f.origin == FieldOrigin::Driver) != driver) return;
+            if constexpr (std::is_same_v<Value, std::string>) appendFact(out, f.label, value);
+            if constexpr (std::is_same_v<Value, double>)
+                appendFact(out, f.label, html::formatSeconds(value));
+        });
+    }
     out += "</dl>\n";
 
     if (e.limits.is_object() && !e.limits.empty()) {
@@ -224,23 +209,13 @@ void appendEnvironment(std::string& out, const Environment& e) {
 
 }  // namespace
 
-namespace html {
-
-std::string makeNonce() {
-    std::random_device random;
-    std::string bytes;
-    for (int i = 0; i < 16; ++i) bytes += static_cast<char>(random() & 0xFF);
-    return base64Encode(bytes);
-}
-
-}  // namespace html
-
 std::string renderHtml(const RunResults& r, const std::filesystem::path& dir) {
     const std::string nonce = html::makeNonce();
     const std::vector<const CaseResult*> ordered = html::casesInReportOrder(r);
     const std::vector<Status> statuses = html::shownStatuses(r);
     std::string out;
-    appendHead(out, r, nonce);
+    html::appendHead(out, nonce, "glassay report: " + orDash(r.environment.gl_renderer),
+                     html::styleSheet());
     out += "<body>\n";
     appendBanner(out, r);
     out += "<main>\n";
@@ -250,11 +225,11 @@ std::string renderHtml(const RunResults& r, const std::filesystem::path& dir) {
     html::appendChoices(out, r);
     appendEnvironment(out, r.environment);
     html::appendCases(out, ordered, dir, statuses);
-    fmt::format_to(std::back_inserter(out),
-                   "</main>\n<footer>glassay {} &middot; <a href=\"results.json\">results.json</a> "
-                   "&middot; <a href=\"junit.xml\">junit.xml</a></footer>\n"
-                   "<script nonce=\"{}\">{}</script>\n</body>\n</html>\n",
-                   orDash(r.environment.glassay_version), nonce, html::script());
+    html::appendFoot(out,
+                     fmt::format("glassay {} &middot; <a href=\"results.json\">results.json</a> "
+                                 "&middot; <a href=\"junit.xml\">junit.xml</a>",
+                                 orDash(r.environment.glassay_version)),
+                     nonce, html::script());
     return out;
 }
 

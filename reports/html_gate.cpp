@@ -64,12 +64,10 @@ void appendItem(std::string& out, const Listed& l, bool full) {
 void appendGroup(std::string& out, std::string_view cls, std::string_view title,
                  std::string_view note, const std::vector<Listed>& items) {
     fmt::format_to(std::back_inserter(out),
-                   "<div class=\"gate-group {}\"><h3>{} <span class=\"count\">({})</span></h3>"
-                   "<p class=\"gate-note\">{}</p>\n",
-                   cls, title, items.size(), note);
-    if (items.empty()) {
-        out += "<p class=\"empty\">None.</p>\n";
-    } else {
+                   "<div class=\"gate-group {}\"><h3>{} <span class=\"count\">({})</span></h3>",
+                   cls, title, items.size());
+    appendNote(out, note);
+    if (!appendNoneIfEmpty(out, items.size())) {
         out += "<ul class=\"gate-list\">\n";
         for (const Listed& l : items) appendItem(out, l, true);
         out += "</ul>\n";

@@ -1,6 +1,7 @@
 #pragma once
 // Pieces of index.html shared by html.cpp (run-level sections), html_gate.cpp (the gate's view),
-// html_cases.cpp (the cases) and the compare page (compare_html.cpp). Internal to glassay_reports.
+// html_cases.cpp (the cases), html_page.cpp (the frame) and the compare page (compare_html.cpp).
+// Internal to glassay_reports.
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -15,8 +16,23 @@ std::string_view styleSheet();     // html_assets.cpp
 std::string_view script();         // html_assets.cpp, index.html's
 std::string_view compareScript();  // html_assets.cpp, the compare page's (zoom only)
 
+// ---- the page's frame (html_page.cpp) ------------------------------------------------------
+
 // A fresh value for the Content-Security-Policy nonce of one page.
 std::string makeNonce();
+// From <!DOCTYPE html> to </head>: the Content-Security-Policy, which lets only the page's own
+// nonce'd style and script run, the title (already escaped) and the style sheet.
+void appendHead(std::string& out, const std::string& nonce, std::string_view title,
+                std::string_view style);
+// From </main> to </html>: the footer (already escaped) and the page's script.
+void appendFoot(std::string& out, std::string_view footer, const std::string& nonce,
+                std::string_view script);
+// `s` escaped, or "-" for an empty value.
+std::string orDash(std::string_view s);
+// The sentence under a list's heading that says what the list holds.
+void appendNote(std::string& out, std::string_view note);
+// "None." where a list has no items; returns whether it had none.
+bool appendNoneIfEmpty(std::string& out, std::size_t count);
 
 // The gate's view first: unexpected results (isFailure), then flakes, then expected failures,
 // then warn, then the rest; stable within each group.

@@ -3,6 +3,7 @@
 // warn, expected_fail, known_flake and flake pass and carry their message and the gate's reason
 // in <system-out>; skip is <skipped>.
 #include <cmath>
+#include <type_traits>
 
 #include <fmt/format.h>
 
@@ -23,16 +24,13 @@ void appendProperty(std::string& out, std::string_view name, std::string_view va
                    escapeXmlAttribute(name), escapeXmlAttribute(value));
 }
 
+// Every text field of the environment, under its results.json name.
 void appendProperties(std::string& out, const Environment& e) {
     out += "    <properties>\n";
-    appendProperty(out, "backend", e.backend);
-    appendProperty(out, "gl_vendor", e.gl_vendor);
-    appendProperty(out, "gl_renderer", e.gl_renderer);
-    appendProperty(out, "gl_version", e.gl_version);
-    appendProperty(out, "glsl_version", e.glsl_version);
-    appendProperty(out, "host", e.host);
-    appendProperty(out, "glassay_version", e.glassay_version);
-    appendProperty(out, "started", e.started);
+    forEachField(e, [&](const EnvironmentField& f, const auto& value) {
+        if constexpr (std::is_same_v<std::decay_t<decltype(value)>, std::string>)
+            appendProperty(out, f.key, value);
+    });
     out += "    </properties>\n";
 }
 

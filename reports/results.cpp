@@ -4,11 +4,12 @@
 #include "reports/results.hpp"
 
 #include <cmath>
-#include <limits>
+#include <type_traits>
 
 #include <fmt/format.h>
 
 #include "reports/escape.hpp"
+#include "reports/strict_json.hpp"
 
 namespace glassay::reports {
 
@@ -152,22 +153,22 @@ json toJson(const CaseResult& c) {
 }
 
 json toJson(const Environment& e) {
-    json extensions = json::array();
-    for (const std::string& ext : e.extensions) extensions.push_back(toValidUtf8(ext));
-    return {
-        {"backend", toValidUtf8(e.backend)},
-        {"gl_vendor", toValidUtf8(e.gl_vendor)},
-        {"gl_renderer", toValidUtf8(e.gl_renderer)},
-        {"gl_version", toValidUtf8(e.gl_version)},
-        {"glsl_version", toValidUtf8(e.glsl_version)},
-        {"extensions", std::move(extensions)},
-        {"limits", e.limits.is_object() ? e.limits : json::object()},
-        {"host", toValidUtf8(e.host)},
-        {"glassay_version", toValidUtf8(e.glassay_version)},
-        {"started", toValidUtf8(e.started)},
-        {"duration_s", finiteOrNull(e.duration_s)},
-        {"shards", e.shards.is_array() ? e.shards : json::array()},
-    };
+    json out = json::object();
+    forEachField(e, [&](const EnvironmentField& f, const auto& value) {
+        using Value = std::decay_t<decltype(value)>;
+        json& j = out[std::string(f.key)];
+        if constexpr (std::is_same_v<Value, std::string>) {
+            j = toValidUtf8(value);
+        } else if constexpr (std::is_same_v<Value, std::vector<std::string>>) {
+            j = json::array();
+            for (const std::string& item : value) j.push_back(toValidUtf8(item));
+        } else if constexpr (std::is_same_v<Value, json>) {
+            j = value.type() == f.shape ? value : json(f.shape);
+        } else {
+            j = finiteOrNull(value);
+        }
+    });
+    return out;
 }
 
 json toJson(const RunResults& r) {
@@ -186,75 +187,7 @@ json toJson(const RunResults& r) {
 
 namespace {
 
-// `path` is where a value sits in the document, e.g. "cases[3].timing"; empty at the top level.
-std::string join(const std::string& path, std::string_view key) {
-    return path.empty() ? std::string(key) : fmt::format("{}.{}", path, key);
-}
-
-[[noreturn]] void fail(const std::string& path, std::string_view problem) {
-    throw ResultsError(fmt::format("{}: {}", path.empty() ? "top level" : path, problem));
-}
-
-void expectObject(const json& j, const std::string& path) {
-    if (!j.is_object()) fail(path, fmt::format("expected an object, got {}", j.type_name()));
-}
-
-const json& member(const json& object, std::string_view key, const std::string& path) {
-    const auto it = object.find(key);
-    if (it == object.end()) fail(join(path, key), "missing field");
-    return *it;
-}
-
-std::string readString(const json& j, const std::string& path) {
-    if (!j.is_string()) fail(path, fmt::format("expected a string, got {}", j.type_name()));
-    return j.get<std::string>();
-}
-
-std::string stringField(const json& object, std::string_view key, const std::string& path) {
-    return readString(member(object, key, path), join(path, key));
-}
-
-// A number, or null for a value that was not finite when written.
-double readNumber(const json& j, const std::string& path) {
-    if (j.is_null()) return std::numeric_limits<double>::quiet_NaN();
-    if (!j.is_number()) fail(path, fmt::format("expected a number, got {}", j.type_name()));
-    return j.get<double>();
-}
-
-double numberField(const json& object, std::string_view key, const std::string& path) {
-    return readNumber(member(object, key, path), join(path, key));
-}
-
-const json& objectField(const json& object, std::string_view key, const std::string& path) {
-    const json& j = member(object, key, path);
-    expectObject(j, join(path, key));
-    return j;
-}
-
-std::map<std::string, std::string> stringMapField(const json& object, std::string_view key,
-                                                  const std::string& path) {
-    const std::string mapPath = join(path, key);
-    std::map<std::string, std::string> out;
-    for (const auto& [name, value] : objectField(object, key, path).items())
-        out[name] = readString(value, join(mapPath, quoteForMessage(name)));
-    return out;
-}
-
-const json& arrayField(const json& object, std::string_view key, const std::string& path) {
-    const json& j = member(object, key, path);
-    if (!j.is_array())
-        fail(join(path, key), fmt::format("expected an array, got {}", j.type_name()));
-    return j;
-}
-
-std::vector<std::string> stringArrayField(const json& object, std::string_view key,
-                                          const std::string& path) {
-    const json& array = arrayField(object, key, path);
-    std::vector<std::string> out;
-    for (std::size_t i = 0; i < array.size(); ++i)
-        out.push_back(readString(array[i], fmt::format("{}[{}]", join(path, key), i)));
-    return out;
-}
+using namespace strict;
 
 std::vector<Plot> parsePlots(const json& j, const std::string& path) {
     std::vector<Plot> plots;
@@ -372,31 +305,29 @@ CaseResult parseCase(const json& j, const std::string& path) {
     return c;
 }
 
+// A JSON field: limits must be an object; shards an array.
+const json& jsonField(const json& j, const EnvironmentField& f, const std::string& path) {
+    if (f.shape == json::value_t::object) return objectField(j, f.key, path);
+    const json& value = member(j, f.key, path);
+    if (value.type() != f.shape) fail(join(path, f.key), "expected an array");
+    return value;
+}
+
 Environment parseEnvironment(const json& j, const std::string& path) {
     expectObject(j, path);
     Environment e;
-    e.backend = stringField(j, "backend", path);
-    e.gl_vendor = stringField(j, "gl_vendor", path);
-    e.gl_renderer = stringField(j, "gl_renderer", path);
-    e.gl_version = stringField(j, "gl_version", path);
-    e.glsl_version = stringField(j, "glsl_version", path);
-
-    const json& extensions = member(j, "extensions", path);
-    const std::string extensionsPath = join(path, "extensions");
-    if (!extensions.is_array())
-        fail(extensionsPath, fmt::format("expected an array, got {}", extensions.type_name()));
-    for (std::size_t i = 0; i < extensions.size(); ++i)
-        e.extensions.push_back(readString(extensions[i], fmt::format("{}[{}]", extensionsPath, i)));
-
-    e.limits = objectField(j, "limits", path);
-    e.host = stringField(j, "host", path);
-    e.glassay_version = stringField(j, "glassay_version", path);
-    e.started = stringField(j, "started", path);
-    e.duration_s = numberField(j, "duration_s", path);
-    if (j.contains("shards")) {
-        e.shards = member(j, "shards", path);
-        if (!e.shards.is_array()) fail(join(path, "shards"), "expected an array");
-    }
+    forEachField(e, [&](const EnvironmentField& f, auto& value) {
+        using Value = std::decay_t<decltype(value)>;
+        if (f.optional && !j.contains(f.key)) return;
+        if constexpr (std::is_same_v<Value, std::string>)
+            value = stringField(j, f.key, path);
+        else if constexpr (std::is_same_v<Value, std::vector<std::string>>)
+            value = stringArrayField(j, f.key, path);
+        else if constexpr (std::is_same_v<Value, json>)
+            value = jsonField(j, f, path);
+        else
+            value = numberField(j, f.key, path);
+    });
     return e;
 }
 

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -95,6 +96,65 @@ struct Environment {
     // A merged report: the environment of every shard it was merged from.
     nlohmann::json shards = nlohmann::json::array();
 };
+
+// Where a field of Environment comes from.
+enum class FieldOrigin {
+    Backend,  // the backend the workers opened
+    Driver,   // the GL implementation's own answers (strings, extensions, limits)
+    Run,      // where, when and by which glassay the run happened; a merged run's shards
+};
+
+// What the writers and readers of Environment need to know about one of its fields.
+struct EnvironmentField {
+    // Its name in results.json, in the probe worker's description of its context (for Backend
+    // and Driver fields), among junit.xml's properties and in compare's differences.
+    std::string_view key;
+    std::string_view label;  // its name among index.html's facts; empty: it has its own section
+    FieldOrigin origin;
+    // Compared between two runs; host, started and duration differ between any two runs.
+    bool comparable = false;
+    bool optional = false;  // results.json files written before the field existed lack it
+    nlohmann::json::value_t shape = nlohmann::json::value_t::null;  // a JSON field's type
+};
+
+namespace detail {
+template <class Visit, class... Env>
+void visitEnvironments(Visit&& visit, Env&... e) {
+    using enum FieldOrigin;
+    using Shape = nlohmann::json::value_t;
+    visit(EnvironmentField{"backend", "Backend", Backend, true}, e.backend...);
+    visit(EnvironmentField{"gl_vendor", "Vendor", Driver, true}, e.gl_vendor...);
+    visit(EnvironmentField{"gl_renderer", "Renderer", Driver, true}, e.gl_renderer...);
+    visit(EnvironmentField{"gl_version", "GL version", Driver, true}, e.gl_version...);
+    visit(EnvironmentField{"glsl_version", "GLSL version", Driver, true}, e.glsl_version...);
+    visit(EnvironmentField{"extensions", "", Driver, true}, e.extensions...);
+    visit(EnvironmentField{"limits", "", Driver, true, false, Shape::object}, e.limits...);
+    visit(EnvironmentField{"host", "Host", Run}, e.host...);
+    visit(EnvironmentField{"glassay_version", "glassay version", Run, true}, e.glassay_version...);
+    visit(EnvironmentField{"started", "Started", Run}, e.started...);
+    visit(EnvironmentField{"duration_s", "Duration", Run}, e.duration_s...);
+    visit(EnvironmentField{"shards", "", Run, false, true, Shape::array}, e.shards...);
+}
+}  // namespace detail
+
+template <class Env>
+concept AnEnvironment = std::is_same_v<std::remove_const_t<Env>, Environment>;
+
+// Calls visit(field, member) for every member of `e` (an Environment, const or not), in the
+// order of the struct. detail::visitEnvironments is the one list of Environment's fields that
+// results.json, index.html, junit.xml, compare and the runner read: a new member is added there
+// too, and each of them picks it up by its type (std::string, std::vector<std::string>,
+// nlohmann::json or double).
+template <AnEnvironment Env, class Visit>
+void forEachField(Env& e, Visit&& visit) {
+    detail::visitEnvironments(visit, e);
+}
+
+// Calls visit(field, member of a, the same member of b): two runs' environments side by side.
+template <AnEnvironment EnvA, AnEnvironment EnvB, class Visit>
+void forEachField(EnvA& a, EnvB& b, Visit&& visit) {
+    detail::visitEnvironments(visit, a, b);
+}
 
 struct RunResults {
     Environment environment;
