@@ -33,6 +33,11 @@ add_library(glassay_cli STATIC
   runner/worker_main.cpp
   runner/worker_process.cpp
   runner/progress.cpp
+  runner/interrupt.cpp
+  runner/host.cpp
+  runner/launcher.cpp
+  runner/run_stats.cpp
+  runner/suite_run.cpp
   runner/runner.cpp
   cli/cli.cpp
   cli/info_text.cpp

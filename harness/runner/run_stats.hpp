@@ -2,8 +2,11 @@
 // Where a run's time goes outside the cases' own phases: worker start-up, the harness's work
 // around each case body, and the runner's bookkeeping. `glassay bench` reads it; `glassay run`
 // passes none and pays nothing for it.
+#include <chrono>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "harness/runner/execute_case.hpp"
 
@@ -44,5 +47,21 @@ struct RunStats {
     double wall_s = 0;            // runSuite from start to return
     long worker_max_rss_kib = 0;  // the largest peak resident set of this run's workers
 };
+
+// Seconds on steady_clock, which is CLOCK_MONOTONIC: one clock for every process, so that a
+// worker's *_ns readings and the runner's own can be subtracted.
+double monotonicSeconds(std::chrono::steady_clock::time_point t);
+
+// Notes a worker's first answer, whatever it was, `launched` at that time. A worker's first
+// answer carries (under "worker") the monotonic times at which its loop started and its backend
+// was open; `readyAt` receives the latter in seconds, and stays as it is when the answer has none.
+void noteFirstReply(WorkerStartup& st, std::chrono::steady_clock::time_point launched,
+                    const nlohmann::json& reply, double& readyAt);
+
+// The cost of one attempt that was asked for at monotonic second `sent` and answered at `now`;
+// `harness` is the worker's split of its time (the "harness" of its answer; null when none).
+// finished_at_s is left for the caller.
+CaseCost caseCost(std::string id, int attempt, double sent, double now,
+                  const nlohmann::json& harness);
 
 }  // namespace glassay::runner

@@ -20,10 +20,8 @@ namespace glassay::runner {
 struct UsageError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
-// No context could be created on the backend: exit 3.
-struct NoContextError : std::runtime_error {
-    using std::runtime_error::runtime_error;
-};
+// No context could be created on the backend (the probe worker's answer says why): exit 3.
+using NoContextError = backend::ContextError;
 
 struct RunOptions {
     backend::Options backend;
@@ -44,9 +42,9 @@ struct RunOptions {
 WorkerSpawn chooseSpawn(std::optional<WorkerSpawn> asked);
 
 // Runs the selected cases and writes DIR/results.json (while cases finish, at most once a
-// second, and at the end), index.html,
-// junit.xml and failures.txt. Returns the exit code: 0 nothing failed, 1 something failed, crashed
-// or timed out, 130 interrupted. Throws UsageError, NoContextError.
+// second, and at the end), index.html, junit.xml and failures.txt. Returns the exit code: 0
+// nothing failed, 1 something failed, crashed or timed out, 130 interrupted. Throws UsageError,
+// NoContextError.
 int runSuite(const RunOptions& options, const Registry& registry);
 
 // Describes a fresh context, created in a worker process so that a driver that crashes while
