@@ -45,44 +45,47 @@ void addImages(const std::filesystem::path& dir, CaseResult& c,
     }
 }
 
+// A case of the feature its id names, with no description, duration or figures.
+CaseResult makeCase(const std::string& id, Status status, std::string message = "") {
+    CaseResult c;
+    c.id = id;
+    c.feature = id.substr(0, id.find('.'));
+    c.status = status;
+    c.message = std::move(message);
+    return c;
+}
+
+// What the gate says about a case: the baseline line it matched and its sentence.
+CaseResult gated(CaseResult c, std::string baseline, std::string gate) {
+    c.baseline = std::move(baseline);
+    c.gate = std::move(gate);
+    return c;
+}
+
 // One case per status the gate gives, with baseline entries, retries and markup in what the
 // gate says, so that the gate's section and the attempts tables are rendered and checked too.
 void addGateCases(const std::filesystem::path& dir, RunResults& r) {
-    CaseResult expected;
-    expected.id = "dot3.combine";
-    expected.feature = "dot3";
-    expected.status = Status::ExpectedFail;
-    expected.message = "combiner output off by 3/255";
-    expected.baseline = std::string("Fail (ci/fails.txt:3 ") + kMarkup + ")";
-    expected.gate = "expected: ci/fails.txt:3 lists it as Fail and it ended fail";
+    CaseResult expected =
+        gated(makeCase("dot3.combine", Status::ExpectedFail, "combiner output off by 3/255"),
+              std::string("Fail (ci/fails.txt:3 ") + kMarkup + ")",
+              "expected: ci/fails.txt:3 lists it as Fail and it ended fail");
     addImages(dir, expected, {{"actual", checkerboard(8, 120, 120, 120)}});
     r.cases.push_back(expected);
 
-    CaseResult unexpectedPass;
-    unexpectedPass.id = "stencil.wrap";
-    unexpectedPass.feature = "stencil";
-    unexpectedPass.status = Status::UnexpectedPass;
-    unexpectedPass.baseline = "Crash (ci/fails.txt:7)";
-    unexpectedPass.gate = "fails the gate: ci/fails.txt:7 lists it as Crash but it ended pass";
-    r.cases.push_back(unexpectedPass);
+    r.cases.push_back(gated(makeCase("stencil.wrap", Status::UnexpectedPass),
+                            "Crash (ci/fails.txt:7)",
+                            "fails the gate: ci/fails.txt:7 lists it as Crash but it ended pass"));
 
-    CaseResult flake;
-    flake.id = "cubemap.lod";
-    flake.feature = "cubemap";
-    flake.status = Status::Flake;
-    flake.message = std::string("lod 3 != 2\n") + kMarkup;
+    CaseResult flake =
+        gated(makeCase("cubemap.lod", Status::Flake, std::string("lod 3 != 2\n") + kMarkup), "",
+              "flaky: ended fail, then pass on attempt 2 of 2 in a fresh process");
     flake.attempts = {{Status::Fail, flake.message, 0.5}, {Status::Pass, "", 0.4}};
-    flake.gate = "flaky: ended fail, then pass on attempt 2 of 2 in a fresh process";
     addImages(dir, flake, {{"actual", checkerboard(8, 250, 180, 0)}});
     r.cases.push_back(flake);
 
-    CaseResult known;
-    known.id = "aniso.ratio";
-    known.feature = "aniso";
-    known.status = Status::KnownFlake;
-    known.message = "timeout after 60 s";
-    known.gate = std::string("ended timeout, but ci/flakes.txt:1 lists /") + kMarkup + "/";
-    r.cases.push_back(known);
+    r.cases.push_back(
+        gated(makeCase("aniso.ratio", Status::KnownFlake, "timeout after 60 s"), "",
+              std::string("ended timeout, but ci/flakes.txt:1 lists /") + kMarkup + "/"));
 }
 
 RunResults sampleRun(const std::filesystem::path& dir) {
@@ -100,12 +103,9 @@ RunResults sampleRun(const std::filesystem::path& dir) {
     e.started = "2024-01-01T00:00:00Z";
     e.duration_s = 1.25;
 
-    CaseResult fail;
-    fail.id = "cubemap.seams";
-    fail.feature = "cubemap";
+    CaseResult fail = makeCase("cubemap.seams", Status::Fail,
+                               std::string("max error 0.5 > 0.1 at (3, 4)\n") + kMarkup);
     fail.description = "Cube map seams are filtered across faces";
-    fail.status = Status::Fail;
-    fail.message = std::string("max error 0.5 > 0.1 at (3, 4)\n") + kMarkup;
     fail.duration_s = 0.4;
     fail.metrics = {{"max_error", 0.5}, {"mean_error", 0.02}};
     fail.info = {{"note", kMarkup}, {std::string("choice.") + kMarkup, kMarkup}};
@@ -123,22 +123,16 @@ RunResults sampleRun(const std::filesystem::path& dir) {
     fail.artifacts["actual_float"] = "cases/" + fail.id + "/actual.exr";
     r.cases.push_back(fail);
 
-    CaseResult pass;
-    pass.id = "stencil.ops";
-    pass.feature = "stencil";
+    CaseResult pass = makeCase("stencil.ops", Status::Pass);
     pass.description = "Stencil operations";
-    pass.status = Status::Pass;
     pass.duration_s = 0.1;
     addImages(dir, pass, {{"actual", checkerboard(8, 30, 30, 220)}});
     r.cases.push_back(pass);
 
-    CaseResult crash;
-    crash.id = "aniso.max";
-    crash.feature = "aniso";
-    crash.status = Status::Crash;
-    crash.message = "SIGSEGV \x01\x1b[0m in glTexParameterf";
+    CaseResult crash =
+        gated(makeCase("aniso.max", Status::Crash, "SIGSEGV \x01\x1b[0m in glTexParameterf"), "",
+              std::string("fails the gate: unexpected crash on all 2 attempts ") + kMarkup);
     crash.attempts = {{Status::Crash, crash.message, 0.2}, {Status::Crash, kMarkup, 0.3}};
-    crash.gate = std::string("fails the gate: unexpected crash on all 2 attempts ") + kMarkup;
     r.cases.push_back(crash);
 
     addGateCases(dir, r);

@@ -1,7 +1,10 @@
 // compareRuns and the stdout summary: what counts as a regression, a fix, a coverage change, an
 // environment difference and a metric drift.
 #include <cmath>
+#include <initializer_list>
 #include <limits>
+#include <optional>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -42,28 +45,37 @@ TEST(Compare, SeverityRanksEveryStatusButSkip) {
     EXPECT_EQ(severity(Status::Skip), std::nullopt);
 }
 
+// A case in two runs: its status (none: not in that run) and message before and after.
+struct Transition {
+    const char* id;
+    std::optional<Status> before, after;
+    const char* beforeMessage = "";
+    const char* afterMessage = "";
+};
+
+// The runs before and after, each with the cases the transitions put in it, in table order.
+std::pair<RunResults, RunResults> runsOf(std::initializer_list<Transition> transitions) {
+    std::vector<CaseResult> before, after;
+    for (const Transition& t : transitions) {
+        if (t.before) before.push_back(makeCase(t.id, "a", *t.before, t.beforeMessage));
+        if (t.after) after.push_back(makeCase(t.id, "a", *t.after, t.afterMessage));
+    }
+    return {runOf(std::move(before)), runOf(std::move(after))};
+}
+
 TEST(Compare, SortsEveryChangedCaseIntoOneList) {
-    const RunResults before = runOf({
-        makeCase("a.worse", "a", Status::Pass),
-        makeCase("a.crashes", "a", Status::Warn),
-        makeCase("a.known_then_timeout", "a", Status::ExpectedFail),
-        makeCase("a.better", "a", Status::Fail, "broken"),
-        makeCase("a.baselined", "a", Status::Fail),
-        makeCase("a.now_skipped", "a", Status::Pass),
-        makeCase("a.now_run", "a", Status::Skip, "no stencil"),
-        makeCase("a.same", "a", Status::Fail),
-        makeCase("a.gone", "a", Status::Crash, "SIGSEGV"),
-    });
-    const RunResults after = runOf({
-        makeCase("a.worse", "a", Status::Fail, "face +X sampled where -X\nsecond line"),
-        makeCase("a.crashes", "a", Status::Crash),
-        makeCase("a.known_then_timeout", "a", Status::Timeout),
-        makeCase("a.better", "a", Status::Warn),
-        makeCase("a.baselined", "a", Status::ExpectedFail),
-        makeCase("a.now_skipped", "a", Status::Skip, "no stencil"),
-        makeCase("a.now_run", "a", Status::Fail),
-        makeCase("a.same", "a", Status::Fail),
-        makeCase("a.fresh", "a", Status::Pass),
+    constexpr std::nullopt_t absent = std::nullopt;
+    const auto [before, after] = runsOf({
+        {"a.worse", Status::Pass, Status::Fail, "", "face +X sampled where -X\nsecond line"},
+        {"a.crashes", Status::Warn, Status::Crash},
+        {"a.known_then_timeout", Status::ExpectedFail, Status::Timeout},
+        {"a.better", Status::Fail, Status::Warn, "broken"},
+        {"a.baselined", Status::Fail, Status::ExpectedFail},
+        {"a.now_skipped", Status::Pass, Status::Skip, "", "no stencil"},
+        {"a.now_run", Status::Skip, Status::Fail, "no stencil"},
+        {"a.same", Status::Fail, Status::Fail},
+        {"a.gone", Status::Crash, absent, "SIGSEGV"},
+        {"a.fresh", absent, Status::Pass},
     });
     const Comparison c = compareRuns(before, after, 0.05);
     EXPECT_EQ(ids(c.regressions),

@@ -7,6 +7,7 @@
 #include <OpenImageIO/strutil.h>
 #include <gtest/gtest.h>
 
+#include "page_checks.hpp"
 #include "reports/compare.hpp"
 #include "reports/escape.hpp"
 #include "reports/writers.hpp"
@@ -16,25 +17,7 @@
 namespace glassay::reports {
 namespace {
 
-using testing::kMarkupRenderer;
-using testing::makeCase;
-using testing::makeSampleResults;
-using testing::TempDir;
-
-std::string fileBytes(const std::filesystem::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream buffer;
-    buffer << in.rdbuf();
-    return buffer.str();
-}
-
-std::size_t countOf(const std::string& haystack, const std::string& needle) {
-    std::size_t count = 0;
-    for (auto at = haystack.find(needle); at != std::string::npos;
-         at = haystack.find(needle, at + 1))
-        ++count;
-    return count;
-}
+using namespace testing;  // the sample runs and the page checks
 
 RunResults runOf(std::vector<CaseResult> cases) {
     RunResults r = makeSampleResults();
@@ -69,13 +52,12 @@ TEST(CompareHtml, BeforeAndAfterImagesSideBySide) {
     ASSERT_NE(oldAt, std::string::npos);
     ASSERT_NE(newAt, std::string::npos);
     EXPECT_LT(oldAt, newAt);  // before on the left
-    EXPECT_NE(html.find("alt=\"actual (before)\""), std::string::npos);
-    EXPECT_NE(html.find("alt=\"actual (after)\""), std::string::npos);
-    EXPECT_NE(html.find("alt=\"error (after)\""), std::string::npos);
+    EXPECT_TRUE(containsAll(
+        html, {"alt=\"actual (before)\"", "alt=\"actual (after)\"", "alt=\"error (after)\""}));
     EXPECT_EQ(countOf(html, "data:image/png"), 3u);
     EXPECT_EQ(html.find("actual.exr"), std::string::npos);  // browsers cannot show EXR
-    EXPECT_NE(html.find("<pre class=\"message\">it broke</pre>"), std::string::npos);
-    EXPECT_NE(html.find(">1 regression</div>"), std::string::npos);
+    EXPECT_TRUE(
+        containsAll(html, {"<pre class=\"message\">it broke</pre>", ">1 regression</div>"}));
 }
 
 TEST(CompareHtml, MissingImagesArePlaceholdersNotLinks) {
@@ -113,8 +95,8 @@ TEST(CompareHtml, EveryStringIsEscapedAndOnlyOurScriptRuns) {
     std::smatch nonce;
     ASSERT_TRUE(
         std::regex_search(html, nonce, std::regex(R"(script-src 'nonce-([A-Za-z0-9+/=]+)')")));
-    EXPECT_NE(html.find("default-src 'none'"), std::string::npos);
-    EXPECT_NE(html.find("<script nonce=\"" + nonce[1].str() + "\">"), std::string::npos);
+    EXPECT_TRUE(
+        containsAll(html, {"default-src 'none'", "<script nonce=\"" + nonce[1].str() + "\">"}));
     EXPECT_EQ(html.find(" style=\""), std::string::npos);
     EXPECT_EQ(html.find("http:"), std::string::npos);
     EXPECT_EQ(html.find("https:"), std::string::npos);
@@ -135,11 +117,9 @@ TEST(CompareHtml, SectionsForEveryKindOfChange) {
         EXPECT_NE(html.find(std::string("<section class=\"panel\" id=\"") + id + "\">"),
                   std::string::npos)
             << id;
-    EXPECT_NE(html.find(">no regressions</div>"), std::string::npos);
-    EXPECT_NE(html.find("<h2>Coverage changes (1)</h2>"), std::string::npos);
-    EXPECT_NE(html.find("no stencil bits"), std::string::npos);
-    EXPECT_NE(html.find("-50.0 %"), std::string::npos);
-    EXPECT_NE(html.find("<h3 class=\"sub\">Extensions removed (2)</h3>"), std::string::npos);
+    EXPECT_TRUE(containsAll(
+        html, {">no regressions</div>", "<h2>Coverage changes (1)</h2>", "no stencil bits",
+               "-50.0 %", "<h3 class=\"sub\">Extensions removed (2)</h3>"}));
 }
 
 TEST(CompareHtml, WriteCompareHtmlCreatesIndexHtml) {

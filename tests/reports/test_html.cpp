@@ -7,6 +7,7 @@
 #include <OpenImageIO/strutil.h>
 #include <gtest/gtest.h>
 
+#include "page_checks.hpp"
 #include "reports/escape.hpp"
 #include "reports/writers.hpp"
 #include "sample_results.hpp"
@@ -15,24 +16,7 @@
 namespace glassay::reports {
 namespace {
 
-using testing::kMarkupRenderer;
-using testing::makeSampleResults;
-using testing::TempDir;
-
-std::size_t countOf(const std::string& haystack, const std::string& needle) {
-    std::size_t count = 0;
-    for (auto at = haystack.find(needle); at != std::string::npos;
-         at = haystack.find(needle, at + 1))
-        ++count;
-    return count;
-}
-
-std::string fileBytes(const std::filesystem::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream buffer;
-    buffer << in.rdbuf();
-    return buffer.str();
-}
+using namespace testing;  // the sample runs and the page checks
 
 // The position of a case's block; npos when absent.
 std::size_t casePosition(const std::string& html, const std::string& id) {
@@ -93,9 +77,8 @@ TEST(Html, ContentSecurityPolicyAllowsOnlyTheInlineNonce) {
         return m;
     }();
     ASSERT_FALSE(csp.empty());
-    EXPECT_NE(html.find("default-src 'none'"), std::string::npos);
-    EXPECT_NE(html.find("<script nonce=\"" + csp[1].str() + "\">"), std::string::npos);
-    EXPECT_NE(html.find("<style nonce=\"" + csp[1].str() + "\">"), std::string::npos);
+    EXPECT_TRUE(containsAll(html, {"default-src 'none'", "<script nonce=\"" + csp[1].str() + "\">",
+                                   "<style nonce=\"" + csp[1].str() + "\">"}));
     EXPECT_EQ(html.find(" style=\""), std::string::npos);  // the policy would block it
 }
 
@@ -104,8 +87,7 @@ TEST(Html, ScriptInstallsOnErrorFirstAndSignalsReadyLast) {
     const auto script = html.find("<script nonce=");
     const auto body = html.find('>', script) + 1;
     EXPECT_EQ(html.find_first_not_of(" \n", body), html.find("window.onerror", body));
-    EXPECT_NE(html.find("document.body.dataset.ready = '1'"), std::string::npos);
-    EXPECT_NE(html.find("dataset.scriptErrors"), std::string::npos);
+    EXPECT_TRUE(containsAll(html, {"document.body.dataset.ready = '1'", "dataset.scriptErrors"}));
 }
 
 TEST(Html, FailuresComeFirstThenWarningsThenTheRest) {
@@ -130,14 +112,11 @@ TEST(Html, SummaryMatrixAndEnvironment) {
     for (const char* feature : {"cubemap", "aniso", "dot3", "stencil"})
         EXPECT_NE(html.find(std::string("<tr><th>") + feature + "</th>"), std::string::npos)
             << feature;
-    EXPECT_NE(html.find("<td class=\"count status-crash\">1</td>"), std::string::npos);
-    EXPECT_NE(html.find("<summary>Extensions (2)</summary>"), std::string::npos);
-    EXPECT_NE(html.find("GL_MAX_VIEWPORT_DIMS"), std::string::npos);
-    EXPECT_NE(html.find("[16384,16384]"), std::string::npos);
-    EXPECT_NE(html.find("llvmpipe (LLVM 15.0.6, 256 bits)"), std::string::npos);
-    EXPECT_NE(html.find("<pre class=\"message\">ratio 2 != 16</pre>"), std::string::npos);
-    EXPECT_NE(html.find("image-rendering: pixelated"), std::string::npos);
-    EXPECT_NE(html.find(">failed</div>"), std::string::npos);
+    EXPECT_TRUE(containsAll(
+        html, {"<td class=\"count status-crash\">1</td>", "<summary>Extensions (2)</summary>",
+               "GL_MAX_VIEWPORT_DIMS", "[16384,16384]", "llvmpipe (LLVM 15.0.6, 256 bits)",
+               "<pre class=\"message\">ratio 2 != 16</pre>", "image-rendering: pixelated",
+               ">failed</div>"}));
 }
 
 TEST(Html, PngArtifactsAreEmbeddedAndExrArtifactsLinked) {
@@ -157,11 +136,10 @@ TEST(Html, PngArtifactsAreEmbeddedAndExrArtifactsLinked) {
                         OIIO::Strutil::base64_encode(fileBytes(png)) + "\""),
               std::string::npos);
     // A 7x5 image starts at 8x zoom so that it can be seen at all.
-    EXPECT_NE(html.find("<div class=\"images\" data-zoom=\"8\">"), std::string::npos);
-    EXPECT_NE(html.find("width=\"56\" height=\"40\" data-w=\"7\" data-h=\"5\""), std::string::npos);
+    EXPECT_TRUE(containsAll(html, {"<div class=\"images\" data-zoom=\"8\">",
+                                   "width=\"56\" height=\"40\" data-w=\"7\" data-h=\"5\""}));
     EXPECT_EQ(countOf(html, "data:image/png"), 1u);
-    EXPECT_NE(html.find("<a href=\"cases/cubemap.faces/actual.exr\">"), std::string::npos);
-    EXPECT_NE(html.find("not embedded"), std::string::npos);
+    EXPECT_TRUE(containsAll(html, {"<a href=\"cases/cubemap.faces/actual.exr\">", "not embedded"}));
     EXPECT_EQ(html.find("href=\"javascript:"), std::string::npos);
     // actual before expected, whatever the map order.
     EXPECT_LT(html.find("alt=\"actual\""), html.find("missing.png"));
@@ -179,9 +157,8 @@ TEST(Html, FilesThatAreNotPngAreNotEmbeddedAsPng) {
 
 TEST(Html, EmptyRunStillRenders) {
     const std::string html = renderHtml(RunResults{}, "/nonexistent");
-    EXPECT_NE(html.find("No cases were run."), std::string::npos);
-    EXPECT_NE(html.find("id=\"toolbar\""), std::string::npos);  // the script needs it
-    EXPECT_NE(html.find("</html>"), std::string::npos);
+    // The toolbar is there even without cases: the script needs it.
+    EXPECT_TRUE(containsAll(html, {"No cases were run.", "id=\"toolbar\"", "</html>"}));
 }
 
 TEST(Html, WriteHtmlCreatesIndexHtml) {

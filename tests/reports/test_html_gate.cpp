@@ -2,6 +2,7 @@
 // baseline entry and attempts; the shards of a merged run; the gate's statuses only when present.
 #include <gtest/gtest.h>
 
+#include "page_checks.hpp"
 #include "reports/escape.hpp"
 #include "reports/writers.hpp"
 #include "sample_results.hpp"
@@ -9,8 +10,7 @@
 namespace glassay::reports {
 namespace {
 
-using testing::makeGateResults;
-using testing::makeSampleResults;
+using namespace testing;  // the sample runs and the page checks
 
 std::size_t casePosition(const std::string& html, const std::string& id) {
     return html.find("<h3 class=\"case-id\">" + id + "</h3>");
@@ -51,21 +51,19 @@ TEST(HtmlGate, GateSectionComesFirstInTheGatesOrder) {
 
 TEST(HtmlGate, ReasonsBaselinesAndAttempts) {
     const std::string html = renderHtml(makeGateResults(), "/nonexistent");
-    EXPECT_NE(html.find("fails the gate: ci/fails.txt:7 lists it as Crash but it ended pass"),
-              std::string::npos);
-    EXPECT_NE(html.find("baseline: <code>Crash (ci/fails.txt:7)</code>"), std::string::npos);
-    EXPECT_NE(html.find("<strong>Baseline:</strong> <code>Fail (ci/fails.txt:3)</code>"),
-              std::string::npos);
-    EXPECT_NE(html.find("<caption>Attempts (2)</caption>"), std::string::npos);
-    EXPECT_NE(html.find("<caption>Attempts (3)</caption>"), std::string::npos);
+    EXPECT_TRUE(
+        containsAll(html, {"fails the gate: ci/fails.txt:7 lists it as Crash but it ended pass",
+                           "baseline: <code>Crash (ci/fails.txt:7)</code>",
+                           "<strong>Baseline:</strong> <code>Fail (ci/fails.txt:3)</code>",
+                           "<caption>Attempts (2)</caption>", "<caption>Attempts (3)</caption>"}));
     // First line of each attempt's message only.
     EXPECT_NE(html.find("<td>first try: off by 3</td>"), std::string::npos);
     EXPECT_EQ(html.find("second line"), std::string::npos);
     // A stale baseline line from the gate's setup is shown.
     EXPECT_NE(html.find("ci/fails.txt:9 gone.case"), std::string::npos);
     // Flakes start open so that they are seen.
-    EXPECT_NE(html.find("data-status=\"flake\" open>"), std::string::npos);
-    EXPECT_NE(html.find("data-status=\"expected_fail\">"), std::string::npos);
+    EXPECT_TRUE(
+        containsAll(html, {"data-status=\"flake\" open>", "data-status=\"expected_fail\">"}));
 }
 
 TEST(HtmlGate, VerdictMatrixAndFiltersIncludeTheGateStatuses) {
@@ -84,8 +82,8 @@ TEST(HtmlGate, OnlyFlakesLeftPassesWithFlakes) {
     RunResults r = makeGateResults();
     std::erase_if(r.cases, [](const CaseResult& c) { return isFailure(c.status); });
     const std::string html = renderHtml(r, "/nonexistent");
-    EXPECT_NE(html.find(">passed with flakes</div>"), std::string::npos);
-    EXPECT_NE(html.find("The gate passes, with 2 flaky cases to look at."), std::string::npos);
+    EXPECT_TRUE(containsAll(
+        html, {">passed with flakes</div>", "The gate passes, with 2 flaky cases to look at."}));
 }
 
 TEST(HtmlGate, ARunWithoutTheGateShowsOnlyTheClassicStatuses) {
@@ -94,18 +92,16 @@ TEST(HtmlGate, ARunWithoutTheGateShowsOnlyTheClassicStatuses) {
         EXPECT_EQ(html.find(std::string("<th>") + s + "</th>"), std::string::npos) << s;
         EXPECT_EQ(html.find(std::string("data-status=\"") + s + "\""), std::string::npos) << s;
     }
-    EXPECT_NE(html.find("<th>timeout</th>"), std::string::npos);
-    EXPECT_NE(html.find("The gate fails: 3 unexpected results."), std::string::npos);
+    EXPECT_TRUE(containsAll(html, {"<th>timeout</th>", "The gate fails: 3 unexpected results."}));
     EXPECT_EQ(html.find("Shards ("), std::string::npos);
 }
 
 TEST(HtmlGate, ShardsOfAMergedRun) {
     const std::string html = renderHtml(makeGateResults(), "/nonexistent");
-    EXPECT_NE(html.find("<h3 class=\"sub\">Shards (2)</h3>"), std::string::npos);
-    EXPECT_NE(html.find("<tr><td>1/2</td><td>llvmpipe (LLVM 15.0.6, 256 bits)</td>"),
-              std::string::npos);
-    EXPECT_NE(html.find("<td>runner-2</td><td>2024-05-01T12:00:00Z</td><td>3.50 s</td>"),
-              std::string::npos);
+    EXPECT_TRUE(
+        containsAll(html, {"<h3 class=\"sub\">Shards (2)</h3>",
+                           "<tr><td>1/2</td><td>llvmpipe (LLVM 15.0.6, 256 bits)</td>",
+                           "<td>runner-2</td><td>2024-05-01T12:00:00Z</td><td>3.50 s</td>"}));
 }
 
 TEST(HtmlGate, GateStringsAreEscaped) {
@@ -122,8 +118,7 @@ TEST(HtmlGate, GateStringsAreEscaped) {
     const std::string html = renderHtml(r, "/nonexistent");
     EXPECT_EQ(html.find("<b class"), std::string::npos);
     EXPECT_EQ(html.find("'evil'"), std::string::npos);
-    EXPECT_NE(html.find(escapeHtml(evil)), std::string::npos);
-    EXPECT_NE(html.find("<tr><td>2</td><td>-</td>"), std::string::npos);
+    EXPECT_TRUE(containsAll(html, {escapeHtml(evil), "<tr><td>2</td><td>-</td>"}));
 }
 
 }  // namespace
