@@ -44,8 +44,9 @@ extern "C" __attribute__((visibility("hidden"), used)) void* glassay_dlsym_with_
     return glassay::fault_injector::dlsym_with_handle(handle, name);
 }
 
+// Takes dlsym's own arguments (the handle unused), so that the assembly calls every helper alike.
 extern "C" __attribute__((visibility("hidden"), used)) int glassay_dlsym_default_must_fail(
-    const char* name) {
+    void* /*handle*/, const char* name) {
     return glassay::fault_injector::default_lookup_must_fail(name) ? 1 : 0;
 }
 
@@ -54,10 +55,26 @@ extern "C" __attribute__((visibility("hidden"), used)) void* glassay_real_dlsym(
 }
 
 // x86_64 System V: handle in %rdi, name in %rsi; <dlfcn.h> defines RTLD_DEFAULT as 0 and
-// RTLD_NEXT as -1. Each helper call saves both arguments around it (with 8 more bytes to keep
-// the stack 16-byte aligned), so the final jump hands glibc the untouched arguments and the
-// original return address.
+// RTLD_NEXT as -1. Each helper is called with dlsym's arguments and saves both around the call
+// (with 8 more bytes to keep the stack 16-byte aligned), so the final jump hands glibc the
+// untouched arguments and the original return address.
 asm(R"(
+    .macro glassay_call_keeping_args helper
+    pushq %rdi
+    .cfi_adjust_cfa_offset 8
+    pushq %rsi
+    .cfi_adjust_cfa_offset 8
+    subq $8, %rsp
+    .cfi_adjust_cfa_offset 8
+    call \helper
+    addq $8, %rsp
+    .cfi_adjust_cfa_offset -8
+    popq %rsi
+    .cfi_adjust_cfa_offset -8
+    popq %rdi
+    .cfi_adjust_cfa_offset -8
+    .endm
+
     .text
     .globl dlsym
     .type dlsym, @function
@@ -70,39 +87,14 @@ dlsym:
     testq %rdi, %rdi
     jne glassay_dlsym_with_handle
 
-    pushq %rdi
-    .cfi_adjust_cfa_offset 8
-    pushq %rsi
-    .cfi_adjust_cfa_offset 8
-    subq $8, %rsp
-    .cfi_adjust_cfa_offset 8
-    movq %rsi, %rdi
-    call glassay_dlsym_default_must_fail
-    addq $8, %rsp
-    .cfi_adjust_cfa_offset -8
-    popq %rsi
-    .cfi_adjust_cfa_offset -8
-    popq %rdi
-    .cfi_adjust_cfa_offset -8
+    glassay_call_keeping_args glassay_dlsym_default_must_fail
     testl %eax, %eax
     je 2f
     xorl %eax, %eax
     ret
 
 2:
-    pushq %rdi
-    .cfi_adjust_cfa_offset 8
-    pushq %rsi
-    .cfi_adjust_cfa_offset 8
-    subq $8, %rsp
-    .cfi_adjust_cfa_offset 8
-    call glassay_real_dlsym
-    addq $8, %rsp
-    .cfi_adjust_cfa_offset -8
-    popq %rsi
-    .cfi_adjust_cfa_offset -8
-    popq %rdi
-    .cfi_adjust_cfa_offset -8
+    glassay_call_keeping_args glassay_real_dlsym
     jmp *%rax
     .cfi_endproc
     .size dlsym, .-dlsym
