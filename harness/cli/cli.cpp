@@ -63,32 +63,55 @@ void parseSize(const std::string& s, runner::CaseSettings& out) {
     out.height = h;
 }
 
-}  // namespace
+// Every command's flags, bound to CLI11 (which keeps references: the struct must not move).
+struct Commands {
+    BackendFlags backendFlags;
+    std::vector<std::string> filters;  // list
+    bool json = false;                 // info
+    // run (outDir, size and images also worker)
+    runner::RunOptions runOpt;
+    std::string outDir = "glassay-report", size = "256x256", images = "all";
+    std::string baselineFile, skipsFile, flakesFile, shard;
+    std::string reportDir;  // report
+    std::string compareOld, compareNew, compareOut;
+    double threshold = 5;
+    gate::MergeOptions mergeOpt;
+    std::vector<std::string> mergeInputs;
+    std::string mergeOut;
+    BenchOptions benchOpt;
+    runner::WorkerArgs workerArgs;
 
-int main(int argc, char** argv) {
-    Registry registry;
-    cases::addAll(registry);
+    CLI::App *list = nullptr, *info = nullptr, *run = nullptr, *report = nullptr,
+             *compare = nullptr, *merge = nullptr, *bench = nullptr, *worker = nullptr;
 
-    CLI::App app{
-        "glassay: GL conformance for cube maps, anisotropic filtering, DOT3 combiners "
-        "and stencil shadow volumes"};
-    app.set_version_flag("--version", std::string(kVersion));
-    app.require_subcommand(1);
+    void addTo(CLI::App& app);
+    int execute(const Registry& registry);
 
-    std::vector<std::string> filters;
-    auto* list = app.add_subcommand("list", "Print the id of every case, one per line");
+  private:
+    void addRun(CLI::App& app);
+    void addReportCompareMerge(CLI::App& app);
+    void addWorker(CLI::App& app);
+    int runCommand(const Registry& registry);
+};
+
+// In the order `glassay --help` lists them.
+void Commands::addTo(CLI::App& app) {
+    list = app.add_subcommand("list", "Print the id of every case, one per line");
     list->add_option("--filter", filters, "Shell-style glob over the id (repeatable, OR'ed)");
 
-    BackendFlags backendFlags;
-    bool json = false;
-    auto* info = app.add_subcommand("info", "Describe the GL context a backend creates");
+    info = app.add_subcommand("info", "Describe the GL context a backend creates");
     backendFlags.addTo(info);
     info->add_flag("--json", json, "Machine-readable output");
 
-    runner::RunOptions runOpt;
-    std::string outDir = "glassay-report", size = "256x256";
+    addRun(app);
+    addReportCompareMerge(app);
+    bench = addBenchCommand(app, benchOpt);
+    addWorker(app);
+}
+
+void Commands::addRun(CLI::App& app) {
     runOpt.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    auto* run = app.add_subcommand("run", "Run cases and write a report");
+    run = app.add_subcommand("run", "Run cases and write a report");
     backendFlags.addTo(run);
     run->add_option("--filter", runOpt.filters, "Shell-style glob over the id (repeatable)");
     run->add_option("--out", outDir, "Report directory")->capture_default_str();
@@ -99,13 +122,11 @@ int main(int argc, char** argv) {
         ->check(CLI::PositiveNumber)
         ->capture_default_str();
     run->add_option("--size", size, "Framebuffer size, WIDTHxHEIGHT")->capture_default_str();
-    std::string images = "all";
     run->add_option("--images", images,
                     "Which cases keep their PNG/EXR images: all, or failing (those that do not "
                     "pass), or none")
         ->check(CLI::IsMember({"all", "failing", "none"}))
         ->capture_default_str();
-    std::string baselineFile, skipsFile, flakesFile, shard;
     run->add_option("--baseline", baselineFile,
                     "Known failures: lines case-id,Fail|Crash|Timeout|Warn");
     run->add_option("--skips", skipsFile, "Cases not to run: one regular expression per line");
@@ -117,14 +138,13 @@ int main(int argc, char** argv) {
     run->add_option("--shard", shard,
                     "Run the K-th of N interleaved parts (default: "
                     "CI_NODE_INDEX/CI_NODE_TOTAL when set)");
+}
 
-    std::string reportDir;
-    auto* report = app.add_subcommand("report", "Rebuild index.html and junit.xml of a report");
+void Commands::addReportCompareMerge(CLI::App& app) {
+    report = app.add_subcommand("report", "Rebuild index.html and junit.xml of a report");
     report->add_option("DIR", reportDir, "Report directory holding results.json")->required();
 
-    std::string compareOld, compareNew, compareOut;
-    double threshold = 5;
-    auto* compare = app.add_subcommand("compare", "Compare two runs: regressions, fixes, drifts");
+    compare = app.add_subcommand("compare", "Compare two runs: regressions, fixes, drifts");
     compare->add_option("OLD", compareOld, "results.json or its directory")->required();
     compare->add_option("NEW", compareNew, "results.json or its directory")->required();
     compare->add_option("--out", compareOut, "Write an HTML comparison into this directory");
@@ -132,29 +152,100 @@ int main(int argc, char** argv) {
         ->check(CLI::NonNegativeNumber)
         ->capture_default_str();
 
-    gate::MergeOptions mergeOpt;
-    std::vector<std::string> mergeInputs;
-    std::string mergeOut;
-    auto* merge = app.add_subcommand("merge", "Combine shard reports into one");
+    merge = app.add_subcommand("merge", "Combine shard reports into one");
     merge->add_option("DIR", mergeInputs, "Shard report directories")->required();
     merge->add_option("--out", mergeOut, "Merged report directory")->required();
     merge->add_flag("--allow-mixed", mergeOpt.allowMixed,
                     "Accept shards from different renderers, versions or glassay builds");
+}
 
-    BenchOptions benchOpt;
-    auto* bench = addBenchCommand(app, benchOpt);
-
-    runner::WorkerArgs workerArgs;
-    auto* worker = app.add_subcommand("worker", "");  // internal: started by `run`
+void Commands::addWorker(CLI::App& app) {
+    worker = app.add_subcommand("worker", "");  // internal: started by `run`
     worker->group("");
     backendFlags.addTo(worker);
     worker->add_option("--out", outDir);
     worker->add_option("--size", size);
     worker->add_option("--images", images)->check(CLI::IsMember({"all", "failing", "none"}));
+}
 
-    const std::set<std::string> commands = {"list",    "info",  "run",    "report",
-                                            "compare", "merge", "worker", "bench"};
-    if (argc > 1 && argv[1][0] != '-' && !commands.count(argv[1]))
+int Commands::execute(const Registry& registry) {
+    if (*list) {
+        for (const Case* c : registry.select(filters)) std::printf("%s\n", c->info.id.c_str());
+        return 0;
+    }
+    if (*info) {
+        const nlohmann::json j = runner::probeContext(backendFlags.options(), 60);
+        std::cout << (json ? j.dump(2) + "\n" : infoText(j));
+        return 0;
+    }
+    if (*report) {
+        const std::filesystem::path dir = reportDir;
+        const auto results = reports::readResultsJson(dir / "results.json");
+        reports::writeHtml(dir, results);
+        reports::writeJunit(dir, results);
+        std::printf("glassay: report: %s\n", (dir / "index.html").c_str());
+        return 0;
+    }
+    if (*compare) {
+        return compareCommand(
+            compareOld, compareNew,
+            compareOut.empty() ? std::nullopt : std::optional<std::string>(compareOut), threshold);
+    }
+    if (*merge) {
+        for (const std::string& in : mergeInputs) mergeOpt.inputs.push_back(in);
+        mergeOpt.out = mergeOut;
+        return gate::mergeRuns(mergeOpt, registry);
+    }
+    if (*bench) return benchCommand(benchOpt, registry);
+    if (*worker) {
+        workerArgs.backend = backendFlags.options();
+        workerArgs.settings.outDir = outDir;
+        workerArgs.settings.images = *imagePolicyFromString(images);
+        parseSize(size, workerArgs.settings);
+        return runner::workerMain(workerArgs, registry);
+    }
+    return runCommand(registry);
+}
+
+int Commands::runCommand(const Registry& registry) {
+    runOpt.backend = backendFlags.options();
+    // Every list is read before anything starts: a bad line stops the run here.
+    if (!baselineFile.empty()) {
+        runOpt.gate.baseline = gate::Baseline::read(baselineFile);
+        runOpt.gate.baselinePath = baselineFile;
+    }
+    if (!skipsFile.empty()) {
+        runOpt.gate.skips = gate::PatternList::read(skipsFile);
+        runOpt.gate.skipsPath = skipsFile;
+    }
+    if (!flakesFile.empty()) {
+        runOpt.gate.flakes = gate::PatternList::read(flakesFile);
+        runOpt.gate.flakesPath = flakesFile;
+    }
+    runOpt.shard = gate::chooseShard(shard);
+    runOpt.settings.outDir = std::filesystem::absolute(outDir);
+    runOpt.settings.images = *imagePolicyFromString(images);
+    parseSize(size, runOpt.settings);
+    return runner::runSuite(runOpt, registry);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    Registry registry;
+    cases::addAll(registry);
+
+    CLI::App app{
+        "glassay: GL conformance for cube maps, anisotropic filtering, DOT3 combiners "
+        "and stencil shadow volumes"};
+    app.set_version_flag("--version", std::string(kVersion));
+    app.require_subcommand(1);
+    Commands commands;
+    commands.addTo(app);
+
+    const std::set<std::string> names = {"list",    "info",  "run",    "report",
+                                         "compare", "merge", "worker", "bench"};
+    if (argc > 1 && argv[1][0] != '-' && !names.count(argv[1]))
         return usageError(fmt::format(
             "unknown command '{}' (known: list, info, run, report, compare, merge, bench)",
             argv[1]));
@@ -169,61 +260,7 @@ int main(int argc, char** argv) {
     }
 
     try {
-        if (*list) {
-            for (const Case* c : registry.select(filters)) std::printf("%s\n", c->info.id.c_str());
-            return 0;
-        }
-        if (*info) {
-            const nlohmann::json j = runner::probeContext(backendFlags.options(), 60);
-            std::cout << (json ? j.dump(2) + "\n" : infoText(j));
-            return 0;
-        }
-        if (*report) {
-            const std::filesystem::path dir = reportDir;
-            const auto results = reports::readResultsJson(dir / "results.json");
-            reports::writeHtml(dir, results);
-            reports::writeJunit(dir, results);
-            std::printf("glassay: report: %s\n", (dir / "index.html").c_str());
-            return 0;
-        }
-        if (*compare) {
-            return compareCommand(
-                compareOld, compareNew,
-                compareOut.empty() ? std::nullopt : std::optional<std::string>(compareOut),
-                threshold);
-        }
-        if (*merge) {
-            for (const std::string& in : mergeInputs) mergeOpt.inputs.push_back(in);
-            mergeOpt.out = mergeOut;
-            return gate::mergeRuns(mergeOpt, registry);
-        }
-        if (*bench) return benchCommand(benchOpt, registry);
-        if (*worker) {
-            workerArgs.backend = backendFlags.options();
-            workerArgs.settings.outDir = outDir;
-            workerArgs.settings.images = *imagePolicyFromString(images);
-            parseSize(size, workerArgs.settings);
-            return runner::workerMain(workerArgs, registry);
-        }
-        runOpt.backend = backendFlags.options();
-        // Every list is read before anything starts: a bad line stops the run here.
-        if (!baselineFile.empty()) {
-            runOpt.gate.baseline = gate::Baseline::read(baselineFile);
-            runOpt.gate.baselinePath = baselineFile;
-        }
-        if (!skipsFile.empty()) {
-            runOpt.gate.skips = gate::PatternList::read(skipsFile);
-            runOpt.gate.skipsPath = skipsFile;
-        }
-        if (!flakesFile.empty()) {
-            runOpt.gate.flakes = gate::PatternList::read(flakesFile);
-            runOpt.gate.flakesPath = flakesFile;
-        }
-        runOpt.shard = gate::chooseShard(shard);
-        runOpt.settings.outDir = std::filesystem::absolute(outDir);
-        runOpt.settings.images = *imagePolicyFromString(images);
-        parseSize(size, runOpt.settings);
-        return runner::runSuite(runOpt, registry);
+        return commands.execute(registry);
     } catch (const runner::UsageError& e) {
         return usageError(e.what());
     } catch (const backend::BackendOptionError& e) {
