@@ -1,7 +1,8 @@
 #pragma once
 // The features, in report order: the one list of them. CMakeLists.txt reads the
-// GLASSAY_FEATURES line too (one folder per feature under reference/, analysis/, cases/ and
-// tests/), so adding a feature is its folders plus one name here.
+// GLASSAY_FEATURES line too: each feature is the folder cases/<feature>/ and, where it has them,
+// reference/<feature>/, analysis/<feature>/ and tests/{unit,integration}/<feature>/. Adding a
+// feature is its folders plus one name here (docs/writing-cases.md).
 #include <string_view>
 
 // X(name) for each feature; keep it on one line, CMake reads it with a regular expression.
