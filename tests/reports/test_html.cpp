@@ -7,6 +7,7 @@
 #include <OpenImageIO/strutil.h>
 #include <gtest/gtest.h>
 
+#include "core/features.hpp"
 #include "page_checks.hpp"
 #include "reports/escape.hpp"
 #include "reports/writers.hpp"
@@ -109,8 +110,9 @@ TEST(Html, FailuresComeFirstThenWarningsThenTheRest) {
 
 TEST(Html, SummaryMatrixAndEnvironment) {
     const std::string html = renderHtml(makeSampleResults(), "/nonexistent");
-    for (const char* feature : {"cubemap", "aniso", "dot3", "stencil"})
-        EXPECT_NE(html.find(std::string("<tr><th>") + feature + "</th>"), std::string::npos)
+    // Every feature of the feature list has its row, whether or not a case of it ran.
+    for (std::string_view feature : core::kFeatures)
+        EXPECT_NE(html.find("<tr><th>" + std::string(feature) + "</th>"), std::string::npos)
             << feature;
     EXPECT_TRUE(containsAll(
         html, {"<td class=\"count status-crash\">1</td>", "<summary>Extensions (2)</summary>",
