@@ -31,9 +31,10 @@ class Registry {
 
 // One case per row of a group's parameter table (the VK-GL-CTS way): a row knows its id, its
 // description and what it needs from the GL, and `run(ctx, row)` is the case body.
-//   struct ExplicitParams { int tessellation; ...; std::string id() const; ...; };
-//   constexpr ExplicitParams kExplicit[] = {{64, false}, {16, true}};
-//   addRows(r, kExplicit, explicitCoordinates);
+//   struct ExplicitCase { Drawing drawing; int size; std::string id() const; ... };
+//   constexpr ExplicitCase kExplicit[] = {{Drawing::Faces, 16}, {Drawing::Faces, 64}};
+//   addRows(r, kExplicit, [](CaseContext& ctx, const ExplicitCase& row) { ... });
+// (cases/cubemap/explicit.cpp)
 template <typename Row>
 concept CaseRow = requires(const Row& row) {
     { row.id() } -> std::convertible_to<std::string>;

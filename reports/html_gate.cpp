@@ -100,8 +100,7 @@ void appendSetup(std::string& out, const nlohmann::json& gate) {
                                escapeHtml(jsonText(element)));
             if (!items.empty()) out += "<ul class=\"plain\">" + items + "</ul>";
         } else {
-            const std::string text = jsonText(value);
-            out += text.empty() ? "-" : escapeHtml(text);
+            out += orDash(jsonText(value));
         }
         out += "</dd>";
     }

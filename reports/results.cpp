@@ -193,7 +193,7 @@ std::vector<Plot> parsePlots(const json& j, const std::string& path) {
     std::vector<Plot> plots;
     const json& array = arrayField(j, "plots", path);
     for (std::size_t i = 0; i < array.size(); ++i) {
-        const std::string p = fmt::format("{}[{}]", join(path, "plots"), i);
+        const std::string p = index(join(path, "plots"), i);
         expectObject(array[i], p);
         Plot plot{stringField(array[i], "title", p),
                   stringField(array[i], "x_label", p),
@@ -209,12 +209,12 @@ std::vector<Plot> parsePlots(const json& j, const std::string& path) {
         }
         const json& series = arrayField(array[i], "series", p);
         for (std::size_t k = 0; k < series.size(); ++k) {
-            const std::string sp = fmt::format("{}[{}]", join(p, "series"), k);
+            const std::string sp = index(join(p, "series"), k);
             expectObject(series[k], sp);
             Series s{stringField(series[k], "name", sp), {}};
             const json& points = arrayField(series[k], "points", sp);
             for (std::size_t n = 0; n < points.size(); ++n) {
-                const std::string pp = fmt::format("{}[{}]", join(sp, "points"), n);
+                const std::string pp = index(join(sp, "points"), n);
                 if (!points[n].is_array() || points[n].size() != 2)
                     fail(pp, "expected an [x, y] pair");
                 s.points.emplace_back(readNumber(points[n][0], pp), readNumber(points[n][1], pp));
@@ -230,16 +230,16 @@ std::vector<Table> parseTables(const json& j, const std::string& path) {
     std::vector<Table> tables;
     const json& array = arrayField(j, "tables", path);
     for (std::size_t i = 0; i < array.size(); ++i) {
-        const std::string p = fmt::format("{}[{}]", join(path, "tables"), i);
+        const std::string p = index(join(path, "tables"), i);
         expectObject(array[i], p);
         Table t{stringField(array[i], "title", p), stringArrayField(array[i], "columns", p), {}};
         const json& rows = arrayField(array[i], "rows", p);
         for (std::size_t r = 0; r < rows.size(); ++r) {
-            const std::string rp = fmt::format("{}[{}]", join(p, "rows"), r);
+            const std::string rp = index(join(p, "rows"), r);
             if (!rows[r].is_array()) fail(rp, "expected an array of strings");
             std::vector<std::string> cells;
             for (std::size_t k = 0; k < rows[r].size(); ++k)
-                cells.push_back(readString(rows[r][k], fmt::format("{}[{}]", rp, k)));
+                cells.push_back(readString(rows[r][k], index(rp, k)));
             t.rows.push_back(std::move(cells));
         }
         tables.push_back(std::move(t));
@@ -293,7 +293,7 @@ CaseResult parseCase(const json& j, const std::string& path) {
         if (!attempts.is_array())
             fail(attemptsPath, fmt::format("expected an array, got {}", attempts.type_name()));
         for (std::size_t i = 0; i < attempts.size(); ++i) {
-            const std::string p = fmt::format("{}[{}]", attemptsPath, i);
+            const std::string p = index(attemptsPath, i);
             expectObject(attempts[i], p);
             Attempt a;
             a.status = parseStatus(attempts[i], p);
@@ -363,7 +363,7 @@ RunResults resultsFromJson(const json& j) {
     if (!cases.is_array())
         fail("cases", fmt::format("expected an array, got {}", cases.type_name()));
     for (std::size_t i = 0; i < cases.size(); ++i)
-        r.cases.push_back(parseCase(cases[i], fmt::format("cases[{}]", i)));
+        r.cases.push_back(parseCase(cases[i], index("cases", i)));
     return r;
 }
 

@@ -205,9 +205,10 @@ SharpnessMetrics measure(const Levels& levels, const Renderings& r, const core::
     SharpnessMetrics m;
     m.levels = levels;
     m.renderMs = r.renderMs;
+    const std::vector<aq::RowSpan> everyBand = judgedRows(bands);
     for (const core::Image8& image : r.images) {
         std::vector<aq::BandQuality> row;
-        for (const aq::RowSpan& rows : judgedRows(bands))
+        for (const aq::RowSpan& rows : everyBand)
             row.push_back(aq::bandQuality(image, ideal, rows.y0, rows.y1));
         m.quality.push_back(row);
     }
@@ -220,7 +221,6 @@ SharpnessMetrics measure(const Levels& levels, const Renderings& r, const core::
             m.vsLevelBelow[l][b] = aq::rmsDifference(img[l - 1], img[l], {judgedRows(bands[b])});
             m.vsLevel1[l][b] = aq::rmsDifference(img[l], img[0], {judgedRows(bands[b])});
         }
-    const std::vector<aq::RowSpan> everyBand = judgedRows(bands);
     for (std::size_t e = 0; e < levels.fractional.size(); ++e) {
         const Fractional& f = levels.fractional[e];
         const core::Image8& image = img[judged + e];

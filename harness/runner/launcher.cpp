@@ -14,6 +14,35 @@
 
 namespace glassay::runner {
 
+namespace {
+
+// Waits for one JSON line from a worker; nullopt with `why` set when it died or timed out.
+std::optional<nlohmann::json> awaitReply(WorkerProcess& w, double timeoutS, std::string& why) {
+    const auto deadline = Clock::now() + std::chrono::duration<double>(timeoutS);
+    for (;;) {
+        w.readOutput();
+        for (const std::string& line : w.readResults()) {
+            auto j = nlohmann::json::parse(line, nullptr, false);
+            if (!j.is_discarded()) return j;
+        }
+        if (w.resultEof()) {
+            why = w.kill();
+            return std::nullopt;
+        }
+        const auto left =
+            std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
+        if (left.count() <= 0) {
+            w.kill();
+            why = fmt::format("no answer within {} s", timeoutS);
+            return std::nullopt;
+        }
+        pollfd fds[2] = {{w.resultFd(), POLLIN, 0}, {w.outputFd(), POLLIN, 0}};
+        poll(fds, w.outputEof() ? 1 : 2, static_cast<int>(left.count()));
+    }
+}
+
+}  // namespace
+
 double secondsSince(Clock::time_point t) {
     return std::chrono::duration<double>(Clock::now() - t).count();
 }
@@ -50,30 +79,6 @@ void Launcher::noteReply(Started& w, const nlohmann::json& reply) {
     WorkerStartup& st = stats_->workers[static_cast<std::size_t>(w.statsIndex)];
     w.statsIndex = -1;
     noteFirstReply(st, w.at, reply, w.readyAt);
-}
-
-std::optional<nlohmann::json> awaitReply(WorkerProcess& w, double timeoutS, std::string& why) {
-    const auto deadline = Clock::now() + std::chrono::duration<double>(timeoutS);
-    for (;;) {
-        w.readOutput();
-        for (const std::string& line : w.readResults()) {
-            auto j = nlohmann::json::parse(line, nullptr, false);
-            if (!j.is_discarded()) return j;
-        }
-        if (w.resultEof()) {
-            why = w.kill();
-            return std::nullopt;
-        }
-        const auto left =
-            std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
-        if (left.count() <= 0) {
-            w.kill();
-            why = fmt::format("no answer within {} s", timeoutS);
-            return std::nullopt;
-        }
-        pollfd fds[2] = {{w.resultFd(), POLLIN, 0}, {w.outputFd(), POLLIN, 0}};
-        poll(fds, w.outputEof() ? 1 : 2, static_cast<int>(left.count()));
-    }
 }
 
 std::string tailForMessage(const std::string& tail) {

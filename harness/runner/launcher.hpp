@@ -49,9 +49,6 @@ class Launcher {
     std::vector<std::string> command_;
 };
 
-// Waits for one JSON line from a worker; nullopt with `why` set when it died or timed out.
-std::optional<nlohmann::json> awaitReply(WorkerProcess& w, double timeoutS, std::string& why);
-
 // A worker's last output, for the message that says why it gave no result.
 std::string tailForMessage(const std::string& tail);
 

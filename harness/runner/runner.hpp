@@ -21,7 +21,10 @@ struct UsageError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 // No context could be created on the backend (the probe worker's answer says why): exit 3.
-using NoContextError = backend::ContextError;
+// A type of its own: a backend's ContextError reaches the CLI only through the probe's answer.
+struct NoContextError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
 
 struct RunOptions {
     backend::Options backend;

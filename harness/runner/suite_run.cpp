@@ -251,7 +251,7 @@ void SuiteRun::writeResults() {
     run_.cases.clear();
     for (const auto& r : results_)
         if (r) run_.cases.push_back(*r);
-    run_.environment.duration_s = std::chrono::duration<double>(Clock::now() - started_).count();
+    run_.environment.duration_s = secondsSince(started_);
     reports::writeResultsJson(opt_.settings.outDir, run_);
     if (opt_.stats) {
         opt_.stats->results_json_s += secondsSince(start);

@@ -8,7 +8,6 @@
 // draw, and put the application's state back afterwards. Only units in TEXTURE_ENV_MODE COMBINE
 // are touched, so fixed-function modes other features use keep working.
 #include <array>
-#include <vector>
 
 #include "fault_effects.hpp"
 #include "fault_registry.hpp"

@@ -8,6 +8,8 @@ function(glassay_layer_probe name layer header)
   target_link_libraries(glassay_layer_probe_${name} PRIVATE ${layer})
   add_test(NAME build.layers.${name}
     COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target glassay_layer_probe_${name})
+  # One build of the tree at a time: each probe runs the build system on the same build tree.
+  set_tests_properties(build.layers.${name} PROPERTIES RESOURCE_LOCK glassay_build_tree)
   if(header)
     set_tests_properties(build.layers.${name} PROPERTIES
       PASS_REGULAR_EXPRESSION "${header}: No such file or directory")
