@@ -1,6 +1,7 @@
 # The GL side of the harness: entry points, context info, GL objects, backends, the case API.
 add_library(glassay_harness_core STATIC
   case.cpp
+  stencil_through_color.cpp
   reference_memo.cpp
   registry.cpp
   gl/api.cpp

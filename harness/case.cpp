@@ -87,6 +87,7 @@ core::Image8 CaseContext::readColor() {
 }
 
 core::Image8 CaseContext::readStencil() {
+    if (es()) return readStencilThroughColor();
     auto t = phase(Phase::Readback);
     core::Image8 img(width_, height_, 1);
     gl.PixelStorei(GL_PACK_ALIGNMENT, 1);

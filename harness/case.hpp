@@ -21,10 +21,13 @@ namespace glassay {
 using reports::Status;
 
 struct CaseInfo {
-    std::string id;  // feature.group.variant, e.g. "cubemap.limits.max_size"
+    // [api.]feature.group.variant: "cubemap.limits.max_size" on desktop GL,
+    // "gles1.cubemap.limits.max_size" on OpenGL ES 1.1 (harness/gl/client_api.hpp).
+    std::string id;
     std::string description;
     // Satisfied when any alternative holds; empty means GL 1.0 (harness/requirements.hpp).
     Requirements requiresAnyOf;
+    ClientApi api = ClientApi::Gl;  // the context it runs in
 };
 
 struct Verdict {
@@ -93,6 +96,8 @@ class CaseContext {
 
     const gl::Api& gl;
     const gl::Info& glInfo;
+    ClientApi api() const { return gl.client; }
+    bool es() const { return gl.es(); }
     int width() const { return width_; }
     int height() const { return height_; }
 
@@ -102,8 +107,15 @@ class CaseContext {
     ReferenceMemo& memo() { return memo_ ? *memo_ : ownMemo_; }
 
     // Read the bound framebuffer: RGBA8 color, or the stencil index as one 8-bit channel.
+    // OpenGL ES 1.1 cannot read stencil (es_full_spec_1.1 section 4.3.1 allows only RGBA and
+    // the implementation's colour format): there readStencil is readStencilThroughColor.
     core::Image8 readColor();
     core::Image8 readStencil();
+    // The stencil index rebuilt from eight colour passes, one per bit: a quad where
+    // StencilFunc(EQUAL, bit, bit) passes writes one channel. It draws over the colour buffer
+    // (read colour first) and leaves stencil, depth, matrices and the state it changes as they
+    // were. Both APIs have it, so desktop cases can prove it against ReadPixels(STENCIL_INDEX).
+    core::Image8 readStencilThroughColor();
 
     // Artifacts land in the report as cases/<id>/<name>.png or .exr, now or (ImagePolicy::Failing)
     // when keepHeldImages is called.
@@ -140,7 +152,10 @@ using CaseBody = std::function<Verdict(CaseContext&)>;
 struct Case {
     CaseInfo info;
     CaseBody body;
-    std::string feature() const { return info.id.substr(0, info.id.find('.')); }
+    std::string feature() const {
+        const std::string_view id = idWithoutApi(info.id);
+        return std::string(id.substr(0, id.find('.')));
+    }
 };
 
 }  // namespace glassay

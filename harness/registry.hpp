@@ -22,8 +22,10 @@ class Registry {
 
     const std::vector<Case>& all() const { return cases_; }
     const Case* find(std::string_view id) const;
-    // Cases whose id matches any of the shell-style globs; every case when there are none.
-    std::vector<const Case*> select(std::span<const std::string> globs) const;
+    // Cases whose id matches any of the shell-style globs (every case when there are none) and
+    // whose API is one of `apis` (any API when empty).
+    std::vector<const Case*> select(std::span<const std::string> globs,
+                                    std::span<const ClientApi> apis = {}) const;
 
   private:
     std::vector<Case> cases_;
@@ -42,12 +44,30 @@ concept CaseRow = requires(const Row& row) {
     { row.requirements() } -> std::convertible_to<Requirements>;
 };
 
+// A row that also runs on other APIs than desktop GL says which, and what it needs on each:
+//   std::vector<ClientApi> apis() const;  Requirements requirements(ClientApi) const;
+// It is registered once per API, as idPrefix(api) + id(); the body asks ctx.api() where the API
+// changes what it calls.
+template <typename Row>
+concept MultiApiRow = CaseRow<Row> && requires(const Row& row, ClientApi a) {
+    { row.apis() } -> std::ranges::range;
+    { row.requirements(a) } -> std::convertible_to<Requirements>;
+};
+
 template <typename Table, typename Run>
 requires CaseRow<std::ranges::range_value_t<Table>>
 void addRows(Registry& r, const Table& table, Run run) {
-    for (const auto& row : table)
-        r.add({row.id(), row.description(), row.requirements()},
-              [row, run](CaseContext& ctx) { return run(ctx, row); });
+    using Row = std::ranges::range_value_t<Table>;
+    for (const auto& row : table) {
+        if constexpr (MultiApiRow<Row>) {
+            for (ClientApi api : row.apis())
+                r.add({idPrefix(api) + row.id(), row.description(), row.requirements(api), api},
+                      [row, run](CaseContext& ctx) { return run(ctx, row); });
+        } else {
+            r.add({row.id(), row.description(), row.requirements()},
+                  [row, run](CaseContext& ctx) { return run(ctx, row); });
+        }
+    }
 }
 
 // Shell-style glob over the whole id (fnmatch without FNM_PATHNAME: '*' also crosses dots).

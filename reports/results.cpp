@@ -129,6 +129,7 @@ json toJson(const CaseResult& c) {
                             {"duration_s", finiteOrNull(a.duration_s)}});
     return {
         {"id", toValidUtf8(c.id)},
+        {"api", toValidUtf8(c.api)},
         {"feature", toValidUtf8(c.feature)},
         {"description", toValidUtf8(c.description)},
         {"status", toString(c.status)},
@@ -259,6 +260,8 @@ CaseResult parseCase(const json& j, const std::string& path) {
     expectObject(j, path);
     CaseResult c;
     c.id = stringField(j, "id", path);
+    // Added with the second API: older files are all desktop GL.
+    if (j.contains("api")) c.api = stringField(j, "api", path);
     c.feature = stringField(j, "feature", path);
     c.description = stringField(j, "description", path);
     c.status = parseStatus(j, path);

@@ -61,6 +61,9 @@ struct Attempt {
 
 struct CaseResult {
     std::string id;
+    // The API of its context: "gl" (desktop, compatibility profile; results.json files from
+    // before there were others lack the field) or "gles1". Also the id's prefix, except for gl.
+    std::string api = "gl";
     std::string feature;
     std::string description;
     Status status = Status::Fail;
@@ -85,6 +88,8 @@ struct CaseResult {
 };
 
 struct Environment {
+    // The API the fields below describe: the first of the run's APIs that had a context.
+    std::string api = "gl";
     std::string backend;
     std::string gl_vendor, gl_renderer, gl_version, glsl_version;
     std::vector<std::string> extensions;
@@ -93,6 +98,9 @@ struct Environment {
     std::string glassay_version;
     std::string started;  // ISO 8601, UTC
     double duration_s = 0;
+    // Each API the run asked for: its context's description under the keys above (with "api"),
+    // or {"api", "available": false, "reason"} where the backend made none.
+    nlohmann::json apis = nlohmann::json::array();
     // A merged report: the environment of every shard it was merged from.
     nlohmann::json shards = nlohmann::json::array();
 };
@@ -122,6 +130,7 @@ template <class Visit, class... Env>
 void visitEnvironments(Visit&& visit, Env&... e) {
     using enum FieldOrigin;
     using Shape = nlohmann::json::value_t;
+    visit(EnvironmentField{"api", "API", Driver, true, true}, e.api...);
     visit(EnvironmentField{"backend", "Backend", Backend, true}, e.backend...);
     visit(EnvironmentField{"gl_vendor", "Vendor", Driver, true}, e.gl_vendor...);
     visit(EnvironmentField{"gl_renderer", "Renderer", Driver, true}, e.gl_renderer...);
@@ -134,6 +143,7 @@ void visitEnvironments(Visit&& visit, Env&... e) {
     visit(EnvironmentField{"started", "Started", Run}, e.started...);
     visit(EnvironmentField{"duration_s", "Duration", Run}, e.duration_s...);
     visit(EnvironmentField{"shards", "", Run, false, true, Shape::array}, e.shards...);
+    visit(EnvironmentField{"apis", "", Driver, true, true, Shape::array}, e.apis...);
 }
 }  // namespace detail
 

@@ -98,13 +98,41 @@ Display openDisplay(std::optional<int> wanted) {
     return d;
 }
 
+// What eglBindAPI and eglCreateContext are told for each API.
+struct ApiAttributes {
+    EGLenum bindApi;
+    EGLint renderableBit;
+    std::vector<EGLint> contextAttribs;
+    const char* name;  // for messages
+};
+
+ApiAttributes attributesFor(ClientApi api) {
+    switch (api) {
+        case ClientApi::Gl:
+            return {EGL_OPENGL_API,
+                    EGL_OPENGL_BIT,
+                    {EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT,
+                     EGL_NONE},
+                    "desktop OpenGL (compatibility profile)"};
+        case ClientApi::Gles1:
+            // EGL 1.5 section 3.7.1.1: a major version of 1 asks for an OpenGL ES 1.x context.
+            return {EGL_OPENGL_ES_API,
+                    EGL_OPENGL_ES_BIT,
+                    {EGL_CONTEXT_MAJOR_VERSION, 1, EGL_NONE},
+                    "OpenGL ES 1.1"};
+    }
+    return {};
+}
+
 class EglContext final : public Context {
   public:
-    EglContext(EGLDisplay display, EGLConfig config, bool surfaceless) : display_(display) {
-        const EGLint attribs[] = {EGL_CONTEXT_OPENGL_PROFILE_MASK,
-                                  EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT, EGL_NONE};
-        ctx_ = eglCreateContext(display, config, EGL_NO_CONTEXT, attribs);
-        if (ctx_ == EGL_NO_CONTEXT) throw ContextError(eglErrorText("eglCreateContext"));
+    EglContext(EGLDisplay display, EGLConfig config, bool surfaceless, const ApiAttributes& api)
+        : display_(display), bindApi_(api.bindApi) {
+        // The current context is per client API and thread (EGL 1.5 section 3.7.3).
+        if (!eglBindAPI(bindApi_)) throw ContextError(eglErrorText("eglBindAPI"));
+        ctx_ = eglCreateContext(display, config, EGL_NO_CONTEXT, api.contextAttribs.data());
+        if (ctx_ == EGL_NO_CONTEXT)
+            throw ContextError(eglErrorText("eglCreateContext") + " for " + api.name);
         if (!surfaceless) {
             const EGLint pb[] = {EGL_WIDTH, 4, EGL_HEIGHT, 4, EGL_NONE};
             surface_ = eglCreatePbufferSurface(display, config, pb);
@@ -121,6 +149,7 @@ class EglContext final : public Context {
         }
     }
     ~EglContext() override {
+        eglBindAPI(bindApi_);
         eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
         release();
     }
@@ -133,6 +162,7 @@ class EglContext final : public Context {
         eglDestroyContext(display_, ctx_);
     }
     EGLDisplay display_;
+    EGLenum bindApi_;
     EGLContext ctx_ = EGL_NO_CONTEXT;
     EGLSurface surface_ = EGL_NO_SURFACE;
 };
@@ -146,18 +176,10 @@ class EglBackend final : public Backend {
         EGLint major = 0, minor = 0;
         if (!eglInitialize(display_, &major, &minor))
             throw ContextError(eglErrorText("eglInitialize"));
-        if (!eglBindAPI(EGL_OPENGL_API)) throw ContextError(eglErrorText("eglBindAPI(OpenGL)"));
         const char* ext = eglQueryString(display_, EGL_EXTENSIONS);
         surfaceless_ = hasExtension(ext, "EGL_KHR_surfaceless_context");
-        const bool configless = hasExtension(ext, "EGL_KHR_no_config_context") ||
-                                hasExtension(ext, "EGL_MESA_configless_context");
-        if (!configless || !surfaceless_) {
-            const EGLint want[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_SURFACE_TYPE,
-                                   EGL_PBUFFER_BIT, EGL_NONE};
-            EGLint n = 0;
-            if (!eglChooseConfig(display_, want, &config_, 1, &n) || n < 1)
-                throw ContextError("EGL has no config for desktop OpenGL with pbuffers");
-        }
+        configless_ = hasExtension(ext, "EGL_KHR_no_config_context") ||
+                      hasExtension(ext, "EGL_MESA_configless_context");
         const char* vendor = eglQueryString(display_, EGL_VENDOR);
         detail_ += ", EGL " + std::to_string(major) + "." + std::to_string(minor) + " " +
                    (vendor ? vendor : "");
@@ -166,13 +188,28 @@ class EglBackend final : public Backend {
 
     std::string name() const override { return "egl"; }
     std::string detail() const override { return detail_; }
-    std::unique_ptr<Context> createContext() override {
-        return std::make_unique<EglContext>(display_, config_, surfaceless_);
+    std::unique_ptr<Context> createContext(ClientApi api) override {
+        const ApiAttributes attributes = attributesFor(api);
+        return std::make_unique<EglContext>(display_, configFor(attributes), surfaceless_,
+                                            attributes);
     }
 
   private:
+    // EGL_NO_CONFIG_KHR where configless contexts and surfaceless making current are offered;
+    // else the first pbuffer config that renders the API.
+    EGLConfig configFor(const ApiAttributes& api) const {
+        if (configless_ && surfaceless_) return EGL_NO_CONFIG_KHR;
+        const EGLint want[] = {EGL_RENDERABLE_TYPE, api.renderableBit, EGL_SURFACE_TYPE,
+                               EGL_PBUFFER_BIT, EGL_NONE};
+        EGLConfig config = nullptr;
+        EGLint n = 0;
+        if (!eglChooseConfig(display_, want, &config, 1, &n) || n < 1)
+            throw ApiUnavailable(std::string("EGL has no pbuffer config for ") + api.name);
+        return config;
+    }
+
     EGLDisplay display_ = EGL_NO_DISPLAY;
-    EGLConfig config_ = nullptr;  // EGL_NO_CONFIG_KHR where configless contexts are offered
+    bool configless_ = false;
     bool surfaceless_ = false;
     std::string detail_;
 };

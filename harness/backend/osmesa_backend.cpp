@@ -53,7 +53,13 @@ class OsmesaBackend final : public Backend {
   public:
     std::string name() const override { return "osmesa"; }
     std::string detail() const override { return "OSMesa compatibility profile"; }
-    std::unique_ptr<Context> createContext() override { return std::make_unique<OsmesaContext>(); }
+    std::unique_ptr<Context> createContext(ClientApi api) override {
+        if (api != ClientApi::Gl)
+            throw ApiUnavailable(
+                "not available on this backend (OSMesa makes desktop OpenGL contexts only; "
+                "--backend egl makes OpenGL ES ones)");
+        return std::make_unique<OsmesaContext>();
+    }
 };
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <set>
@@ -53,6 +54,26 @@ struct BackendFlags {
     }
 };
 
+// --api gl,gles1: the APIs a command applies to; none named means every API.
+struct ApiFlag {
+    std::vector<std::string> names;
+
+    void addTo(CLI::App* app, const char* what) {
+        app->add_option("--api", names, what)->delimiter(',');
+    }
+    std::vector<ClientApi> apis() const {
+        std::vector<ClientApi> out;
+        for (const std::string& n : names) {
+            const auto api = clientApiFromString(n);
+            if (!api)
+                throw runner::UsageError("--api " + n + ": unknown API (known: " +
+                                         knownClientApis() + ")");
+            if (std::find(out.begin(), out.end(), *api) == out.end()) out.push_back(*api);
+        }
+        return out;
+    }
+};
+
 void parseSize(const std::string& s, runner::CaseSettings& out) {
     int w = 0, h = 0;
     char x = 0, extra = 0;
@@ -66,6 +87,7 @@ void parseSize(const std::string& s, runner::CaseSettings& out) {
 // Every command's flags, bound to CLI11 (which keeps references: the struct must not move).
 struct Commands {
     BackendFlags backendFlags;
+    ApiFlag apiFlag;                   // list, info, run, bench
     std::vector<std::string> filters;  // list
     bool json = false;                 // info
     // run (outDir, size and images also worker)
@@ -98,9 +120,11 @@ struct Commands {
 void Commands::addTo(CLI::App& app) {
     list = app.add_subcommand("list", "Print the id of every case, one per line");
     list->add_option("--filter", filters, "Shell-style glob over the id (repeatable, OR'ed)");
+    apiFlag.addTo(list, "Only the cases of these APIs (gl, gles1; comma-separated)");
 
     info = app.add_subcommand("info", "Describe the GL context a backend creates");
     backendFlags.addTo(info);
+    apiFlag.addTo(info, "Describe a context of each of these APIs (default: every API)");
     info->add_flag("--json", json, "Machine-readable output");
 
     addRun(app);
@@ -113,6 +137,7 @@ void Commands::addRun(CLI::App& app) {
     runOpt.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     run = app.add_subcommand("run", "Run cases and write a report");
     backendFlags.addTo(run);
+    apiFlag.addTo(run, "APIs to run (gl, gles1; default: every API the backend can create)");
     run->add_option("--filter", runOpt.filters, "Shell-style glob over the id (repeatable)");
     run->add_option("--out", outDir, "Report directory")->capture_default_str();
     run->add_option("--jobs", runOpt.jobs, "Worker processes in parallel")
@@ -170,11 +195,13 @@ void Commands::addWorker(CLI::App& app) {
 
 int Commands::execute(const Registry& registry) {
     if (*list) {
-        for (const Case* c : registry.select(filters)) std::printf("%s\n", c->info.id.c_str());
+        const std::vector<ClientApi> apis = apiFlag.apis();
+        for (const Case* c : registry.select(filters, apis))
+            std::printf("%s\n", c->info.id.c_str());
         return 0;
     }
     if (*info) {
-        const nlohmann::json j = runner::probeContext(backendFlags.options(), 60);
+        const nlohmann::json j = runner::probeContext(backendFlags.options(), 60, apiFlag.apis());
         std::cout << (json ? j.dump(2) + "\n" : infoText(j));
         return 0;
     }
@@ -209,6 +236,7 @@ int Commands::execute(const Registry& registry) {
 
 int Commands::runCommand(const Registry& registry) {
     runOpt.backend = backendFlags.options();
+    runOpt.apis = apiFlag.apis();
     // Every list is read before anything starts: a bad line stops the run here.
     if (!baselineFile.empty()) {
         runOpt.gate.baseline = gate::Baseline::read(baselineFile);

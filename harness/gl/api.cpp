@@ -5,9 +5,9 @@
 namespace glassay::gl {
 
 namespace {
-// Drivers that predate a core version expose the same entry point with a vendor suffix
+// Desktop drivers that predate a core version expose the same entry point with a vendor suffix
 // (glActiveTextureARB, glGenFramebuffersEXT); the core name is tried first.
-void* resolve(ProcLoader loader, void* user, const char* name) {
+void* resolveDesktop(ProcLoader loader, void* user, const char* name) {
     if (void* p = loader(name, user)) return p;
     for (const char* suffix : {"ARB", "EXT"}) {
         if (void* p = loader((std::string(name) + suffix).c_str(), user)) return p;
@@ -16,19 +16,34 @@ void* resolve(ProcLoader loader, void* user, const char* name) {
 }
 }  // namespace
 
-void Api::load(ProcLoader loader, void* user) {
-#define GLASSAY_GL_FUNCTION(name) \
-    name = reinterpret_cast<decltype(name)>(resolve(loader, user, "gl" #name));
+void Api::load(ProcLoader loader, void* user, ClientApi api) {
+    client = api;
+    const bool es = api == ClientApi::Gles1;
+#define GLASSAY_GL_FUNCTION(name)                                                      \
+    name = reinterpret_cast<decltype(name)>(es ? loader("gl" #name, user)              \
+                                               : resolveDesktop(loader, user, "gl" #name));
+#define GLASSAY_GL_FUNCTION_ES(name, esName)                                           \
+    name = reinterpret_cast<decltype(name)>(es ? loader(#esName, user)                 \
+                                               : resolveDesktop(loader, user, "gl" #name));
+#define GLASSAY_GLES_FUNCTION(name, prototype) \
+    name = es ? reinterpret_cast<decltype(name)>(loader("gl" #name, user)) : nullptr;
 #include "harness/gl/functions.inc"
 #undef GLASSAY_GL_FUNCTION
+#undef GLASSAY_GL_FUNCTION_ES
+#undef GLASSAY_GLES_FUNCTION
 }
 
 std::vector<std::string> Api::missing() const {
     std::vector<std::string> names;
 #define GLASSAY_GL_FUNCTION(name) \
     if (!name) names.push_back("gl" #name);
+#define GLASSAY_GL_FUNCTION_ES(name, esName) GLASSAY_GL_FUNCTION(name)
+#define GLASSAY_GLES_FUNCTION(name, prototype) \
+    if (es() && !name) names.push_back("gl" #name);
 #include "harness/gl/functions.inc"
 #undef GLASSAY_GL_FUNCTION
+#undef GLASSAY_GL_FUNCTION_ES
+#undef GLASSAY_GLES_FUNCTION
     return names;
 }
 

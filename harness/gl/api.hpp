@@ -11,17 +11,34 @@
 #include <string>
 #include <vector>
 
+#include "harness/gl/client_api.hpp"
+
 namespace glassay::gl {
 
 using ProcLoader = void* (*)(const char* name, void* user);
 
+// functions.inc lists them in three forms:
+//   GLASSAY_GL_FUNCTION(Name): glName on both APIs (desktop also tries the ARB and EXT names);
+//   GLASSAY_GL_FUNCTION_ES(Name, glNameOES): ES 1.1 has it only under the extension's name;
+//   GLASSAY_GLES_FUNCTION(Name, Prototype): ES 1.1 only, with the type of desktop's glPrototype
+//     (desktop headers know the fixed-point calls only as OES_fixed_point's glTexEnvxOES...).
+// Names are tried exactly as listed: Mesa's GetProcAddress hands out a stub for any gl* name, so
+// a guessed suffix would resolve to a function that does nothing.
 struct Api {
 #define GLASSAY_GL_FUNCTION(name) decltype(&::gl##name) name = nullptr;
+#define GLASSAY_GL_FUNCTION_ES(name, esName) GLASSAY_GL_FUNCTION(name)
+#define GLASSAY_GLES_FUNCTION(name, prototype) decltype(&::gl##prototype) name = nullptr;
 #include "harness/gl/functions.inc"
 #undef GLASSAY_GL_FUNCTION
+#undef GLASSAY_GL_FUNCTION_ES
+#undef GLASSAY_GLES_FUNCTION
 
-    // Resolves every entry point; those the implementation lacks stay null.
-    void load(ProcLoader loader, void* user);
+    ClientApi client = ClientApi::Gl;  // the API of the context they were resolved in
+    bool es() const { return client != ClientApi::Gl; }
+
+    // Resolves every entry point of `client`; those the implementation lacks, and the other
+    // API's own, stay null.
+    void load(ProcLoader loader, void* user, ClientApi client = ClientApi::Gl);
     // Names (with the gl prefix) of the entry points that stayed null.
     std::vector<std::string> missing() const;
 };

@@ -34,37 +34,34 @@ struct LimitQuery {
     GLenum pname;
     int count;  // values returned
     bool isFloat;
-    Version since;          // core version that guarantees the query
-    const char* extension;  // or this extension; null when only the version counts
+    Version since;          // desktop core version that guarantees the query
+    const char* extension;  // or this desktop extension; null when only the version counts
+    // On OpenGL ES 1.1: "" where the query is core there, an extension that adds it, or null.
+    const char* es1;
 };
 
-// The limits glassay's four effects depend on, each with where the spec introduces it.
+// The limits glassay's four effects depend on, each with where the spec introduces it (ES 1.1:
+// es_full_spec_1.1 table 6.21 and the extension pack).
 constexpr LimitQuery kLimits[] = {
-    {"MAX_TEXTURE_SIZE", GL_MAX_TEXTURE_SIZE, 1, false, {1, 0}, nullptr},
-    {"MAX_VIEWPORT_DIMS", GL_MAX_VIEWPORT_DIMS, 2, false, {1, 0}, nullptr},
-    {"SUBPIXEL_BITS", GL_SUBPIXEL_BITS, 1, false, {1, 0}, nullptr},
-    {"MAX_CUBE_MAP_TEXTURE_SIZE",
-     GL_MAX_CUBE_MAP_TEXTURE_SIZE,
-     1,
-     false,
-     {1, 3},
-     "GL_ARB_texture_cube_map"},
-    {"MAX_TEXTURE_UNITS", GL_MAX_TEXTURE_UNITS, 1, false, {1, 3}, "GL_ARB_multitexture"},
-    {"MAX_TEXTURE_IMAGE_UNITS", GL_MAX_TEXTURE_IMAGE_UNITS, 1, false, {2, 0}, nullptr},
-    {"MAX_TEXTURE_LOD_BIAS", GL_MAX_TEXTURE_LOD_BIAS, 1, true, {1, 4}, "GL_EXT_texture_lod_bias"},
-    {"MAX_TEXTURE_MAX_ANISOTROPY",
-     GL_MAX_TEXTURE_MAX_ANISOTROPY,
-     1,
-     true,
-     {4, 6},
-     "GL_EXT_texture_filter_anisotropic"},
-    {"MAX_RENDERBUFFER_SIZE",
-     GL_MAX_RENDERBUFFER_SIZE,
-     1,
-     false,
-     {3, 0},
-     "GL_ARB_framebuffer_object"},
+    {"MAX_TEXTURE_SIZE", GL_MAX_TEXTURE_SIZE, 1, false, {1, 0}, nullptr, ""},
+    {"MAX_VIEWPORT_DIMS", GL_MAX_VIEWPORT_DIMS, 2, false, {1, 0}, nullptr, ""},
+    {"SUBPIXEL_BITS", GL_SUBPIXEL_BITS, 1, false, {1, 0}, nullptr, ""},
+    {"MAX_CUBE_MAP_TEXTURE_SIZE", GL_MAX_CUBE_MAP_TEXTURE_SIZE, 1, false, {1, 3},
+     "GL_ARB_texture_cube_map", "GL_OES_texture_cube_map"},
+    {"MAX_TEXTURE_UNITS", GL_MAX_TEXTURE_UNITS, 1, false, {1, 3}, "GL_ARB_multitexture", ""},
+    {"MAX_TEXTURE_IMAGE_UNITS", GL_MAX_TEXTURE_IMAGE_UNITS, 1, false, {2, 0}, nullptr, nullptr},
+    {"MAX_TEXTURE_LOD_BIAS", GL_MAX_TEXTURE_LOD_BIAS, 1, true, {1, 4}, "GL_EXT_texture_lod_bias",
+     "GL_EXT_texture_lod_bias"},
+    {"MAX_TEXTURE_MAX_ANISOTROPY", GL_MAX_TEXTURE_MAX_ANISOTROPY, 1, true, {4, 6},
+     "GL_EXT_texture_filter_anisotropic", "GL_EXT_texture_filter_anisotropic"},
+    {"MAX_RENDERBUFFER_SIZE", GL_MAX_RENDERBUFFER_SIZE, 1, false, {3, 0},
+     "GL_ARB_framebuffer_object", "GL_OES_framebuffer_object"},
 };
+
+bool exposes(const Info& info, const LimitQuery& q) {
+    if (info.api == ClientApi::Gles1) return q.es1 && (!*q.es1 || info.has(q.es1));
+    return info.version >= q.since || (q.extension && info.has(q.extension));
+}
 
 }  // namespace
 
@@ -77,19 +74,22 @@ Version parseVersion(const std::string& s) {
 
 Info queryInfo(const Api& gl) {
     Info info;
+    info.api = gl.client;
     info.vendor = str(gl, GL_VENDOR);
     info.renderer = str(gl, GL_RENDERER);
     info.versionString = str(gl, GL_VERSION);
     info.version = parseVersion(info.versionString);
-    if (info.version >= Version{2, 0}) info.glslVersion = str(gl, GL_SHADING_LANGUAGE_VERSION);
+    if (info.api == ClientApi::Gl && info.version >= Version{2, 0})
+        info.glslVersion = str(gl, GL_SHADING_LANGUAGE_VERSION);
     info.extensions = extensionsOf(gl, info.version);
-    if (info.version >= Version{3, 2}) {
+    info.compatibilityProfile = info.api == ClientApi::Gl;
+    if (info.api == ClientApi::Gl && info.version >= Version{3, 2}) {
         GLint mask = 0;
         gl.GetIntegerv(GL_CONTEXT_PROFILE_MASK, &mask);
         info.compatibilityProfile = (mask & GL_CONTEXT_CORE_PROFILE_BIT) == 0;
     }
     for (const LimitQuery& q : kLimits) {
-        if (!(info.version >= q.since || (q.extension && info.has(q.extension)))) continue;
+        if (!exposes(info, q)) continue;
         GLfloat f[4] = {};
         GLint i[4] = {};
         if (q.isFloat)

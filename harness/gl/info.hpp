@@ -16,6 +16,7 @@ struct Version {
 };
 
 struct Info {
+    ClientApi api = ClientApi::Gl;
     std::string vendor, renderer, versionString, glslVersion;
     Version version;
     bool compatibilityProfile = true;
@@ -24,6 +25,11 @@ struct Info {
 
     bool has(const std::string& extension) const { return extensions.count(extension) > 0; }
     bool atLeast(int major, int minor) const { return version >= Version{major, minor}; }
+    // "GL 2.1", "OpenGL ES 1.1": the context's version as messages name it.
+    std::string versionText() const {
+        return std::string(api == ClientApi::Gl ? "GL" : specName(api)) + " " +
+               std::to_string(version.major) + "." + std::to_string(version.minor);
+    }
 };
 
 // Parses "4.5 (Compatibility Profile) Mesa 22.3.6" or "OpenGL ES 3.2 ..." into 4.5.

@@ -38,14 +38,18 @@ using Sampler = Handle<&Api::GenSamplers, &Api::DeleteSamplers>;
 // backend. The default framebuffer is never used (a surfaceless one has no stencil).
 class CaseFramebuffer {
   public:
-    CaseFramebuffer(const Api& gl, int width, int height);
+    // Packed: one DEPTH24_STENCIL8 renderbuffer on both attachments. Separate: DEPTH_COMPONENT24
+    // and STENCIL_INDEX8, for an ES 1.1 driver without OES_packed_depth_stencil.
+    enum class DepthStencil { Packed, Separate };
+    CaseFramebuffer(const Api& gl, int width, int height,
+                    DepthStencil layout = DepthStencil::Packed);
     // GL_FRAMEBUFFER_COMPLETE, or the status that prevented completeness.
     GLenum status() const { return status_; }
     void bind() const;
 
   private:
     const Api& gl_;
-    Renderbuffer color_, depthStencil_;
+    Renderbuffer color_, depthStencil_, stencil_;
     Framebuffer fbo_;
     GLenum status_ = 0;
 };

@@ -12,9 +12,14 @@ namespace glassay::runner {
 
 namespace {
 
-std::string describe(const Requirement& r) {
-    std::string s = fmt::format("GL {}.{}", r.version.major, r.version.minor);
-    for (const std::string& e : r.extensions) s += " with " + e;
+// "GL 1.3 with GL_ARB_texture_env_combine"; on ES, where the cases ask for extensions of ES 1.1
+// only, just "GL_OES_texture_cube_map".
+std::string describe(const Requirement& r, ClientApi api) {
+    std::string s;
+    if (api == ClientApi::Gl || r.version > gl::Version{1, 1})
+        s = fmt::format("{} {}.{}", api == ClientApi::Gl ? "GL" : specName(api), r.version.major,
+                        r.version.minor);
+    for (const std::string& e : r.extensions) s += (s.empty() ? "" : " with ") + e;
     return s;
 }
 
@@ -38,10 +43,10 @@ struct LoadedContext {
     gl::Info info;
 };
 
-LoadedContext load(backend::Backend& backend) {
+LoadedContext load(backend::Backend& backend, ClientApi api) {
     LoadedContext l;
-    l.context = backend.createContext();
-    l.api.load(l.context->loader(), l.context->loaderData());
+    l.context = backend.createContext(api);
+    l.api.load(l.context->loader(), l.context->loaderData(), api);
     l.info = gl::queryInfo(l.api);
     return l;
 }
@@ -55,10 +60,9 @@ std::string unmetRequirement(const CaseInfo& info, const gl::Info& gl) {
         bool ok = gl.version >= r.version;
         for (const std::string& e : r.extensions) ok = ok && gl.has(e);
         if (ok) return {};
-        wanted += (wanted.empty() ? "" : " or ") + describe(r);
+        wanted += (wanted.empty() ? "" : " or ") + describe(r, gl.api);
     }
-    return fmt::format("needs {}; the context is GL {}.{} without it", wanted, gl.version.major,
-                       gl.version.minor);
+    return fmt::format("needs {}; the context is {} without it", wanted, gl.versionText());
 }
 
 reports::CaseResult executeCase(const Case& c, backend::Backend& backend, const CaseSettings& s,
@@ -70,6 +74,7 @@ reports::CaseResult executeCase(const Case& c, backend::Backend& backend, const 
     Stopwatch watch;
     reports::CaseResult r;
     r.id = c.info.id;
+    r.api = std::string(toString(c.info.api));
     r.feature = c.feature();
     r.description = c.info.description;
     auto finish = [&] {
@@ -87,7 +92,7 @@ reports::CaseResult executeCase(const Case& c, backend::Backend& backend, const 
 
     LoadedContext l;
     try {
-        l = load(backend);
+        l = load(backend, c.info.api);
         t.context_s = watch.lap();
     } catch (const backend::ContextError& e) {
         r.status = Status::Crash;
@@ -107,19 +112,29 @@ reports::CaseResult executeCase(const Case& c, backend::Backend& backend, const 
     std::optional<gl::CaseFramebuffer> fbo;
     {
         auto setup = ctx.phase(Phase::Setup);
-        fbo.emplace(l.api, s.width, s.height);
+        const bool separate = l.api.es() && !l.info.has("GL_OES_packed_depth_stencil");
+        fbo.emplace(l.api, s.width, s.height,
+                    separate ? gl::CaseFramebuffer::DepthStencil::Separate
+                             : gl::CaseFramebuffer::DepthStencil::Packed);
         if (fbo->status() != GL_FRAMEBUFFER_COMPLETE) {
             r.status = Status::Fail;
             r.message = fmt::format(
-                "the harness framebuffer (RGBA8 color, DEPTH24_STENCIL8, {}x{}) is incomplete: "
-                "status 0x{:04X}; GL 3.0 section 4.4.4 requires these formats to be renderable",
-                s.width, s.height, fbo->status());
+                "the harness framebuffer (RGBA8 color, {}, {}x{}) is incomplete: status 0x{:04X}; "
+                "{}",
+                separate ? "DEPTH_COMPONENT24 and STENCIL_INDEX8" : "DEPTH24_STENCIL8", s.width,
+                s.height, fbo->status(),
+                l.api.es() ? "OES_framebuffer_object with OES_rgb8_rgba8, OES_depth24 and "
+                             "OES_packed_depth_stencil (or OES_stencil8) makes them renderable"
+                           : "GL 3.0 section 4.4.4 requires these formats to be renderable");
             return finish();
         }
         fbo->bind();
         l.api.Viewport(0, 0, s.width, s.height);
         l.api.ClearColor(0, 0, 0, 0);
-        l.api.ClearDepth(1.0);
+        if (l.api.es())
+            l.api.ClearDepthf(1.0f);
+        else
+            l.api.ClearDepth(1.0);
         l.api.ClearStencil(0);
         l.api.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
     }
@@ -158,9 +173,10 @@ reports::CaseResult executeCase(const Case& c, backend::Backend& backend, const 
     return finish();
 }
 
-nlohmann::json describeContext(backend::Backend& backend) {
-    LoadedContext l = load(backend);
-    return {{"backend", backend.name()},
+nlohmann::json describeContext(backend::Backend& backend, ClientApi api) {
+    LoadedContext l = load(backend, api);
+    return {{"api", toString(api)},
+            {"backend", backend.name()},
             {"backend_detail", backend.detail()},
             {"gl_vendor", l.info.vendor},
             {"gl_renderer", l.info.renderer},

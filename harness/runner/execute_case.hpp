@@ -40,6 +40,7 @@ reports::CaseResult executeCase(const Case& c, backend::Backend& backend, const 
 std::string unmetRequirement(const CaseInfo& info, const gl::Info& gl);
 
 // A fresh context's description: what `glassay info` prints and results.json's environment.
-nlohmann::json describeContext(backend::Backend& backend);
+// Throws backend::ApiUnavailable, backend::ContextError.
+nlohmann::json describeContext(backend::Backend& backend, ClientApi api = ClientApi::Gl);
 
 }  // namespace glassay::runner

@@ -90,25 +90,40 @@ std::string tailForMessage(const std::string& tail) {
 }
 
 Launcher::Started startProbe(Launcher& launcher, const backend::Options& b, double timeoutS,
-                             nlohmann::json& info) {
+                             const std::vector<ClientApi>& apis, ApiProbe& probe) {
     Launcher::Started started = launcher.start(true);
     WorkerProcess* w = started.proc.get();
-    std::string why;
-    w->send("info");
-    auto reply = awaitReply(*w, timeoutS, why);
-    if (reply) launcher.noteReply(started, *reply);
-    if (!reply) {
-        throw NoContextError(
-            fmt::format("no context could be created on backend {}: the "
-                        "process creating it {}; {}",
-                        b.name, why, tailForMessage(w->outputTail())));
+    probe.info = {{"backend", b.name}, {"api", toString(apis.front())}};
+    nlohmann::json described = nlohmann::json::array();
+    for (ClientApi api : apis) {
+        std::string why;
+        w->send("info " + std::string(toString(api)));
+        auto reply = awaitReply(*w, timeoutS, why);
+        if (reply) launcher.noteReply(started, *reply);
+        if (!reply) {
+            throw NoContextError(
+                fmt::format("no {} context could be created on backend {}: the process creating "
+                            "it {}; {}",
+                            toString(api), b.name, why, tailForMessage(w->outputTail())));
+        }
+        if (reply->contains("error")) {
+            const std::string err = (*reply)["error"].get<std::string>();
+            if (err.rfind("usage: ", 0) == 0) throw UsageError(err.substr(7));
+            if (api == ClientApi::Gl)
+                throw NoContextError("no context could be created on backend " + b.name + ": " +
+                                     err);
+            probe.unavailable[api] = err;
+            if (reply->value("by_design", false)) probe.byDesign.push_back(api);
+            described.push_back({{"api", toString(api)}, {"available", false}, {"reason", err}});
+            continue;
+        }
+        nlohmann::json info = (*reply)["info"];
+        if (probe.available.empty()) probe.info = info;
+        probe.available.push_back(api);
+        info["available"] = true;
+        described.push_back(std::move(info));
     }
-    if (reply->contains("error")) {
-        const std::string err = (*reply)["error"].get<std::string>();
-        if (err.rfind("usage: ", 0) == 0) throw UsageError(err.substr(7));
-        throw NoContextError("no context could be created on backend " + b.name + ": " + err);
-    }
-    info = (*reply)["info"];
+    probe.info["apis"] = std::move(described);
     return started;
 }
 

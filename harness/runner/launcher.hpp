@@ -2,6 +2,7 @@
 // Starting workers, forked or re-executed, and the first one, which describes the context before
 // any case runs. Internal to the runner.
 #include <chrono>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -52,10 +53,24 @@ class Launcher {
 // A worker's last output, for the message that says why it gave no result.
 std::string tailForMessage(const std::string& tail);
 
-// Starts the first worker and asks it to describe its context into `info`; that worker then runs
-// cases too. Throws NoContextError, or UsageError for a bad --backend or --device.
+// What the first worker said about the contexts of each API the run asked for.
+struct ApiProbe {
+    // The description of the first API that has a context ("api", "backend", "gl_version", ...
+    // as describeContext gives them), and "apis": every asked API's, or {"api", "available":
+    // false, "reason"} for one that has none.
+    nlohmann::json info;
+    std::vector<ClientApi> available;
+    // The APIs without a context and why; `byDesign` those the backend cannot make at all
+    // (backend::ApiUnavailable: OSMesa and OpenGL ES), which an unasked-for default run drops.
+    std::map<ClientApi, std::string> unavailable;
+    std::vector<ClientApi> byDesign;
+};
+
+// Starts the first worker and asks it to describe a context of each of `apis`; that worker then
+// runs cases too. Throws NoContextError when desktop GL is among them and has no context, or
+// UsageError for a bad --backend or --device.
 Launcher::Started startProbe(Launcher& launcher, const backend::Options& b, double timeoutS,
-                             nlohmann::json& info);
+                             const std::vector<ClientApi>& apis, ApiProbe& probe);
 
 // Loads the PNG module in the runner, before any worker starts. Throws UsageError.
 void loadPngCodecForWorkers();

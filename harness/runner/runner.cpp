@@ -2,6 +2,7 @@
 // directory, the gate's description, the probe worker) and what it reports about the context.
 #include "harness/runner/runner.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <type_traits>
 
@@ -43,14 +44,48 @@ nlohmann::json describeGate(const RunOptions& o, const Registry& registry) {
     return g;
 }
 
-std::vector<const Case*> selectCases(const RunOptions& o, const Registry& registry) {
-    std::vector<const Case*> cases = registry.select(o.filters);
+std::string joined(const std::vector<std::string>& words) {
+    std::string out;
+    for (const std::string& w : words) out += (out.empty() ? "" : " ") + w;
+    return out;
+}
+
+std::vector<const Case*> selectCases(const RunOptions& o, const Registry& registry,
+                                     const std::vector<ClientApi>& apis) {
+    std::vector<const Case*> cases = registry.select(o.filters, apis);
     if (cases.empty()) {
-        std::string globs;
-        for (const std::string& f : o.filters) globs += (globs.empty() ? "" : " ") + f;
-        throw UsageError("no case matches --filter " + globs);
+        std::vector<std::string> names;
+        for (ClientApi a : apis) names.emplace_back(toString(a));
+        throw UsageError("no case matches --filter " + joined(o.filters) + " on --api " +
+                         joined(names));
     }
     return cases;
+}
+
+std::vector<ClientApi> askedApis(const RunOptions& o) {
+    if (!o.apis.empty()) return o.apis;
+    return {kClientApis.begin(), kClientApis.end()};
+}
+
+// The APIs whose cases run or are skipped: those asked for, less (in a run that named none)
+// those the backend cannot make at all. Each API without a context is said once, here.
+std::vector<ClientApi> apisOfRun(const RunOptions& o, const ApiProbe& probe,
+                                 const std::vector<const Case*>& cases) {
+    std::vector<ClientApi> out;
+    for (ClientApi api : askedApis(o)) {
+        const bool dropped = o.apis.empty() && std::find(probe.byDesign.begin(),
+                                                         probe.byDesign.end(),
+                                                         api) != probe.byDesign.end();
+        if (dropped) continue;
+        out.push_back(api);
+        auto why = probe.unavailable.find(api);
+        if (why == probe.unavailable.end()) continue;
+        const auto n = std::count_if(cases.begin(), cases.end(),
+                                     [&](const Case* c) { return c->info.api == api; });
+        std::fprintf(stderr, "glassay: %s: %s; its %td case(s) are skipped\n",
+                     std::string(toString(api)).c_str(), why->second.c_str(), n);
+    }
+    return out;
 }
 
 void createOutDir(const std::filesystem::path& dir) {
@@ -64,18 +99,19 @@ void createOutDir(const std::filesystem::path& dir) {
 }  // namespace
 
 nlohmann::json probeContext(const backend::Options& backend, double timeoutS,
-                            std::optional<WorkerSpawn> spawn) {
-    nlohmann::json info;
+                            const std::vector<ClientApi>& apis, std::optional<WorkerSpawn> spawn) {
+    ApiProbe probe;
     InterruptGuard guard;
     const Registry none;  // `info` runs no case
     Launcher launcher(backend, CaseSettings{}, none, chooseSpawn(spawn), nullptr);
-    startProbe(launcher, backend, timeoutS, info);
-    return info;
+    const std::vector<ClientApi> all(kClientApis.begin(), kClientApis.end());
+    startProbe(launcher, backend, timeoutS, apis.empty() ? all : apis, probe);
+    return probe.info;
 }
 
 int runSuite(const RunOptions& o, const Registry& registry) {
     const auto start = Clock::now();
-    std::vector<const Case*> cases = selectCases(o, registry);
+    std::vector<const Case*> cases = selectCases(o, registry, askedApis(o));
     createOutDir(o.settings.outDir);
     if (o.shard) cases = o.shard->pick(cases);
     nlohmann::json gate = describeGate(o, registry);
@@ -84,13 +120,22 @@ int runSuite(const RunOptions& o, const Registry& registry) {
                     stale.get<std::string>().c_str());
     if (o.settings.images != ImagePolicy::None) loadPngCodecForWorkers();
     InterruptGuard guard;
-    nlohmann::json info;
+    ApiProbe probe;
     Launcher launcher(o.backend, o.settings, registry, chooseSpawn(o.spawn), o.stats);
     const auto probeStart = Clock::now();
-    auto first = startProbe(launcher, o.backend, o.timeoutS, info);
+    auto first = startProbe(launcher, o.backend, o.timeoutS, askedApis(o), probe);
     if (o.stats) o.stats->probe_s = secondsSince(probeStart);
+    const std::vector<ClientApi> apis = apisOfRun(o, probe, cases);
+    std::erase_if(cases, [&](const Case* c) {
+        return std::find(apis.begin(), apis.end(), c->info.api) == apis.end();
+    });
+    if (cases.empty()) selectCases(o, registry, apis);  // throws: nothing left to run
     SuiteRun suite(o, std::move(cases), launcher);
-    const int rc = suite.run(std::move(first), environmentFrom(info), std::move(gate));
+    std::map<ClientApi, std::string> skipped;
+    for (ClientApi api : apis)
+        if (probe.unavailable.count(api)) skipped[api] = probe.unavailable.at(api);
+    const int rc = suite.run(std::move(first), environmentFrom(probe.info), std::move(gate),
+                             std::move(skipped));
     if (o.stats) o.stats->wall_s = secondsSince(start);
     return rc;
 }

@@ -30,6 +30,8 @@ struct RunOptions {
     backend::Options backend;
     CaseSettings settings;
     std::vector<std::string> filters;
+    // The APIs to run; empty: every API the backend can make a context of.
+    std::vector<ClientApi> apis;
     int jobs = 1;
     double timeoutS = 60;
     gate::GateSetup gate;
@@ -50,9 +52,11 @@ WorkerSpawn chooseSpawn(std::optional<WorkerSpawn> asked);
 // NoContextError.
 int runSuite(const RunOptions& options, const Registry& registry);
 
-// Describes a fresh context, created in a worker process so that a driver that crashes while
-// creating one is reported, not inherited. Throws NoContextError.
+// Describes a fresh context of each of `apis` (every API when empty), created in a worker process
+// so that a driver that crashes while creating one is reported, not inherited: the first API's
+// description, with "apis" listing each (ApiProbe::info). Throws NoContextError.
 nlohmann::json probeContext(const backend::Options& backend, double timeoutS,
+                            const std::vector<ClientApi>& apis = {},
                             std::optional<WorkerSpawn> spawn = std::nullopt);
 
 // argv for `glassay worker ...` re-executing this binary.

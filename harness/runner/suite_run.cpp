@@ -22,6 +22,7 @@ constexpr auto kResultsInterval = 1s;
 reports::CaseResult blankResult(const Case& c) {
     reports::CaseResult r;
     r.id = c.info.id;
+    r.api = std::string(toString(c.info.api));
     r.feature = c.feature();
     r.description = c.info.description;
     return r;
@@ -40,12 +41,12 @@ SuiteRun::SuiteRun(const RunOptions& o, std::vector<const Case*> cases, Launcher
       progress_(o.quiet ? nullptr : stdout, isatty(STDOUT_FILENO), cases_.size()) {}
 
 int SuiteRun::run(Launcher::Started firstWorker, reports::Environment environment,
-                  nlohmann::json gate) {
+                  nlohmann::json gate, std::map<ClientApi, std::string> unavailable) {
     run_.environment = std::move(environment);
     run_.gate = std::move(gate);
     run_.images = std::string(toString(opt_.settings.images));
     slots_[0].worker = std::move(firstWorker);
-    queueCases();
+    queueCases(unavailable);
     writeResults();
     while (finished_ < cases_.size() && !interrupted()) {
         dispatch();
@@ -64,11 +65,17 @@ int SuiteRun::run(Launcher::Started firstWorker, reports::Environment environmen
     return exitCode(wasInterrupted);
 }
 
-// Cases the skips list names are recorded at once; the others wait for a worker.
-void SuiteRun::queueCases() {
+// Cases the skips list names, and those of an API without a context, are recorded at once; the
+// others wait for a worker.
+void SuiteRun::queueCases(const std::map<ClientApi, std::string>& unavailable) {
     for (std::size_t i = 0; i < cases_.size(); ++i) {
         const auto* skip = opt_.gate.skips ? opt_.gate.skips->match(cases_[i]->info.id) : nullptr;
-        if (skip)
+        if (auto why = unavailable.find(cases_[i]->info.api); why != unavailable.end()) {
+            reports::CaseResult r = blankResult(*cases_[i]);
+            r.status = reports::Status::Skip;
+            r.message = std::string(toString(why->first)) + ": " + why->second;
+            record(i, std::move(r));
+        } else if (skip)
             record(i, gate::skippedByList(*skip, blankResult(*cases_[i])));
         else
             pending_.push_back({i, 1});

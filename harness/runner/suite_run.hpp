@@ -4,6 +4,7 @@
 // processes, and results.json rewritten as cases finish. Internal to the runner.
 #include <cstddef>
 #include <deque>
+#include <map>
 #include <optional>
 #include <vector>
 
@@ -21,7 +22,9 @@ class SuiteRun {
     SuiteRun(const RunOptions& o, std::vector<const Case*> cases, Launcher& launcher);
 
     // Runs every case, writes the reports and returns runSuite's exit code.
-    int run(Launcher::Started firstWorker, reports::Environment environment, nlohmann::json gate);
+    // The cases of `unavailable` APIs are skipped with the reason given.
+    int run(Launcher::Started firstWorker, reports::Environment environment, nlohmann::json gate,
+            std::map<ClientApi, std::string> unavailable = {});
 
   private:
     struct Work {
@@ -37,7 +40,7 @@ class SuiteRun {
         nlohmann::json harness;  // the worker's split of the running case's time
     };
 
-    void queueCases();
+    void queueCases(const std::map<ClientApi, std::string>& unavailable);
     void writeFinalReports(bool interrupted);
     int exitCode(bool interrupted) const;
 

@@ -71,13 +71,18 @@ int workerMain(const WorkerArgs& args, const Registry& registry) {
 
     ReferenceMemo memo(referenceMemoEnabledByEnvironment());
     for (std::string line; std::getline(std::cin, line);) {
-        if (line == "info") {
-            if (!backend) {
-                reply({{"error", openError}});
+        if (line == "info" || line.rfind("info ", 0) == 0) {
+            // "info" describes desktop GL; "info gles1" an OpenGL ES 1.1 context.
+            const auto api = line == "info" ? std::optional(ClientApi::Gl)
+                                            : clientApiFromString(line.substr(5));
+            if (!backend || !api) {
+                reply({{"error", backend ? "unknown API in: " + line : openError}});
                 continue;
             }
             try {
-                reply({{"info", describeContext(*backend)}});
+                reply({{"info", describeContext(*backend, *api)}});
+            } catch (const backend::ApiUnavailable& e) {
+                reply({{"error", e.what()}, {"by_design", true}});
             } catch (const std::exception& e) {
                 reply({{"error", e.what()}});
             }
@@ -98,6 +103,7 @@ int workerMain(const WorkerArgs& args, const Registry& registry) {
                 r = executeCase(*c, *backend, args.settings, attempt, &harness, &memo);
             } else {
                 r.id = c->info.id;
+                r.api = std::string(toString(c->info.api));
                 r.feature = c->feature();
                 r.description = c->info.description;
                 r.status = Status::Crash;
