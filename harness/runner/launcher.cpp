@@ -101,10 +101,11 @@ Launcher::Started startProbe(Launcher& launcher, const backend::Options& b, doub
         auto reply = awaitReply(*w, timeoutS, why);
         if (reply) launcher.noteReply(started, *reply);
         if (!reply) {
-            throw NoContextError(
-                fmt::format("no {} context could be created on backend {}: the process creating "
-                            "it {}; {}",
-                            toString(api), b.name, why, tailForMessage(w->outputTail())));
+            const std::string what =
+                api == ClientApi::Gl ? "no context" : fmt::format("no {} context", toString(api));
+            throw NoContextError(fmt::format(
+                "{} could be created on backend {}: the process creating it {}; {}", what, b.name,
+                why, tailForMessage(w->outputTail())));
         }
         if (reply->contains("error")) {
             const std::string err = (*reply)["error"].get<std::string>();
