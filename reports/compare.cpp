@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <map>
 #include <set>
 #include <type_traits>
 #include <unordered_map>
@@ -91,6 +92,51 @@ void appendListChanges(EnvironmentDiff& diff, const std::vector<std::string>& a,
                         std::back_inserter(diff.extensionsRemoved));
 }
 
+// The contexts of the APIs other than the primary one (whose fields are the environment's own):
+// "apis.gles1.gl_version" and the like where they differ, and their extensions as
+// "gles1: GL_OES_..." among the added and removed ones.
+void appendApiChanges(EnvironmentDiff& diff, std::vector<FieldChange>& entries, const json& a,
+                      const json& b, const std::string& primary) {
+    auto byApi = [](const json& list) {
+        std::map<std::string, json> out;
+        if (list.is_array())
+            for (const json& e : list)
+                if (e.is_object() && e.contains("api") && e["api"].is_string())
+                    out[e["api"].get<std::string>()] = e;
+        return out;
+    };
+    const auto before = byApi(a), after = byApi(b);
+    std::set<std::string> apis;
+    for (const auto* m : {&before, &after})
+        for (const auto& [api, e] : *m) apis.insert(api);
+    auto text = [](const std::map<std::string, json>& m, const std::string& api, const char* key) {
+        const auto it = m.find(api);
+        if (it == m.end() || !it->second.contains(key)) return std::string("absent");
+        const json& v = it->second.at(key);
+        return v.is_string() ? v.get<std::string>() : v.dump();
+    };
+    auto extensions = [](const std::map<std::string, json>& m, const std::string& api) {
+        std::vector<std::string> out;
+        const auto it = m.find(api);
+        if (it != m.end() && it->second.contains("extensions") && it->second["extensions"].is_array())
+            for (const json& e : it->second["extensions"])
+                if (e.is_string()) out.push_back(e.get<std::string>());
+        return out;
+    };
+    for (const std::string& api : apis) {
+        if (api == primary) continue;
+        for (const char* key : {"available", "reason", "gl_vendor", "gl_renderer", "gl_version"}) {
+            const std::string x = text(before, api, key), y = text(after, api, key);
+            if (x != y) entries.push_back({"apis." + api + "." + key, x, y});
+        }
+        EnvironmentDiff lists;
+        appendListChanges(lists, extensions(before, api), extensions(after, api));
+        for (const std::string& e : lists.extensionsAdded) diff.extensionsAdded.push_back(api + ": " + e);
+        for (const std::string& e : lists.extensionsRemoved)
+            diff.extensionsRemoved.push_back(api + ": " + e);
+    }
+}
+
 // The comparable fields: text fields first, then the entries of object fields (the limits);
 // the list (the extensions) as added and removed names.
 EnvironmentDiff compareEnvironments(const Environment& a, const Environment& b) {
@@ -102,12 +148,17 @@ EnvironmentDiff compareEnvironments(const Environment& a, const Environment& b) 
         if constexpr (std::is_same_v<Value, std::string>) {
             if (before != after) diff.fields.push_back({std::string(f.key), before, after});
         } else if constexpr (std::is_same_v<Value, json>) {
-            appendEntryChanges(entries, f.key, before, after);
+            if (f.key == "apis")
+                appendApiChanges(diff, entries, before, after, b.api);
+            else
+                appendEntryChanges(entries, f.key, before, after);
         } else if constexpr (std::is_same_v<Value, std::vector<std::string>>) {
             appendListChanges(diff, before, after);
         }
     });
     diff.fields.insert(diff.fields.end(), entries.begin(), entries.end());
+    std::sort(diff.extensionsAdded.begin(), diff.extensionsAdded.end());
+    std::sort(diff.extensionsRemoved.begin(), diff.extensionsRemoved.end());
     return diff;
 }
 

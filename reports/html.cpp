@@ -102,10 +102,26 @@ std::vector<std::string> matrixFeatures(const RunResults& r) {
     return features;
 }
 
-void appendMatrix(std::string& out, const RunResults& r, const std::vector<Status>& statuses) {
-    out +=
-        "<section class=\"panel\" id=\"matrix\">\n<h2>Conformance matrix</h2>\n"
-        "<table class=\"matrix\"><thead><tr><th>Feature</th>";
+// The APIs of the run's cases: desktop "gl" first, the others in the order they first appear.
+std::vector<std::string> matrixApis(const RunResults& r) {
+    std::vector<std::string> apis;
+    for (const CaseResult& c : r.cases)
+        if (std::find(apis.begin(), apis.end(), c.api) == apis.end()) apis.push_back(c.api);
+    std::stable_partition(apis.begin(), apis.end(), [](const std::string& a) { return a == "gl"; });
+    if (apis.empty()) apis.push_back("gl");
+    return apis;
+}
+
+// How the matrix heads an API's table: "gl" is desktop OpenGL, "gles1" OpenGL ES 1.1.
+std::string apiTitle(const std::string& api) {
+    if (api == "gl") return "gl: desktop OpenGL, compatibility profile";
+    if (api == "gles1") return "gles1: OpenGL ES 1.1";
+    return api;
+}
+
+void appendMatrixTable(std::string& out, const RunResults& r, const std::vector<Status>& statuses,
+                       const std::string& api) {
+    out += "<table class=\"matrix\"><thead><tr><th>Feature</th>";
     for (const Status s : statuses)
         fmt::format_to(std::back_inserter(out), "<th>{}</th>", toString(s));
     out += "<th>total</th></tr></thead>\n<tbody>\n";
@@ -113,7 +129,7 @@ void appendMatrix(std::string& out, const RunResults& r, const std::vector<Statu
         std::map<Status, int> counts;
         int total = 0;
         for (const CaseResult& c : r.cases) {
-            if (c.feature != feature) continue;
+            if (c.feature != feature || c.api != api) continue;
             ++counts[c.status];
             ++total;
         }
@@ -129,7 +145,20 @@ void appendMatrix(std::string& out, const RunResults& r, const std::vector<Statu
         fmt::format_to(std::back_inserter(out), "<td class=\"total{}\">{}</td></tr>\n",
                        total == 0 ? " zero" : "", total == 0 ? "not run" : std::to_string(total));
     }
-    out += "</tbody></table>\n</section>\n";
+    out += "</tbody></table>\n";
+}
+
+// One table per API (a desktop-only run has just the one, without a heading of its own).
+void appendMatrix(std::string& out, const RunResults& r, const std::vector<Status>& statuses) {
+    out += "<section class=\"panel\" id=\"matrix\">\n<h2>Conformance matrix</h2>\n";
+    const std::vector<std::string> apis = matrixApis(r);
+    for (const std::string& api : apis) {
+        if (apis.size() > 1 || api != "gl")
+            fmt::format_to(std::back_inserter(out), "<h3 class=\"sub\" id=\"matrix-{}\">{}</h3>\n",
+                           escapeHtml(api), escapeHtml(apiTitle(api)));
+        appendMatrixTable(out, r, statuses, api);
+    }
+    out += "</section>\n";
 }
 
 // A field of a shard's environment as text; "" when absent or not a string or number, since the
@@ -164,6 +193,41 @@ void appendShards(std::string& out, const nlohmann::json& shards) {
                        duration != s.end() && duration->is_number()
                            ? html::formatSeconds(duration->get<double>())
                            : "-");
+    }
+    out += "</tbody></table>\n";
+}
+
+// Each API's context: its version and renderer, or why the backend made none; and its extensions,
+// which differ between the APIs of one driver.
+void appendApis(std::string& out, const nlohmann::json& apis) {
+    if (!apis.is_array() || apis.size() < 2) return;
+    out +=
+        "<h3 class=\"sub\">Contexts per API</h3>\n<table class=\"apis\"><thead><tr><th>API</th>"
+        "<th>GL version</th><th>renderer</th><th>extensions</th></tr></thead><tbody>\n";
+    for (const nlohmann::json& a : apis) {
+        if (!a.is_object()) continue;
+        const std::string api = orDash(shardField(a, "api"));
+        if (!a.value("available", true)) {
+            fmt::format_to(std::back_inserter(out),
+                           "<tr><td>{}</td><td colspan=\"3\">no context: {}</td></tr>\n", api,
+                           orDash(shardField(a, "reason")));
+            continue;
+        }
+        std::string list;
+        const auto ext = a.find("extensions");
+        std::size_t count = 0;
+        if (ext != a.end() && ext->is_array()) {
+            for (const auto& e : *ext)
+                if (e.is_string()) {
+                    list += "<li><code>" + escapeHtml(e.get<std::string>()) + "</code></li>";
+                    ++count;
+                }
+        }
+        fmt::format_to(std::back_inserter(out),
+                       "<tr><td>{}</td><td>{}</td><td>{}</td><td><details><summary>{}</summary>"
+                       "<ul class=\"extensions\">{}</ul></details></td></tr>\n",
+                       api, orDash(shardField(a, "gl_version")), orDash(shardField(a, "gl_renderer")),
+                       count, list);
     }
     out += "</tbody></table>\n";
 }
@@ -203,6 +267,7 @@ void appendEnvironment(std::string& out, const Environment& e) {
     for (const std::string& ext : extensions)
         fmt::format_to(std::back_inserter(out), "<li><code>{}</code></li>", escapeHtml(ext));
     out += "</ul></details>\n";
+    appendApis(out, e.apis);
     appendShards(out, e.shards);
     out += "</section>\n";
 }

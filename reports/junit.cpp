@@ -56,7 +56,8 @@ std::string unexpectedPassMessage(const CaseResult& c) {
 
 void appendTestcase(std::string& out, const CaseResult& c) {
     fmt::format_to(std::back_inserter(out),
-                   "    <testcase classname=\"glassay.{}\" name=\"{}\" time=\"{}\"",
+                   "    <testcase classname=\"glassay.{}{}\" name=\"{}\" time=\"{}\"",
+                   c.api == "gl" ? "" : escapeXmlAttribute(c.api) + ".",
                    escapeXmlAttribute(c.feature), escapeXmlAttribute(c.id), seconds(c.duration_s));
     // An empty message would leave a dashboard with nothing to show; the status is the next best.
     const std::string message = c.message.empty() ? std::string(toString(c.status)) : c.message;

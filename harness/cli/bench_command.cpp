@@ -87,6 +87,8 @@ CLI::App* addBenchCommand(CLI::App& app, BenchOptions& o) {
     b->add_option("--device", o.device, "EGL device index (eglQueryDevicesEXT order)")
         ->check(CLI::NonNegativeNumber);
     b->add_option("--filter", o.filters, "Shell-style glob over the id (repeatable)");
+    b->add_option("--api", o.apis, "APIs to run (gl, gles1; default: every API the backend can create)")
+        ->delimiter(',');
     b->add_option("--jobs", o.jobs, "Worker processes in parallel")
         ->check(CLI::Range(1, 256))
         ->capture_default_str();
@@ -112,6 +114,13 @@ int benchCommand(const BenchOptions& o, const Registry& registry) {
     b.base.backend.name = o.backend;
     if (o.device >= 0) b.base.backend.device = o.device;
     b.base.filters = o.filters;
+    for (const std::string& name : o.apis) {
+        const auto api = clientApiFromString(name);
+        if (!api)
+            throw runner::UsageError("--api " + name + ": unknown API (known: " +
+                                     knownClientApis() + ")");
+        b.base.apis.push_back(*api);
+    }
     b.base.timeoutS = o.timeoutS;
     b.base.images = *imagePolicyFromString(o.images);
     b.base.spawn = runner::chooseSpawn(
@@ -120,7 +129,7 @@ int benchCommand(const BenchOptions& o, const Registry& registry) {
                                                           : runner::WorkerSpawn::Fork));
     int w = 0, h = 0;
     parseBenchSize(o.size, w, h);
-    if (registry.select(o.filters).empty())
+    if (registry.select(o.filters, b.base.apis).empty())
         throw runner::UsageError("no case matches the --filter given");
     std::error_code ec;
     std::filesystem::create_directories(b.out, ec);

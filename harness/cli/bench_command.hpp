@@ -15,6 +15,7 @@ struct BenchOptions {
     std::string backend = "osmesa";
     int device = -1;
     std::vector<std::string> filters;
+    std::vector<std::string> apis;  // --api names; empty: every API the backend can create
     int jobs = 2;
     std::string size = "256x256";
     std::string out = "glassay-bench";

@@ -34,6 +34,7 @@ Measured measure(const RunSpec& spec, const Registry& registry) {
     o.settings.height = spec.height;
     o.settings.images = spec.images;
     o.filters = spec.filters;
+    o.apis = spec.apis;
     o.jobs = spec.jobs;
     o.timeoutS = spec.timeoutS;
     o.gate.retries = 0;

@@ -17,6 +17,7 @@ struct RunSpec {
     std::string label;  // also the report directory's name under --out
     backend::Options backend;
     std::vector<std::string> filters;
+    std::vector<ClientApi> apis;  // empty: every API the backend can create
     int width = 256, height = 256;
     int jobs = 2;
     double timeoutS = 60;

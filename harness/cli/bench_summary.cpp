@@ -76,8 +76,10 @@ std::vector<std::pair<std::string, double>> nonGlParts(const Costs& c) {
     return parts;
 }
 
+// "cubemap.explicit" for cubemap.explicit.faces_16, "gles1.cubemap.explicit" on ES 1.1.
 std::string groupOf(const std::string& id) {
-    const auto dot = id.find('.');
+    const std::size_t prefix = id.size() - idWithoutApi(id).size();
+    const auto dot = id.find('.', prefix);
     const auto second = dot == std::string::npos ? dot : id.find('.', dot + 1);
     return id.substr(0, second);
 }
@@ -140,6 +142,7 @@ RunSummary summarize(const Measured& m) {
         const Costs c = costsOf(r, cost);
         add(s.total, c);
         add(s.families[r.feature], c);
+        add(s.apis[r.api], c);
         add(s.groups[groupOf(r.id)], c);
         if (cost) {
             s.runner.roundtrip += std::max(0.0, cost->roundtrip_s - r.duration_s);
@@ -234,6 +237,8 @@ nlohmann::json toJson(const RunSummary& s) {
     nlohmann::json fam = nlohmann::json::object(), groups = nlohmann::json::object();
     for (const auto& [f, c] : s.families) fam[f] = toJson(c);
     for (const auto& [g, c] : s.groups) groups[g] = toJson(c);
+    nlohmann::json apis = nlohmann::json::object();
+    for (const auto& [a, c] : s.apis) apis[a] = toJson(c);
     nlohmann::json slow = nlohmann::json::array(), nonGl = nlohmann::json::array();
     for (const CaseRow& r : s.slowest) slow.push_back(toJson(r));
     for (const CaseRow& r : s.most_non_gl) nonGl.push_back(toJson(r));
@@ -248,6 +253,7 @@ nlohmann::json toJson(const RunSummary& s) {
             {"cases_per_s", s.wall > 0 ? s.total.cases / s.wall : 0},
             {"total", toJson(s.total)},
             {"families", fam},
+            {"apis", apis},
             {"groups", groups},
             {"runner",
              {{"probe_s", rc.probe},

@@ -62,7 +62,8 @@ struct RunSummary {
     double wall = 0;
     Costs total;
     std::map<std::string, Costs> families;  // by feature
-    std::map<std::string, Costs> groups;    // by feature.group
+    std::map<std::string, Costs> apis;      // by API: "gl", "gles1"
+    std::map<std::string, Costs> groups;    // by [api.]feature.group
     RunnerCosts runner;
     double fixed_per_case = 0;     // process, context, FBO, bookkeeping, per case (core-seconds)
     double overhead_per_case = 0;  // (wall x jobs - sum of phases) / cases: idle cores included

@@ -122,6 +122,25 @@ std::string caseTable(const std::string& title, const std::vector<CaseRow>& rows
     return out;
 }
 
+// Where each API's time goes: its cases cost a fresh context of their own API each.
+std::string apiTable(const RunSummary& s) {
+    std::string out = fmt::format("{:<30}{:>6}{:>10}{:>9}{:>9}{:>9}{:>9}{:>9}{:>8}\n",
+                                  "per API (core-seconds)", "cases", "durations", "context",
+                                  "FBO", "render", "readback", "refer.", "share");
+    std::vector<std::string> order;
+    for (ClientApi a : kClientApis)
+        if (s.apis.count(std::string(toString(a)))) order.emplace_back(toString(a));
+    for (const auto& [a, c] : s.apis)
+        if (std::find(order.begin(), order.end(), a) == order.end()) order.push_back(a);
+    for (const std::string& a : order) {
+        const Costs& c = s.apis.at(a);
+        out += fmt::format("  {:<28}{:>6}{:>10.3f}{:>9.3f}{:>9.3f}{:>9.3f}{:>9.3f}{:>9.3f}{:>7.1f}%\n",
+                           a, c.cases, c.duration, c.context, c.fbo, c.render, c.readback,
+                           c.reference, pct(c.duration, s.total.duration));
+    }
+    return out;
+}
+
 std::string groupTable(const RunSummary& s) {
     std::vector<std::pair<std::string, const Costs*>> groups;
     for (const auto& [g, c] : s.groups) groups.push_back({g, &c});
@@ -151,7 +170,7 @@ std::string benchText(const RunSummary& s, const reports::Environment& e) {
     out += fmt::format("load average {:.2f} before, {:.2f} after\n\n", s.load_before, s.load_after);
     out += fmt::format("wall {:.2f} s, {:.1f} cases/s; case durations sum to {:.2f} s\n\n", s.wall,
                        s.wall > 0 ? s.total.cases / s.wall : 0, s.total.duration);
-    out += phaseTable(s) + "\n" + runnerTable(s) + "\n";
+    out += phaseTable(s) + "\n" + apiTable(s) + "\n" + runnerTable(s) + "\n";
     out += fmt::format(
         "fixed cost per case: {:.1f} ms (process, context, FBO, bookkeeping, core time)\n"
         "wall x jobs - case phases, per case: {:.1f} ms (idle cores included)\n",

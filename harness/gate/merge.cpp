@@ -26,15 +26,36 @@ Shard readShard(const fs::path& input) {
     return {file.parent_path(), reports::readResultsJson(file)};
 }
 
-// The fields that make two runs comparable: the same driver through the same glassay.
+// Each API's context in a run: its entry in `apis`, or the environment itself in a run written
+// before there were several APIs.
+std::map<std::string, nlohmann::json> contextsByApi(const reports::Environment& e) {
+    std::map<std::string, nlohmann::json> out;
+    for (const nlohmann::json& a : e.apis)
+        if (a.is_object() && a.value("available", true) && a.contains("api"))
+            out[a.value("api", "")] = a;
+    if (out.empty()) out[e.api] = {{"gl_renderer", e.gl_renderer}, {"gl_version", e.gl_version}};
+    return out;
+}
+
+// The fields that make two runs comparable: the same driver through the same glassay. Shards may
+// have run different APIs (`--api gl` on one machine, `--api gles1` on another): an API both ran
+// must have the same renderer and version in both.
 void checkSameEnvironment(const Shard& a, const Shard& b) {
     const reports::Environment &x = a.run.environment, &y = b.run.environment;
-    const std::pair<const char*, std::pair<std::string, std::string>> fields[] = {
+    std::vector<std::pair<std::string, std::pair<std::string, std::string>>> fields = {
         {"backend", {x.backend, y.backend}},
-        {"GL_RENDERER", {x.gl_renderer, y.gl_renderer}},
-        {"GL_VERSION", {x.gl_version, y.gl_version}},
         {"glassay version", {x.glassay_version, y.glassay_version}},
     };
+    const auto before = contextsByApi(x), after = contextsByApi(y);
+    for (const auto& [api, context] : before) {
+        const auto other = after.find(api);
+        if (other == after.end()) continue;
+        const std::string prefix = api == "gl" ? "" : api + " ";
+        for (const auto& [key, name] : {std::pair{"gl_renderer", "GL_RENDERER"},
+                                        std::pair{"gl_version", "GL_VERSION"}})
+            fields.push_back({prefix + name,
+                              {context.value(key, ""), other->second.value(key, "")}});
+    }
     for (const auto& [name, values] : fields) {
         if (values.first != values.second)
             throw InputError(
@@ -42,6 +63,32 @@ void checkSameEnvironment(const Shard& a, const Shard& b) {
                             "--allow-mixed if that is intended",
                             a.dir.string(), b.dir.string(), name, values.first, values.second));
     }
+}
+
+// The merged run's environment: that of the first shard that ran desktop GL (else the first
+// shard's), and every API any shard described, each once.
+reports::Environment mergedEnvironment(const std::vector<Shard>& shards) {
+    const Shard* primary = &shards.front();
+    for (const Shard& s : shards)
+        if (s.run.environment.api == "gl") {
+            primary = &s;
+            break;
+        }
+    reports::Environment e = primary->run.environment;
+    std::map<std::string, nlohmann::json> apis;
+    for (const nlohmann::json& a : primary->run.environment.apis) apis[a.value("api", "")] = a;
+    for (const Shard& s : shards)
+        for (const nlohmann::json& a : s.run.environment.apis) {
+            auto [it, inserted] = apis.insert({a.value("api", ""), a});
+            if (!inserted && !it->second.value("available", true) && a.value("available", true))
+                it->second = a;  // a shard that had a context says more than one that had none
+        }
+    e.apis = nlohmann::json::array();
+    for (const std::string& order : {"gl", "gles1"})
+        if (apis.count(order)) e.apis.push_back(apis.at(order));
+    for (const auto& [api, a] : apis)
+        if (api != "gl" && api != "gles1") e.apis.push_back(a);
+    return e;
 }
 
 void copyArtifacts(const Shard& s, const reports::CaseResult& c, const fs::path& out) {
@@ -76,7 +123,7 @@ int mergeRuns(const MergeOptions& o, const Registry& registry) {
     }
 
     reports::RunResults merged;
-    merged.environment = shards.front().run.environment;
+    merged.environment = mergedEnvironment(shards);
     merged.gate = shards.front().run.gate;
     merged.gate.erase("shard");
     merged.images = shards.front().run.images;
@@ -88,6 +135,7 @@ int mergeRuns(const MergeOptions& o, const Registry& registry) {
         merged.environment.started = std::min(merged.environment.started, e.started);
         merged.environment.duration_s = std::max(merged.environment.duration_s, e.duration_s);
         merged.environment.shards.back().erase("extensions");
+        merged.environment.shards.back().erase("apis");
         merged.environment.shards.back()["shard"] = s.run.gate.value("shard", "");
     }
     // Registry order, as one run would have written them; cases this build does not know last.

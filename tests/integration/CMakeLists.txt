@@ -9,6 +9,7 @@ add_dependencies(glassay_it_support glassay glassay_fault_injector)
 
 add_executable(glassay_integration_tests
   test_run.cpp
+  test_apis.cpp
   test_faults.cpp
   test_exit_codes.cpp
   test_gate.cpp)

@@ -1,6 +1,7 @@
 # Unit tests of the report writers: schema, escaping, atomic writes, JUnit, HTML and images; and
 # of compare.
 add_executable(glassay_reports_tests
+  test_apis.cpp
   test_atomic_file.cpp
   test_base64.cpp
   test_compare.cpp

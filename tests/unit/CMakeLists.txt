@@ -1,5 +1,6 @@
 add_executable(glassay_unit_tests
   test_registry.cpp
+  test_client_api.cpp
   test_requirements.cpp
   test_rules.cpp
   test_compare.cpp
