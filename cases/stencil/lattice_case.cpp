@@ -184,8 +184,9 @@ void saveFirstRound(CaseContext& ctx, const rs::Lattice& lattice, const core::Im
 void runRound(CaseContext& ctx, const LatticeCase& c, const rs::Lattice& lattice,
               const Round& round, LatticeTally& tally) {
     renderRound(ctx, c, lattice, round);
-    const core::Image8 stencil = ctx.readStencil();
+    // Colour first: on ES 1.1 reading the stencil draws over the colour buffer.
     const core::Image8 color = ctx.readColor();
+    const core::Image8 stencil = ctx.readStencil();
     rs::LatticeExpectation clamped, lowBits;
     {
         auto t = ctx.phase(Phase::Reference);

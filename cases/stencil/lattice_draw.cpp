@@ -1,5 +1,10 @@
 #include "cases/stencil/lattice_draw.hpp"
 
+#include <algorithm>
+#include <vector>
+
+#include "cases/common/portable.hpp"
+
 namespace glassay::cases::stencil {
 
 namespace rs = reference::stencil;
@@ -16,7 +21,105 @@ GLenum glOp(rs::Op o) {
     return kOps[static_cast<int>(o)];
 }
 
+namespace {
+
+// Two triangles per window-space rectangle [x0, x1) x [y0, y1), in clip coordinates under
+// identity matrices, at clip z `z`.
+struct Rects {
+    int width, height;
+    float z;
+    std::vector<GLfloat> xyz;
+    void add(int x0, int y0, int x1, int y1) {
+        auto cx = [this](int x) { return 2.0f * static_cast<float>(x) / width - 1.0f; };
+        auto cy = [this](int y) { return 2.0f * static_cast<float>(y) / height - 1.0f; };
+        const GLfloat l = cx(x0), r = cx(std::min(x1, width)), b = cy(y0),
+                      t = cy(std::min(y1, height));
+        for (GLfloat v : {l, b, z, r, b, z, l, t, z, l, t, z, r, b, z, r, t, z}) xyz.push_back(v);
+    }
+    void draw(const gl::Api& gl) const {
+        gl.EnableClientState(GL_VERTEX_ARRAY);
+        gl.VertexPointer(3, GL_FLOAT, 0, xyz.data());
+        gl.DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(xyz.size() / 3));
+        gl.DisableClientState(GL_VERTEX_ARRAY);
+    }
+};
+
+// The pixels whose start value has bit `bit` set: bits 0-3 come from x % 16, bits 4-7 from
+// y % 16 (Lattice::start), so each bit is a set of stripes 2^(bit % 4) pixels wide.
+Rects bitStripes(const rs::Lattice& l, int bit) {
+    Rects r{l.width, l.height, 0.0f, {}};
+    const int run = 1 << (bit % 4), extent = bit < 4 ? l.width : l.height;
+    for (int at = run; at < extent; at += 2 * run)
+        bit < 4 ? r.add(at, 0, at + run, l.height) : r.add(0, at, l.width, at + run);
+    return r;
+}
+
+// OpenGL ES 1.1 has no DrawPixels (es_full_spec_1.1 3.6 keeps only PixelStorei): the start
+// values are written by writeStartValues; the depths by clearing to 1 and drawing the
+// depth-failing halves at window depth 0 (clip z -1) with DepthFunc(ALWAYS).
+void prepareLatticeEs(const gl::Api& gl, const rs::Lattice& l) {
+    gl.Disable(GL_SCISSOR_TEST);
+    gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    gl.DepthMask(GL_TRUE);
+    gl.ClearColor(0, 0, 0, 0);
+    clearDepth(gl, 1.0f);
+    gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    writeStartValues(gl, l);
+    gl.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    gl.Disable(GL_STENCIL_TEST);
+    gl.Enable(GL_DEPTH_TEST);
+    gl.DepthFunc(GL_ALWAYS);
+    gl.DepthMask(GL_TRUE);
+    Rects failing{l.width, l.height, -1.0f, {}};
+    for (int x = 0; x < l.width; x += rs::kTileWidth) failing.add(x, 0, x + 16, l.height);
+    failing.draw(gl);
+    gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    gl.DepthFunc(GL_LESS);
+    gl.DepthMask(GL_FALSE);
+    gl.Enable(GL_STENCIL_TEST);
+}
+
+}  // namespace
+
+void writeStartValues(const gl::Api& gl, const rs::Lattice& l) {
+    gl.Disable(GL_SCISSOR_TEST);
+    gl.StencilMask(0xFF);
+    gl.ClearStencil(0);
+    gl.Clear(GL_STENCIL_BUFFER_BIT);
+    gl.MatrixMode(GL_PROJECTION);
+    gl.LoadIdentity();
+    gl.MatrixMode(GL_MODELVIEW);
+    gl.LoadIdentity();
+    gl.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    gl.Disable(GL_CULL_FACE);
+    gl.Disable(GL_BLEND);
+    // With the depth test off the stencil is updated as if it passed (4.1.6).
+    gl.Disable(GL_DEPTH_TEST);
+    gl.Enable(GL_STENCIL_TEST);
+    gl.StencilFunc(GL_ALWAYS, 0xFF, 0xFF);
+    gl.StencilOp(GL_REPLACE, GL_REPLACE, GL_REPLACE);
+    for (int bit = 0; bit < 8; ++bit) {
+        gl.StencilMask(1u << bit);
+        bitStripes(l, bit).draw(gl);
+    }
+    gl.StencilMask(0xFF);
+    gl.StencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+    gl.StencilFunc(GL_ALWAYS, 0, 0xFF);
+    gl.Disable(GL_STENCIL_TEST);
+    gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+}
+
+void drawWindowRect(const gl::Api& gl, int width, int height, const core::Rect& r) {
+    Rects rects{width, height, 0.0f, {}};
+    rects.add(r.x, r.y, r.x + r.width, r.y + r.height);
+    rects.draw(gl);
+}
+
 void prepareLattice(const gl::Api& gl, const rs::Lattice& l) {
+    if (gl.es()) {
+        prepareLatticeEs(gl, l);
+        return;
+    }
     const core::Image8 start = l.startImage();
     const std::vector<float> depth = l.depthImage();
     // DrawPixels(DEPTH_COMPONENT) fragments meet the stencil test like any other: keep it off.
@@ -56,6 +159,17 @@ void drawTile(const gl::Api& gl, const core::Rect& tile, bool clockwise) {
     gl.Scissor(tile.x, tile.y, tile.width, tile.height);
     gl.Color4ub(255, 255, 255, 255);
     // One triangle, no shared edges: every pixel of the tile gets exactly one fragment.
+    if (gl.es()) {
+        // A vertex array: ES 1.1 has no Begin/End (es_full_spec_1.1 2.6, 2.8).
+        static constexpr GLfloat kCcw[] = {-1, -1, 0, 3, -1, 0, -1, 3, 0};
+        static constexpr GLfloat kCw[] = {-1, -1, 0, -1, 3, 0, 3, -1, 0};
+        gl.EnableClientState(GL_VERTEX_ARRAY);
+        gl.VertexPointer(3, GL_FLOAT, 0, clockwise ? kCw : kCcw);
+        gl.DrawArrays(GL_TRIANGLES, 0, 3);
+        gl.DisableClientState(GL_VERTEX_ARRAY);
+        gl.Disable(GL_SCISSOR_TEST);
+        return;
+    }
     gl.Begin(GL_TRIANGLES);
     gl.Vertex3f(-1, -1, 0);
     if (clockwise) {

@@ -2,6 +2,7 @@
 // saturating ops (glspec21 4.1.5) and the wrapping ones (EXT_stencil_wrap) part ways.
 #include <fmt/format.h>
 
+#include "cases/stencil/citations.hpp"
 #include "cases/stencil/requirements.hpp"
 #include "cases/stencil/shadow_case.hpp"
 #include "harness/registry.hpp"
@@ -22,6 +23,7 @@ struct LayersCase {
     Technique technique;
     const char* source;
     Requirements (*needs)();
+    EsNeeds esNeeds;  // on OpenGL ES 1.1
 
     std::string id() const { return fmt::format("stencil.layers.{}_{}", counts, layers); }
     std::string description() const {
@@ -29,9 +31,12 @@ struct LayersCase {
                            effect);
     }
     Requirements requirements() const { return needs(); }
-    ShadowCase shadow() const {
+    std::vector<ClientApi> apis() const { return apisWith(esNeeds); }
+    Requirements requirements(ClientApi api) const { return needsOn(api, needs, esNeeds); }
+    // `source` is held for the message; on ES 1.1 its sections are the ES ones (citations.hpp).
+    ShadowCase shadow(const std::string& source) const {
         return {.technique = technique,
-                .source = source,
+                .source = source.c_str(),
                 .passes = CulledPasses{frontOps, false, backOps},
                 .layers = layers};
     }
@@ -39,16 +44,18 @@ struct LayersCase {
 
 constexpr LayersCase kLayersCases[] = {
     {"saturate", 300, kIncrOnDepthPass, kDecrOnDepthPass, "INCR then DECR", "at 255 and 0",
-     Technique::ZPassSaturating, "glspec21 4.1.5 (INCR clamps at 2^s - 1, DECR at 0)", none},
+     Technique::ZPassSaturating, "glspec21 4.1.5 (INCR clamps at 2^s - 1, DECR at 0)", none, none},
     {"wrap", 300, kIncrWrapOnDepthPass, kDecrWrapOnDepthPass, "INCR_WRAP then DECR_WRAP",
-     "modulo 256", Technique::ZPassWrapping, "EXT_stencil_wrap (modulo 2^s)", wrapOps},
+     "modulo 256", Technique::ZPassWrapping, "EXT_stencil_wrap (modulo 2^s)", wrapOps, esWrapOps},
 };
 
 }  // namespace
 
 void addLayers(Registry& r) {
-    addRows(r, kLayersCases,
-            [](CaseContext& ctx, const LayersCase& c) { return runShadowCase(ctx, c.shadow()); });
+    addRows(r, kLayersCases, [](CaseContext& ctx, const LayersCase& c) {
+        const std::string source = citedOn(ctx.api(), c.source);
+        return runShadowCase(ctx, c.shadow(source));
+    });
 }
 
 }  // namespace glassay::cases::stencil

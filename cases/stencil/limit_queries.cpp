@@ -4,7 +4,12 @@
 // Registered as stencil.limits.* from limits.cpp.
 #include "cases/stencil/limit_queries.hpp"
 
+#include <string>
+
+#include <fmt/format.h>
+
 #include "cases/common/rules.hpp"
+#include "cases/stencil/citations.hpp"
 #include "cases/stencil/state_queries.hpp"
 
 namespace glassay::cases::stencil {
@@ -17,7 +22,7 @@ constexpr GLenum kNotAnEnum = 0x1234;
 // The s low bits of a mask that the spec initialises to all ones; how wider bits convert to a
 // GLint is not fixed, so only those are checked.
 void expectAllOnes(Rules& rules, const gl::Api& gl, GLenum mask, const char* what,
-                   const char* source) {
+                   std::string_view source) {
     rules.expectTrue((integer(gl, mask) & 0xFF) == 0xFF, what, source);
 }
 
@@ -40,8 +45,10 @@ void expectFresh(Rules& rules, const gl::Api& gl, const FreshFace& f, const char
 }  // namespace
 
 void invalidEnums(const gl::Api& gl, Rules& rules) {
-    GLASSAY_EXPECT_NO_ERROR(rules, gl.StencilFunc(GL_LEQUAL, 7, 0x3C), "glspec21 4.1.5");
-    GLASSAY_EXPECT_NO_ERROR(rules, gl.StencilOp(GL_INCR, GL_DECR, GL_INVERT), "glspec21 4.1.5");
+    const std::string kErrors = citedOn(gl.client, stencil::kErrors),
+                      kStencil = citedOn(gl.client, "glspec21 4.1.5");
+    GLASSAY_EXPECT_NO_ERROR(rules, gl.StencilFunc(GL_LEQUAL, 7, 0x3C), kStencil);
+    GLASSAY_EXPECT_NO_ERROR(rules, gl.StencilOp(GL_INCR, GL_DECR, GL_INVERT), kStencil);
     GLASSAY_EXPECT_ERROR(rules, GL_INVALID_ENUM, gl.StencilFunc(GL_INVERT, 0, 0xFF), kErrors);
     GLASSAY_EXPECT_ERROR(rules, GL_INVALID_ENUM, gl.StencilFunc(GL_ALWAYS + 1, 0, 0xFF), kErrors);
     // A bad sfail, dpfail and dppass.
@@ -104,10 +111,47 @@ void invalidEnumsAti(const gl::Api& gl, Rules& rules) {
     expectState(rules, gl, kKept, "after the rejected calls", kSource);
 }
 
+namespace {
+
+// What GetIntegerv(STENCIL_REF) returns after references outside [0, 255]. glspec21 onwards
+// clamps it (GL 3.0 and later say so of the query); es_full_spec_1.1 4.1.5 clamps the reference
+// the test uses but keeps "the most recent values passed to StencilFunc" as the state, so on
+// ES 1.1 the value passed is allowed too.
+void refQueries(const gl::Api& gl, Rules& rules) {
+    if (!gl.es()) {
+        constexpr const char* kClamp =
+            "glspec21 4.1.5 (ref is clamped to [0, 2^s - 1]; GL 3.0 and later: queries of ref "
+            "clamp)";
+        gl.StencilFunc(GL_LESS, 300, 0xFF);
+        rules.expectInt("GetIntegerv(STENCIL_REF) after StencilFunc(LESS, 300, 0xff)",
+                        integer(gl, GL_STENCIL_REF), 255, kClamp);
+        gl.StencilFunc(GL_LESS, -5, 0xFF);
+        rules.expectInt("GetIntegerv(STENCIL_REF) after StencilFunc(LESS, -5, 0xff)",
+                        integer(gl, GL_STENCIL_REF), 0, kClamp);
+        return;
+    }
+    constexpr const char* kEs =
+        "es_full_spec_1.1 4.1.5 (ref is clamped to [0, 2^s - 1]; the state is the most recent "
+        "values passed to StencilFunc) and table 6.16";
+    for (GLint ref : {300, -5}) {
+        gl.StencilFunc(GL_LESS, ref, 0xFF);
+        const GLint got = integer(gl, GL_STENCIL_REF);
+        rules.expectTrue(got == ref || got == (ref < 0 ? 0 : 255),
+                         fmt::format("GetIntegerv(STENCIL_REF) after StencilFunc(LESS, {}, 0xff) "
+                                     "is {}, neither the value passed nor it clamped",
+                                     ref, got),
+                         kEs);
+    }
+}
+
+}  // namespace
+
 void stateQueries(const gl::Api& gl, Rules& rules) {
-    constexpr const char* kSource = "glspec21 4.1.5, table 6.20 (initial state)";
-    constexpr const char* kClamp =
-        "glspec21 4.1.5 (ref is clamped to [0, 2^s - 1]; GL 3.0 and later: queries of ref clamp)";
+    const std::string kSource = gl.es() ? "es_full_spec_1.1 4.1.5, table 6.16 (initial state)"
+                                        : "glspec21 4.1.5, table 6.20 (initial state)";
+    const std::string kStencil = citedOn(gl.client, "glspec21 4.1.5"),
+                      kTable620 = citedOn(gl.client, "glspec21 table 6.20"),
+                      kTable621 = citedOn(gl.client, "glspec21 table 6.21");
     rules.expectTrue(gl.IsEnabled(GL_STENCIL_TEST) == GL_FALSE, "STENCIL_TEST enabled initially",
                      kSource);
     constexpr ExpectedState kInitial[] = {{"STENCIL_FUNC", GL_STENCIL_FUNC, GL_ALWAYS},
@@ -116,26 +160,21 @@ void stateQueries(const gl::Api& gl, Rules& rules) {
     expectAllOnes(rules, gl, GL_STENCIL_VALUE_MASK, "STENCIL_VALUE_MASK is all ones initially",
                   kSource);
     expectAllOnes(rules, gl, GL_STENCIL_WRITEMASK, "STENCIL_WRITEMASK is all ones initially",
-                  "glspec21 table 6.21");
+                  kTable621);
     stencil::expectOps(rules, gl, "initially", GL_KEEP, GL_KEEP, GL_KEEP, kSource);
-    GLASSAY_EXPECT_NO_ERROR(rules, gl.StencilFunc(GL_GREATER, 0x5A, 0x3C), "glspec21 4.1.5");
+    GLASSAY_EXPECT_NO_ERROR(rules, gl.StencilFunc(GL_GREATER, 0x5A, 0x3C), kStencil);
     // Not ZERO: its value 0 would print as GL_NO_ERROR in a message.
-    GLASSAY_EXPECT_NO_ERROR(rules, gl.StencilOp(GL_INVERT, GL_REPLACE, GL_DECR), "glspec21 4.1.5");
-    GLASSAY_EXPECT_NO_ERROR(rules, gl.StencilMask(0xA5), "glspec21 4.1.5");
+    GLASSAY_EXPECT_NO_ERROR(rules, gl.StencilOp(GL_INVERT, GL_REPLACE, GL_DECR), kStencil);
+    GLASSAY_EXPECT_NO_ERROR(rules, gl.StencilMask(0xA5), kStencil);
     constexpr ExpectedState kSet[] = {
         {"STENCIL_FUNC", GL_STENCIL_FUNC, GL_GREATER},
         expectedInt("STENCIL_REF", GL_STENCIL_REF, 0x5A),
         expectedInt("STENCIL_VALUE_MASK", GL_STENCIL_VALUE_MASK, 0x3C)};
-    expectState(rules, gl, kSet, "", "glspec21 table 6.20");
-    stencil::expectOps(rules, gl, "", GL_INVERT, GL_REPLACE, GL_DECR, "glspec21 table 6.20");
+    expectState(rules, gl, kSet, "", kTable620);
+    stencil::expectOps(rules, gl, "", GL_INVERT, GL_REPLACE, GL_DECR, kTable620);
     rules.expectInt("GetIntegerv(STENCIL_WRITEMASK)", integer(gl, GL_STENCIL_WRITEMASK), 0xA5,
-                    "glspec21 table 6.21");
-    gl.StencilFunc(GL_LESS, 300, 0xFF);
-    rules.expectInt("GetIntegerv(STENCIL_REF) after StencilFunc(LESS, 300, 0xff)",
-                    integer(gl, GL_STENCIL_REF), 255, kClamp);
-    gl.StencilFunc(GL_LESS, -5, 0xFF);
-    rules.expectInt("GetIntegerv(STENCIL_REF) after StencilFunc(LESS, -5, 0xff)",
-                    integer(gl, GL_STENCIL_REF), 0, kClamp);
+                    kTable621);
+    refQueries(gl, rules);
 }
 
 // The back face's ref and masks as set apart from the front's; then StencilFunc and StencilMask,

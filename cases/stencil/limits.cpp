@@ -5,6 +5,7 @@
 
 #include "analysis/compare.hpp"
 #include "cases/common/rules.hpp"
+#include "cases/stencil/citations.hpp"
 #include "cases/stencil/limit_queries.hpp"
 #include "cases/stencil/requirements.hpp"
 #include "cases/stencil/state_queries.hpp"
@@ -16,7 +17,25 @@ namespace glassay::cases::stencil {
 
 namespace {
 
+// ES 1.1 has no FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE (OES_framebuffer_object's attachment
+// queries are type and name only): STENCIL_BITS and DEPTH_BITS give the bound framebuffer's
+// depths (es_full_spec_1.1 table 6.23).
+Verdict fboStencilBitsEs(CaseContext& ctx) {
+    const auto& gl = ctx.gl;
+    Rules rules(gl);
+    const GLint stencil = integer(gl, GL_STENCIL_BITS), depth = integer(gl, GL_DEPTH_BITS);
+    rules.expectInt("GetIntegerv(STENCIL_BITS) with the FBO bound", stencil,
+                    reference::kHarnessStencilBits, "es_full_spec_1.1 table 6.23");
+    rules.expectInt("GetIntegerv(DEPTH_BITS) with the FBO bound", depth,
+                    reference::kHarnessDepthBits, "es_full_spec_1.1 table 6.23");
+    Verdict v = rules.verdict("the harness FBO has 8 stencil and 24 depth bits");
+    v.metrics["stencil_bits"] = stencil;
+    v.metrics["depth_bits"] = depth;
+    return v;
+}
+
 Verdict fboStencilBits(CaseContext& ctx) {
+    if (ctx.es()) return fboStencilBitsEs(ctx);
     const auto& gl = ctx.gl;
     Rules rules(gl);
     GLint stencil = -1, depth = -1;
@@ -97,7 +116,7 @@ Verdict clearReadback(CaseContext& ctx) {
 }
 
 void acceptsWrapOps(const gl::Api& gl, Rules& rules) {
-    constexpr const char* kSource = "EXT_stencil_wrap; glspec21 4.1.5";
+    const std::string kSource = citedOn(gl.client, "EXT_stencil_wrap; glspec21 4.1.5");
     GLASSAY_EXPECT_NO_ERROR(rules, gl.StencilOp(GL_INCR_WRAP, GL_DECR_WRAP, GL_INCR_WRAP), kSource);
     expectOps(rules, gl, "", GL_INCR_WRAP, GL_DECR_WRAP, GL_INCR_WRAP, kSource);
 }
@@ -165,10 +184,16 @@ struct LimitCase {
     Verdict (*check)(CaseContext&) = nullptr;
     void (*rules)(const gl::Api&, Rules&) = nullptr;
     const char* passMessage = nullptr;
+    // On OpenGL ES 1.1 (nullptr: desktop only): the separate and two-sided rows have no ES
+    // counterpart (es_full_spec_1.1 4.1.5 is one-sided), and clear_readback reads with
+    // ReadPixels(STENCIL_INDEX), which ES lacks (4.3.1): stencil.readback covers it there.
+    EsNeeds esNeeds = nullptr;
 
     std::string id() const { return std::string("stencil.limits.") + name; }
     std::string description() const { return text; }
     Requirements requirements() const { return needs(); }
+    std::vector<ClientApi> apis() const { return apisWith(esNeeds); }
+    Requirements requirements(ClientApi api) const { return needsOn(api, needs, esNeeds); }
 };
 
 Verdict runLimitCase(CaseContext& ctx, const LimitCase& c) {
@@ -182,12 +207,12 @@ Verdict runLimitCase(CaseContext& ctx, const LimitCase& c) {
 constexpr LimitCase kStateAndBuffers[] = {
     {"fbo_stencil_bits",
      "The harness FBO's DEPTH24_STENCIL8 attachment has 8 stencil and 24 depth bits",
-     framebufferQueries, fboStencilBits},
+     framebufferQueries, fboStencilBits, nullptr, nullptr, none},
     {"clear_readback",
      "Scissored, masked stencil clears read back exactly through ReadPixels(STENCIL_INDEX)", none,
      clearReadback},
     {"wrap_ops", "StencilOp accepts INCR_WRAP and DECR_WRAP", wrapOps, nullptr, acceptsWrapOps,
-     "StencilOp accepts INCR_WRAP and DECR_WRAP and reads them back"},
+     "StencilOp accepts INCR_WRAP and DECR_WRAP and reads them back", esWrapOps},
     {"two_side_state",
      "EXT_stencil_two_side keeps separate front and back state under ActiveStencilFaceEXT",
      twoSideExt, nullptr, twoSideState,
@@ -206,7 +231,8 @@ constexpr LimitCase kStateAndBuffers[] = {
 constexpr LimitCase kErrorsAndQueries[] = {
     {"invalid_enums",
      "StencilFunc and StencilOp give INVALID_ENUM for bad enums and keep their state", none,
-     nullptr, invalidEnums, "StencilFunc and StencilOp reject bad enums and keep their state"},
+     nullptr, invalidEnums, "StencilFunc and StencilOp reject bad enums and keep their state",
+     none},
     {"invalid_enums_gl20",
      "StencilOpSeparate, StencilFuncSeparate and StencilMaskSeparate reject bad enums",
      separateStencil, nullptr, invalidEnumsGl20,
@@ -220,7 +246,8 @@ constexpr LimitCase kErrorsAndQueries[] = {
      nullptr, invalidEnumsAti, "StencilOpSeparateATI and StencilFuncSeparateATI reject bad enums"},
     {"state_queries", "Stencil state queries: initial values, what was set, ref clamped", none,
      nullptr, stateQueries,
-     "stencil state queries return the initial values, what was set, and the clamped reference"},
+     "stencil state queries return the initial values, what was set, and the clamped reference",
+     none},
     {"back_state_queries", "Back-face ref, value mask and write mask queries (GL 2.0)",
      separateStencil, nullptr, backStateQueries,
      "back stencil ref, value mask and write mask queries return what was set, apart from the "

@@ -2,6 +2,9 @@
 // What the stencil cases need from the GL, written once for the whole family. The order of the
 // alternatives and of the extensions within each is what a skip message names, so it is part of
 // the report: a function here is changed only together with the reports that quote it.
+#include <vector>
+
+#include "harness/gl/client_api.hpp"
 #include "harness/requirements.hpp"
 
 namespace glassay::cases::stencil {
@@ -64,6 +67,27 @@ inline Requirements twoSideExtWithWrap() {
 }
 inline Requirements atiSeparateWithWrap() {
     return allOf(atiSeparate(), wrapOps());
+}
+
+// OpenGL ES 1.1 has one-sided stencil only (es_full_spec_1.1 4.1.5: StencilFunc, StencilOp,
+// StencilMask; no separate or two-sided state, no DEPTH_CLAMP); the wrapping ops come from
+// OES_stencil_wrap (extension pack, chapter 6). A row names what it needs there, or nothing
+// (EsNeeds nullptr) when ES cannot express it.
+using EsNeeds = Requirements (*)();
+
+inline Requirements esWrapOps() {
+    return extension("GL_OES_stencil_wrap");
+}
+
+// The APIs a row runs on: desktop always, ES 1.1 where it can express the row.
+inline std::vector<ClientApi> apisWith(EsNeeds es) {
+    if (es) return {ClientApi::Gl, ClientApi::Gles1};
+    return {ClientApi::Gl};
+}
+
+// What a row needs on `api`: `desktop` on desktop GL, `es` on ES 1.1.
+inline Requirements needsOn(ClientApi api, Requirements (*desktop)(), EsNeeds es) {
+    return api == ClientApi::Gl ? desktop() : es();
 }
 
 }  // namespace glassay::cases::stencil

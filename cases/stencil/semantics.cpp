@@ -256,22 +256,40 @@ struct SemanticsCase {
     const char* text;
     Requirements (*needs)();
     LatticeCase (*draws)();
+    // On OpenGL ES 1.1: what the row needs and the sections its draws rest on there; nullptr for
+    // the face rows, whose separate and two-sided state ES 1.1 lacks (es_full_spec_1.1 4.1.5).
+    EsNeeds esNeeds = nullptr;
+    const char* esSource = nullptr;
 
     std::string id() const { return std::string("stencil.semantics.") + name; }
     std::string description() const { return text; }
     Requirements requirements() const { return needs(); }
+    std::vector<ClientApi> apis() const { return apisWith(esNeeds); }
+    Requirements requirements(ClientApi api) const { return needsOn(api, needs, esNeeds); }
+    LatticeCase latticeOn(ClientApi api) const {
+        LatticeCase c = draws();
+        if (api == ClientApi::Gles1) c.source = esSource;
+        return c;
+    }
 };
 
 constexpr SemanticsCase kSemanticsCases[] = {
     {"ops", "Each stencil op on each of sfail, dpfail and dppass, over all 256 start values",
-     wrapOps, opsCase},
+     wrapOps, opsCase, esWrapOps,
+     "es_full_spec_1.1 4.1.5 (sfail, dpfail and dppass ops; INCR and DECR saturate), 4.1.6, "
+     "OES_stencil_wrap (INCR_WRAP, DECR_WRAP wrap modulo 2^s)"},
     {"write_masks",
      "Each op on dpfail and dppass under write masks 0x5A, 0x81 (bits above s set) and 0", wrapOps,
-     writeMaskCase},
+     writeMaskCase, esWrapOps,
+     "es_full_spec_1.1 4.2.2 (StencilMask: only the bits set in the mask are written), 4.1.5"},
     {"funcs", "Each compare function with value masks and references in and out of range", none,
-     funcsCase},
+     funcsCase, none,
+     "es_full_spec_1.1 4.1.5 (the s low bits of mask AND both ref and the stored value; ref "
+     "clamped to [0, 2^s - 1]; LESS passes when ref < stored)"},
     {"replace_ref", "REPLACE writes the reference, clamped, unmasked by the value mask", none,
-     replaceRefCase},
+     replaceRefCase, none,
+     "es_full_spec_1.1 4.1.5 (REPLACE writes the reference value, clamped to [0, 2^s - 1]; the "
+     "value mask does not apply to it)"},
     {"faces_gl20",
      "StencilFunc/Op/MaskSeparate keep front and back state apart; facing follows FrontFace",
      separateStencil, facesGl20Case},
@@ -286,7 +304,7 @@ constexpr SemanticsCase kSemanticsCases[] = {
 
 void addSemantics(Registry& r) {
     addRows(r, kSemanticsCases, [](CaseContext& ctx, const SemanticsCase& c) {
-        return runLatticeCase(ctx, c.draws());
+        return runLatticeCase(ctx, c.latticeOn(ctx.api()));
     });
 }
 

@@ -40,6 +40,24 @@ void stencilInvertMask(const gl::Api& gl, const ClipTriangles& volumes) {
     endVolumes(gl);
 }
 
+// One triangle over the viewport: immediate mode on desktop, a vertex array on ES 1.1, which has
+// no Begin/End (es_full_spec_1.1 2.6).
+void fullScreenTriangle(const gl::Api& gl) {
+    if (!gl.es()) {
+        gl.Begin(GL_TRIANGLES);
+        gl.Vertex2f(-1, -1);
+        gl.Vertex2f(3, -1);
+        gl.Vertex2f(-1, 3);
+        gl.End();
+        return;
+    }
+    static constexpr GLfloat kTriangle[] = {-1, -1, 3, -1, -1, 3};
+    gl.EnableClientState(GL_VERTEX_ARRAY);
+    gl.VertexPointer(2, GL_FLOAT, 0, kTriangle);
+    gl.DrawArrays(GL_TRIANGLES, 0, 3);
+    gl.DisableClientState(GL_VERTEX_ARRAY);
+}
+
 void shade(const gl::Api& gl, Method m, const ClipTriangles& volumes, std::uint8_t alpha) {
     gl.Enable(GL_STENCIL_TEST);
     gl.StencilFunc(GL_NOTEQUAL, 0, 0xFF);
@@ -53,11 +71,7 @@ void shade(const gl::Api& gl, Method m, const ClipTriangles& volumes, std::uint8
         gl.LoadIdentity();
         gl.MatrixMode(GL_MODELVIEW);
         gl.LoadIdentity();
-        gl.Begin(GL_TRIANGLES);
-        gl.Vertex2f(-1, -1);
-        gl.Vertex2f(3, -1);
-        gl.Vertex2f(-1, 3);
-        gl.End();
+        fullScreenTriangle(gl);
         gl.Enable(GL_DEPTH_TEST);
     } else {
         // The first volume fragment in front of the scene blends and clears the stencil, so
@@ -175,9 +189,11 @@ Verdict runShade(CaseContext& ctx, Method m, std::span<const std::uint8_t> alpha
         metrics.mismatches
             ? Verdict::fail(
                   fmt::format("shadowed image differs from base*(1-a) + shadow*a where the INVERT "
-                              "mask is set (unchanged elsewhere): {}; glspec21 4.1.5 (StencilFunc "
-                              "NOTEQUAL), 4.1.8 (blending)",
-                              metrics.firstFailure))
+                              "mask is set (unchanged elsewhere): {}; {}",
+                              metrics.firstFailure,
+                              ctx.es() ? "es_full_spec_1.1 4.1.5 (StencilFunc NOTEQUAL), 4.1.7 "
+                                         "(blending)"
+                                       : "glspec21 4.1.5 (StencilFunc NOTEQUAL), 4.1.8 (blending)"))
             : Verdict::pass(fmt::format("{} opacities: {}", alphas.size(), metrics.firstPass));
     metrics.writeTo(v);
     return v;
@@ -267,9 +283,12 @@ Verdict runMultipass(CaseContext& ctx) {
                     ? Verdict::pass(analysis::stencil::describe(diff))
                     : Verdict::fail(fmt::format(
                           "multi-pass image differs from ambient + direct where the INVERT mask "
-                          "is clear (ambient alone where it is set): {}; glspec21 4.1.5 "
-                          "(StencilFunc EQUAL 0), 4.1.8 (BlendFunc ONE, ONE; clamped)",
-                          analysis::stencil::describe(diff)));
+                          "is clear (ambient alone where it is set): {}; {}",
+                          analysis::stencil::describe(diff),
+                          ctx.es() ? "es_full_spec_1.1 4.1.5 (StencilFunc EQUAL 0), 4.1.7 "
+                                     "(BlendFunc ONE, ONE; clamped)"
+                                   : "glspec21 4.1.5 (StencilFunc EQUAL 0), 4.1.8 (BlendFunc ONE, "
+                                     "ONE; clamped)"));
     v.metrics["mismatched_pixels"] = static_cast<double>(diff.mismatches);
     v.metrics["max_error"] = diff.maxError;
     return v;
@@ -284,6 +303,9 @@ struct ShadeCase {
     std::string id() const { return std::string("stencil.shade.") + name; }
     std::string description() const { return text; }
     Requirements requirements() const { return none(); }
+    // Every method is one-sided stencil and blending: core ES 1.1 (es_full_spec_1.1 4.1.5, 4.1.7).
+    std::vector<ClientApi> apis() const { return apisWith(none); }
+    Requirements requirements(ClientApi api) const { return needsOn(api, none, none); }
 };
 
 constexpr std::uint8_t kHalf[] = {128};

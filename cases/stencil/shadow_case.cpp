@@ -4,6 +4,7 @@
 
 #include "analysis/compare.hpp"
 #include "analysis/stencil/stencil_compare.hpp"
+#include "cases/stencil/citations.hpp"
 #include "cases/stencil/volume_draw.hpp"
 #include "reference/stencil/scenes.hpp"
 
@@ -61,7 +62,8 @@ void renderLight(CaseContext& ctx, const ShadowCase& c, const LightGeometry& l) 
     if (c.writeMask != 0xFF) gl.StencilMask(c.writeMask);
     drawPasses(gl, c.passes, l.drawn, c.layers);
     endVolumes(gl);
-    gl.Disable(GL_DEPTH_CLAMP);
+    // ES 1.1 has no DEPTH_CLAMP (naming it is INVALID_ENUM); no ES row enables it.
+    if (!ctx.es()) gl.Disable(GL_DEPTH_CLAMP);
 }
 
 struct LightResult {
@@ -73,8 +75,9 @@ struct LightResult {
 // the images under `suffix`.
 LightResult judgeLight(CaseContext& ctx, const ShadowCase& c, const Raster& raster,
                        const LightGeometry& l, const std::string& suffix) {
-    const core::Image8 actual = ctx.readStencil();
+    // Colour first: on ES 1.1 reading the stencil draws over the colour buffer.
     const core::Image8 sceneImage = ctx.readColor();
+    const core::Image8 actual = ctx.readStencil();
     LightResult r;
     {
         auto t = ctx.phase(Phase::Reference);
@@ -141,7 +144,8 @@ Verdict runShadowCase(CaseContext& ctx, const ShadowCase& c) {
                   "{} at depth ties",
                   m.compared, scenes.size(), m.edge, m.edgeMargin, raster.subpixelBits, m.depth))
             : Verdict::fail(fmt::format("{} stencil values wrong; {}: {}; {}", m.mismatches,
-                                        m.firstFailure, rs::ruleText(c.technique), c.source));
+                                        m.firstFailure,
+                                        citedOn(ctx.api(), rs::ruleText(c.technique)), c.source));
     m.writeTo(v);
     return v;
 }

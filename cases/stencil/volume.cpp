@@ -18,16 +18,30 @@ struct VolumeCase {
     const char* text;
     Requirements (*needs)();
     ShadowCase shadow;
+    // On OpenGL ES 1.1: what the row needs and the sections it rests on there; nullptr for the
+    // two-sided and DEPTH_CLAMP rows, which ES 1.1 cannot express (es_full_spec_1.1 4.1.5, 2.11).
+    EsNeeds esNeeds = nullptr;
+    const char* esSource = nullptr;
 
     std::string id() const { return std::string("stencil.volume.") + name; }
     std::string description() const { return text; }
     Requirements requirements() const { return needs(); }
+    std::vector<ClientApi> apis() const { return apisWith(esNeeds); }
+    Requirements requirements(ClientApi api) const { return needsOn(api, needs, esNeeds); }
+    ShadowCase shadowOn(ClientApi api) const {
+        ShadowCase s = shadow;
+        if (api == ClientApi::Gles1) s.source = esSource;
+        return s;
+    }
 };
 
 constexpr const char* kInvertSource = "glspec21 4.1.5 (INVERT), 2.14.1 (facing), 3.5.1";
 constexpr const char* kTwoSideSource =
     "glspec21 4.1.5 (StencilOpSeparate: front ops for front-facing polygons, 2.14.1), "
     "EXT_stencil_wrap";
+constexpr const char* kEsInvertSource = "es_full_spec_1.1 4.1.5 (INVERT), 3.5.1 (facing)";
+constexpr const char* kEsWrapSource =
+    "OES_stencil_wrap (ES 1.1 extension pack, chapter 6); es_full_spec_1.1 4.1.5";
 constexpr const char* kZFailSource =
     "glspec21 4.1.5 (dpfail op), ARB_depth_clamp (no near/far clipping, depth clamped)";
 
@@ -56,27 +70,37 @@ constexpr VolumeCase kVolumeCases[] = {
      "INVERT on depth pass over the volumes' back faces, then their front faces",
      none,
      {Technique::InvertDepthPass, kInvertSource,
-      CulledPasses{kInvertOnDepthPass, true, kInvertOnDepthPass}}},
+      CulledPasses{kInvertOnDepthPass, true, kInvertOnDepthPass}},
+     none,
+     kEsInvertSource},
     {"invert_one_pass",
      "INVERT on depth pass over all volume faces in one pass, culling off",
      none,
-     {Technique::InvertDepthPass, kInvertSource, OnePass{kInvertOnDepthPass}}},
+     {Technique::InvertDepthPass, kInvertSource, OnePass{kInvertOnDepthPass}},
+     none,
+     kEsInvertSource},
     {"invert_write_mask",
      "INVERT on depth pass with StencilMask(0x01) toggles only bit 0",
      none,
      {.technique = Technique::InvertDepthPass,
       .source = "glspec21 4.1.5 (INVERT), 4.2.2 (StencilMask selects the bits written)",
       .passes = OnePass{kInvertOnDepthPass},
-      .writeMask = 0x01}},
+      .writeMask = 0x01},
+     none,
+     "es_full_spec_1.1 4.1.5 (INVERT), 4.2.2 (StencilMask selects the bits written)"},
     {"zpass_incr_decr",
      "z-pass: INCR on depth pass for front faces, then DECR for back faces",
      none,
      {Technique::ZPassSaturating, "glspec21 4.1.5 (INCR, DECR saturate)",
-      CulledPasses{kIncrOnDepthPass, false, kDecrOnDepthPass}}},
+      CulledPasses{kIncrOnDepthPass, false, kDecrOnDepthPass}},
+     none,
+     "es_full_spec_1.1 4.1.5 (INCR, DECR saturate)"},
     {"zpass_wrap_back_first",
      "z-pass: DECR_WRAP on back faces first, then INCR_WRAP on front faces",
      wrapOps,
-     {Technique::ZPassWrapping, "EXT_stencil_wrap; glspec21 4.1.5", kZPassWrapBackFirst}},
+     {Technique::ZPassWrapping, "EXT_stencil_wrap; glspec21 4.1.5", kZPassWrapBackFirst},
+     esWrapOps,
+     kEsWrapSource},
     {"two_sided_gl20",
      "z-pass in one pass: StencilOpSeparate INCR_WRAP front, DECR_WRAP back",
      separateStencil,
@@ -124,7 +148,10 @@ constexpr VolumeCase kVolumeCases[] = {
                 "keeps points at infinity inside the clip volume)",
       .passes = kZFailBackFirst,
       .farAtInfinity = true,
-      .volumes = kToInfinity}},
+      .volumes = kToInfinity},
+     none,
+     "es_full_spec_1.1 4.1.5 (dpfail op), 2.10 (a projection with the far plane at infinity keeps "
+     "points at infinity inside the clip volume)"},
     {"zfail_two_sided",
      "z-fail in one pass: StencilOpSeparate INCR_WRAP back, DECR_WRAP front on depth fail, "
      "DEPTH_CLAMP",
@@ -175,21 +202,26 @@ constexpr VolumeCase kVolumeCases[] = {
       .passes = kZFailBackFirst,
       .scenes = Scenes::EyeInside,
       .farAtInfinity = true,
-      .volumes = kToInfinity}},
+      .volumes = kToInfinity},
+     none,
+     "es_full_spec_1.1 4.1.5, 2.10 (far plane at infinity), 2.11 (near clipping)"},
     {"zpass_eye_inside",
      "z-pass with the eye inside a volume leaves the off-by-one counts the reference predicts",
      wrapOps,
      {.technique = Technique::ZPassWrapping,
       .source = "EXT_stencil_wrap; glspec21 2.12 (near clipping removes the faces behind the eye)",
       .passes = kZPassWrapBackFirst,
-      .scenes = Scenes::EyeInside}},
+      .scenes = Scenes::EyeInside},
+     esWrapOps,
+     "OES_stencil_wrap; es_full_spec_1.1 2.11 (near clipping removes the faces behind the eye)"},
 };
 
 }  // namespace
 
 void addVolume(Registry& r) {
-    addRows(r, kVolumeCases,
-            [](CaseContext& ctx, const VolumeCase& c) { return runShadowCase(ctx, c.shadow); });
+    addRows(r, kVolumeCases, [](CaseContext& ctx, const VolumeCase& c) {
+        return runShadowCase(ctx, c.shadowOn(ctx.api()));
+    });
 }
 
 }  // namespace glassay::cases::stencil

@@ -1,0 +1,215 @@
+// stencil.readback.*: the stencil buffer read through the colour buffer (CaseContext::
+// readStencilThroughColor: one pass per bit, StencilFunc(EQUAL, bit, bit), glspec21 and
+// es_full_spec_1.1 4.1.5), which is how every stencil case reads on OpenGL ES 1.1, since ES 1.1
+// cannot read stencil (es_full_spec_1.1 4.3.1). On desktop GL the same patterns are compared
+// pixel for pixel with ReadPixels(STENCIL_INDEX) (glspec21 4.3.2), which proves the method on the
+// driver; on both APIs they are compared with the values the writes must leave.
+#include <fmt/format.h>
+
+#include "analysis/compare.hpp"
+#include "analysis/stencil/stencil_compare.hpp"
+#include "cases/stencil/lattice_draw.hpp"
+#include "cases/stencil/requirements.hpp"
+#include "harness/registry.hpp"
+#include "reference/stencil/lattice.hpp"
+#include "reference/stencil_write.hpp"
+
+namespace glassay::cases::stencil {
+
+namespace {
+
+namespace rs = reference::stencil;
+
+// Every value 0..255, each in 2 x 2 pixels of every 16 x 16 block: the lattice's start values,
+// written one bit plane at a time.
+void allValues(const gl::Api& gl, int w, int h) {
+    writeStartValues(gl, rs::Lattice{w, h});
+}
+core::Image8 allValuesExpected(int w, int h) {
+    return rs::Lattice{w, h}.startImage();
+}
+
+// Scissored clears under write masks, overlapping; one of a single pixel.
+struct MaskedClear {
+    core::Rect scissor;
+    std::uint8_t value, mask;
+};
+std::vector<MaskedClear> clearsFor(int w, int h) {
+    return {{{0, 0, w / 2, h}, 0xA5, 0xFF},
+            {{w / 4, h / 4, w / 2, h / 3}, 0x3C, 0x0F},
+            {{w / 8, h / 2, w / 3, h / 3}, 0xFF, 0xF0},
+            {{3 * w / 5, h / 8, w / 4, 3 * h / 4}, 0x00, 0x81},
+            {{7, 5, 1, 1}, 0x80, 0xFF}};
+}
+void scissoredClears(const gl::Api& gl, int w, int h) {
+    gl.Enable(GL_SCISSOR_TEST);
+    for (const MaskedClear& c : clearsFor(w, h)) {
+        gl.Scissor(c.scissor.x, c.scissor.y, c.scissor.width, c.scissor.height);
+        gl.StencilMask(c.mask);
+        gl.ClearStencil(c.value);
+        gl.Clear(GL_STENCIL_BUFFER_BIT);
+    }
+    gl.Disable(GL_SCISSOR_TEST);
+    gl.StencilMask(0xFF);
+    gl.ClearStencil(0);
+}
+core::Image8 scissoredClearsExpected(int w, int h) {
+    core::Image8 e(w, h, 1, 0);
+    for (const MaskedClear& c : clearsFor(w, h))
+        reference::clearStencil(e, c.scissor, c.value, c.mask);
+    return e;
+}
+
+// Over every value 0..255, eight vertical bands drawn with INVERT or REPLACE under a different
+// write mask each.
+struct MaskedDraw {
+    GLenum op;  // INVERT or REPLACE
+    std::uint8_t ref, mask;
+};
+constexpr MaskedDraw kBands[] = {
+    {GL_INVERT, 0, 0x01},     {GL_INVERT, 0, 0x80},     {GL_REPLACE, 0xA5, 0xFF},
+    {GL_REPLACE, 0x5A, 0x3C}, {GL_INVERT, 0, 0xFF},     {GL_REPLACE, 0xFF, 0x81},
+    {GL_INVERT, 0, 0x00},     {GL_REPLACE, 0x00, 0xF0},
+};
+core::Rect band(int i, int w, int h) {
+    const int n = static_cast<int>(std::size(kBands));
+    return {i * w / n, 0, (i + 1) * w / n - i * w / n, h};
+}
+void maskedWrites(const gl::Api& gl, int w, int h) {
+    writeStartValues(gl, rs::Lattice{w, h});
+    gl.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    gl.Enable(GL_STENCIL_TEST);
+    for (int i = 0; i < static_cast<int>(std::size(kBands)); ++i) {
+        const MaskedDraw& d = kBands[i];
+        gl.StencilFunc(GL_ALWAYS, d.ref, 0xFF);
+        gl.StencilOp(d.op, d.op, d.op);
+        gl.StencilMask(d.mask);
+        drawWindowRect(gl, w, h, band(i, w, h));
+    }
+    gl.StencilMask(0xFF);
+    gl.StencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+    gl.StencilFunc(GL_ALWAYS, 0, 0xFF);
+    gl.Disable(GL_STENCIL_TEST);
+    gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+}
+core::Image8 maskedWritesExpected(int w, int h) {
+    core::Image8 e = allValuesExpected(w, h);
+    for (int i = 0; i < static_cast<int>(std::size(kBands)); ++i) {
+        const MaskedDraw& d = kBands[i];
+        const core::Rect r = band(i, w, h);
+        for (int y = r.y; y < r.y + r.height; ++y)
+            for (int x = r.x; x < r.x + r.width; ++x) {
+                const std::uint8_t old = e.at(x, y);
+                const auto value = static_cast<std::uint8_t>(d.op == GL_INVERT ? ~old : d.ref);
+                e.at(x, y) = reference::maskedStencilWrite(old, value, d.mask);
+            }
+    }
+    return e;
+}
+
+struct ReadbackCase {
+    const char* name;
+    const char* text;
+    void (*fill)(const gl::Api&, int w, int h);
+    core::Image8 (*expected)(int w, int h);
+    const char* source;    // the rules the pattern's values rest on, desktop GL
+    const char* esSource;  // and OpenGL ES 1.1
+
+    std::string id() const { return std::string("stencil.readback.") + name; }
+    std::string description() const { return text; }
+    Requirements requirements() const { return none(); }
+    std::vector<ClientApi> apis() const { return apisWith(none); }
+    Requirements requirements(ClientApi api) const { return needsOn(api, none, none); }
+};
+
+constexpr ReadbackCase kReadbackCases[] = {
+    {"all_values", "Every stencil value 0..255, written a bit plane at a time, reads back exactly",
+     allValues, allValuesExpected, "glspec21 4.1.5 (REPLACE), 4.2.2 (StencilMask)",
+     "es_full_spec_1.1 4.1.5 (REPLACE), 4.2.2 (StencilMask)"},
+    {"scissored_clears", "Overlapping scissored stencil clears under write masks read back exactly",
+     scissoredClears, scissoredClearsExpected,
+     "glspec21 4.2.2 (StencilMask), 4.2.3 (Clear honours scissor and mask)",
+     "es_full_spec_1.1 4.2.2 (StencilMask), 4.2.3 (Clear honours scissor and mask)"},
+    {"masked_writes",
+     "INVERT and REPLACE under eight write masks over every value read back exactly", maskedWrites,
+     maskedWritesExpected,
+     "glspec21 4.1.5 (INVERT, REPLACE), 4.2.2 (only the bits set in StencilMask are written)",
+     "es_full_spec_1.1 4.1.5 (INVERT, REPLACE), 4.2.2 (only the bits set in StencilMask are "
+     "written)"},
+};
+
+constexpr const char* kMethod =
+    "the colour-pass readback: StencilFunc(EQUAL, 2^i, 2^i) passes where bit i is set, "
+    "glspec21 4.1.5";
+constexpr const char* kMethodEs =
+    "the colour-pass readback: StencilFunc(EQUAL, 2^i, 2^i) passes where bit i is set, "
+    "es_full_spec_1.1 4.1.5; ES 1.1 reads RGBA only, 4.3.1";
+
+// The first comparison that breaks, as the verdict's message.
+struct Check {
+    const char* what;
+    analysis::ExactDiff diff;
+};
+
+Verdict runReadback(CaseContext& ctx, const ReadbackCase& c) {
+    const auto& gl = ctx.gl;
+    const int w = ctx.width(), h = ctx.height();
+    {
+        auto t = ctx.phase(Phase::Render);
+        c.fill(gl, w, h);
+    }
+    core::Image8 expected;
+    {
+        auto t = ctx.phase(Phase::Reference);
+        expected = c.expected(w, h);
+    }
+    const core::Image8 through = ctx.readStencilThroughColor();
+    // Desktop: ReadPixels(STENCIL_INDEX). ES 1.1: the colour passes again, which must find the
+    // stencil as the first passes left it.
+    const core::Image8 again = ctx.readStencil();
+    std::vector<Check> checks;
+    {
+        auto t = ctx.phase(Phase::Analysis);
+        if (!ctx.es())
+            checks.push_back({"ReadPixels(STENCIL_INDEX) differs from the values written",
+                              analysis::compareExact(again, expected)});
+        checks.push_back(
+            {"the stencil read through the colour buffer differs from the values "
+             "written",
+             analysis::compareExact(through, expected)});
+        checks.push_back({ctx.es() ? "a second colour-pass readback differs from the first (the "
+                                     "readback changed the stencil)"
+                                   : "the colour-pass readback differs from "
+                                     "ReadPixels(STENCIL_INDEX)",
+                          analysis::compareExact(through, again)});
+    }
+    ctx.savePng("expected", analysis::stencil::falseColor(expected));
+    ctx.savePng("through_color", analysis::stencil::falseColor(through));
+    ctx.savePng(ctx.es() ? "through_color_again" : "read_pixels",
+                analysis::stencil::falseColor(again));
+    std::size_t mismatches = 0;
+    const Check* first = nullptr;
+    for (const Check& k : checks) {
+        mismatches += k.diff.mismatches;
+        if (k.diff.mismatches && !first) first = &k;
+    }
+    const char* source = ctx.es() ? c.esSource : c.source;
+    Verdict v = first ? Verdict::fail(fmt::format("{} at {}; {}; {}", first->what,
+                                                  analysis::describe(first->diff), source,
+                                                  ctx.es() ? kMethodEs : kMethod))
+                      : Verdict::pass(fmt::format(
+                            "{}: the colour-pass readback matches {} at all {} pixels", c.name,
+                            ctx.es() ? "the values written and itself read again"
+                                     : "ReadPixels(STENCIL_INDEX) and the values written",
+                            expected.pixelCount()));
+    v.metrics["mismatched_pixels"] = static_cast<double>(mismatches);
+    return v;
+}
+
+}  // namespace
+
+void addReadback(Registry& r) {
+    addRows(r, kReadbackCases, runReadback);
+}
+
+}  // namespace glassay::cases::stencil
