@@ -1,6 +1,7 @@
 // Each stencil fault makes the stencil cases aimed at its rule fail, with a message naming the
 // rule; all of them together fail no case of another feature; the harmless one-unit readback
-// fault fails no stencil case. Runs are filtered to the cases each proof needs, to stay fast.
+// fault fails no stencil case. The same on OpenGL ES 1.1 for the faults ES can meet. Runs are
+// filtered to the cases each proof needs, to stay fast.
 #include <gtest/gtest.h>
 
 #include <ostream>
@@ -54,14 +55,17 @@ const FaultProof kProofs[] = {
      "FrontFace(CW)",
      {"stencil.volume.two_sided_gl20"}},
     {"stencil-write-mask-ignored",
-     {"stencil.volume.invert_write_mask", "stencil.semantics.write_masks"},
+     {"stencil.volume.invert_write_mask", "stencil.semantics.write_masks",
+      "stencil.readback.scissored_clears"},
      "StencilMask"},
     // The semantics lattice: each op, slot, mask, reference and face rule.
     {"stencil-decr-wraps", {"stencil.semantics.ops"}, "op DECR under"},
     {"stencil-zero-keeps", {"stencil.semantics.ops"}, "op ZERO under"},
     {"stencil-sfail-uses-dpfail", {"stencil.semantics.ops"}, "sfail op"},
+    // The colour-pass readback compares with StencilFunc(EQUAL, bit, bit): compared with
+    // ReadPixels(STENCIL_INDEX), it shows the dropped mask too.
     {"stencil-value-mask-ignored",
-     {"stencil.semantics.funcs", "stencil.semantics.faces_gl20"},
+     {"stencil.semantics.funcs", "stencil.semantics.faces_gl20", "stencil.readback.all_values"},
      "StencilFunc"},
     {"stencil-ref-not-clamped", {"stencil.semantics.funcs"}, ", 300, "},
     {"stencil-replace-uses-masked-ref", {"stencil.semantics.replace_ref"}, "op REPLACE"},
@@ -83,6 +87,54 @@ const FaultProof kProofs[] = {
      {"stencil.volume.two_sided_ext"}},
 };
 
+// The same proofs on OpenGL ES 1.1 for every fault whose entry points ES has: the one-sided
+// glStencilOp, glStencilFunc and glStencilMask are ES 1.1's own (es_full_spec_1.1 4.1.5), so these
+// faults apply there as they are. Messages cite the ES sections.
+const FaultProof kEsProofs[] = {
+    {"stencil-invert-as-incr",
+     {"gles1.stencil.volume.invert_back_then_front", "gles1.stencil.volume.invert_one_pass"},
+     "INVERT on depth pass"},
+    {"stencil-incr-wrap-saturates", {"gles1.stencil.layers.wrap_300"}, "OES_stencil_wrap"},
+    {"stencil-decr-wrap-saturates", {"gles1.stencil.volume.zpass_wrap_back_first"}, "mod 256"},
+    {"stencil-incr-wraps", {"gles1.stencil.layers.saturate_300"}, "min(255, front)"},
+    {"stencil-dppass-uses-dpfail", {"gles1.stencil.volume.zpass_incr_decr"}, "on depth pass"},
+    // z-fail without DEPTH_CLAMP, which ES 1.1 lacks: volumes to infinity, far plane at infinity.
+    {"stencil-dpfail-dropped",
+     {"gles1.stencil.volume.zfail_infinite_far",
+      "gles1.stencil.volume.zfail_eye_inside_infinite_far"},
+     "on depth fail"},
+    {"stencil-write-mask-ignored",
+     {"gles1.stencil.volume.invert_write_mask", "gles1.stencil.semantics.write_masks"},
+     "StencilMask"},
+    {"stencil-decr-wraps", {"gles1.stencil.semantics.ops"}, "op DECR under"},
+    {"stencil-zero-keeps", {"gles1.stencil.semantics.ops"}, "op ZERO under"},
+    {"stencil-sfail-uses-dpfail", {"gles1.stencil.semantics.ops"}, "sfail op"},
+    // On ES the readback itself goes through StencilFunc(EQUAL, bit, bit): the fault reaches it.
+    {"stencil-value-mask-ignored",
+     {"gles1.stencil.semantics.funcs", "gles1.stencil.readback.all_values"},
+     "StencilFunc"},
+    {"stencil-ref-not-clamped", {"gles1.stencil.semantics.funcs"}, ", 300, "},
+    {"stencil-replace-uses-masked-ref", {"gles1.stencil.semantics.replace_ref"}, "op REPLACE"},
+    {"stencil-less-as-lequal", {"gles1.stencil.semantics.funcs"}, "under LESS"},
+    {"stencil-bad-func-accepted",
+     {"gles1.stencil.limits.invalid_enums"},
+     "where the spec demands GL_INVALID_ENUM",
+     {"gles1.stencil.semantics.funcs"},
+     false},
+    {"stencil-invert-ignores-write-mask",
+     {"gles1.stencil.semantics.write_masks", "gles1.stencil.volume.invert_write_mask"},
+     "StencilMask",
+     {"gles1.stencil.semantics.ops"}},
+};
+
+// The faults whose entry points ES 1.1 does not have (separate and two-sided stencil).
+constexpr const char* kDesktopOnlyFaults =
+    "stencil-separate-faces-swapped,stencil-active-face-ignored,"
+    "stencil-two-side-ignores-front-face,stencil-back-state-to-both-faces,"
+    "stencil-two-side-disable-ignored";
+
+const std::vector<std::string> kGles1 = {"--backend", "egl", "--api", "gles1"};
+
 std::vector<std::string> filters(const std::vector<std::string>& ids) {
     std::vector<std::string> args;
     for (const auto& id : ids) {
@@ -99,16 +151,16 @@ nlohmann::json run(const std::string& name, std::vector<std::string> args, const
     return runForResults(name, args, env);
 }
 
-class StencilFault : public ::testing::TestWithParam<FaultProof> {};
-
-TEST_P(StencilFault, FailsTheCasesAimedAtItsRule) {
-    const FaultProof& p = GetParam();
+// Runs the proof's cases under its fault (with `api` first, if any) and checks the verdicts.
+void expectProof(const FaultProof& p, const std::vector<std::string>& api, const std::string& dir) {
     std::vector<std::string> ids = p.mustFail;
     ids.insert(ids.end(), p.mustPass.begin(), p.mustPass.end());
     // A smaller framebuffer keeps the proof quick; the cases' checks do not depend on its size.
-    std::vector<std::string> args = filters(ids);
+    std::vector<std::string> args = api;
+    const std::vector<std::string> selected = filters(ids);
+    args.insert(args.end(), selected.begin(), selected.end());
     args.insert(args.end(), {"--size", "128x96"});
-    const auto j = run(p.fault, args, withFaults(p.fault), "1");
+    const auto j = run(dir, args, withFaults(p.fault), "1");
     for (const auto& id : p.mustFail) {
         const auto c = findCase(j, id);
         ASSERT_FALSE(c.is_null()) << id;
@@ -123,12 +175,28 @@ TEST_P(StencilFault, FailsTheCasesAimedAtItsRule) {
     for (const auto& id : p.mustPass) EXPECT_EQ(findCase(j, id)["status"], "pass") << id;
 }
 
-INSTANTIATE_TEST_SUITE_P(Each, StencilFault, ::testing::ValuesIn(kProofs), [](const auto& info) {
+std::string testName(const ::testing::TestParamInfo<FaultProof>& info) {
     std::string n = info.param.fault;
     for (char& ch : n)
         if (ch == '-') ch = '_';
     return n;
-});
+}
+
+class StencilFault : public ::testing::TestWithParam<FaultProof> {};
+
+TEST_P(StencilFault, FailsTheCasesAimedAtItsRule) {
+    expectProof(GetParam(), {}, GetParam().fault);
+}
+
+INSTANTIATE_TEST_SUITE_P(Each, StencilFault, ::testing::ValuesIn(kProofs), testName);
+
+class StencilFaultGles1 : public ::testing::TestWithParam<FaultProof> {};
+
+TEST_P(StencilFaultGles1, FailsTheCasesAimedAtItsRule) {
+    expectProof(GetParam(), kGles1, std::string("gles1-") + GetParam().fault);
+}
+
+INSTANTIATE_TEST_SUITE_P(Each, StencilFaultGles1, ::testing::ValuesIn(kEsProofs), testName);
 
 TEST(StencilFaults, TogetherFailNoCaseOfAnotherFeature) {
     std::string all;
@@ -170,6 +238,42 @@ TEST(StencilFaults, HarmlessReadbackUlpFailsNoStencilCase) {
     for (const auto& c : j["cases"])
         EXPECT_TRUE(c["status"] == "pass" || c["status"] == "skip")
             << c["id"] << ": " << c["status"] << " " << c["message"];
+}
+
+// Every gles1 stencil case passes under `faults`.
+void expectAllPassOnGles1(const std::string& dir, const std::string& faults) {
+    std::vector<std::string> args = kGles1;
+    args.insert(args.end(), {"--filter", "gles1.stencil.*", "--size", "128x96"});
+    const auto j = run(dir, args, withFaults(faults));
+    EXPECT_GT(j["cases"].size(), 20u);
+    for (const auto& c : j["cases"])
+        EXPECT_TRUE(c["status"] == "pass" || c["status"] == "skip")
+            << c["id"] << ": " << c["status"] << " " << c["message"];
+}
+
+// The harness's harmless faults on ES 1.1. harmless-readback-ulp flips the low bit of every RGBA
+// byte read back: the colour-pass stencil readback thresholds each channel at 128 (0 and 255
+// written), so it must read the same stencil through it.
+TEST(StencilFaultsGles1, HarmlessFaultsFailNoStencilCase) {
+    expectAllPassOnGles1("gles1-harmless",
+                         "harmless-readback-ulp,harmless-extra-finish,harmless-renderer-suffix");
+}
+
+// Faults on entry points ES 1.1 lacks never reach an ES case.
+TEST(StencilFaultsGles1, DesktopOnlyFaultsFailNoStencilCase) {
+    expectAllPassOnGles1("gles1-desktop-only", kDesktopOnlyFaults);
+}
+
+TEST(StencilFaultsGles1, AWrongMaskShowsInTheShadowedImage) {
+    std::vector<std::string> args = kGles1;
+    args.insert(args.end(), {"--filter", "gles1.stencil.shade.*", "--size", "128x96"});
+    const auto j = run("gles1-shade", args, withFaults("stencil-invert-as-incr"), "1");
+    for (const char* id : {"gles1.stencil.shade.overlay", "gles1.stencil.shade.volume_again",
+                           "gles1.stencil.shade.multipass"}) {
+        const auto c = findCase(j, id);
+        EXPECT_EQ(c["status"], "fail") << id;
+        EXPECT_NE(std::string(c["message"]).find("off the composite"), std::string::npos) << id;
+    }
 }
 
 }  // namespace
