@@ -200,7 +200,16 @@ Verdict runLimitCase(CaseContext& ctx, const LimitCase& c) {
     if (c.check) return c.check(ctx);
     Rules rules(ctx.gl);
     c.rules(ctx.gl, rules);
-    return rules.verdict(c.passMessage);
+    if (!ctx.es() || c.rules != stateQueries) return rules.verdict(c.passMessage);
+    // ES 1.1 allows either answer for the reference query (limit_queries.cpp): the last call
+    // passed -5, so the query now says which the implementation chose.
+    const GLint ref = integer(ctx.gl, GL_STENCIL_REF);
+    Verdict v = rules.verdict(
+        "stencil state queries return the initial values, what was set, and an allowed reference");
+    v.info["choice.stencil_ref_query"] = ref == 0    ? "clamped to [0, 255]"
+                                         : ref == -5 ? "the value passed"
+                                                     : "neither";
+    return v;
 }
 
 // The state and buffers, reported first.
