@@ -127,6 +127,9 @@ Verdict bumpedQuadrants(CaseContext& ctx, int cells) {
     j.section =
         "glspec21 3.8.13 tables 3.23-3.24 (DOT3_RGB, MODULATE, PREVIOUS); 3.5.1 equation 3.8 "
         "(the light vector interpolated at the pixel center)";
+    j.esSection =
+        "es_full_spec_1.1 3.7.12 tables 3.17-3.18 (DOT3_RGB, MODULATE, PREVIOUS); 3.5.1 equation "
+        "3.6 (the light vector interpolated at the pixel center)";
     j.drawnAt = [&](int x, int y) {
         const int q = locateIn(scene, x, y).quadrant;
         return fmt::format("quadrant {} (light at {:.0f} degrees on its circle)", q,
@@ -167,6 +170,9 @@ Verdict lightVectorQuadrants(CaseContext& ctx, bool flat) {
                     "at pixel centers";
     j.section = flat ? "glspec21 2.14.7 and table 2.12 (independent triangle i: vertex 3i)"
                      : "glspec21 3.5.1 equation 3.8; 2.14.7 (SMOOTH)";
+    j.esSection = flat
+                      ? "es_full_spec_1.1 2.12.6 and table 2.10 (independent triangle i: vertex 3i)"
+                      : "es_full_spec_1.1 3.5.1 equation 3.6; 2.12.6 (SMOOTH)";
     Verdict v = judge(ctx, actual, bounds, j);
 
     // The known weakness of interpolated vectors: between vertices they shorten (cos of half the

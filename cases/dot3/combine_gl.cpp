@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "cases/common/portable.hpp"
 #include "harness/gl/enum_names.hpp"
 
 namespace glassay::cases::dot3 {
@@ -190,13 +191,17 @@ void applyStage(const gl::Api& gl, int unit, const ref::Stage& s) {
     gl.TexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, constant);
 }
 
+GLint rgbaInternalFormat(const gl::Api& gl) {
+    return gl.es() ? GL_RGBA : GL_RGBA8;
+}
+
 gl::Texture bindTexture(const gl::Api& gl, int unit, const core::Image8& rgba) {
     gl::Texture tex(gl);
     gl.ActiveTexture(GL_TEXTURE0 + unit);
     gl.BindTexture(GL_TEXTURE_2D, tex.id());
     gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, rgba.width, rgba.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
-                  rgba.data.data());
+    gl.TexImage2D(GL_TEXTURE_2D, 0, rgbaInternalFormat(gl), rgba.width, rgba.height, 0, GL_RGBA,
+                  GL_UNSIGNED_BYTE, rgba.data.data());
     setNearestClampToEdge(gl, GL_TEXTURE_2D);
     gl.Enable(GL_TEXTURE_2D);
     return tex;
@@ -213,7 +218,7 @@ void windowProjection(const gl::Api& gl, int w, int h) {
     gl.Viewport(0, 0, w, h);
     gl.MatrixMode(GL_PROJECTION);
     gl.LoadIdentity();
-    gl.Ortho(0, w, 0, h, -1, 1);
+    ortho(gl, 0, static_cast<float>(w), 0, static_cast<float>(h), -1, 1);
     gl.MatrixMode(GL_MODELVIEW);
     gl.LoadIdentity();
 }

@@ -28,6 +28,11 @@ GLint texEnvInt(const gl::Api& gl, GLenum pname);
 // TEXTURE_ENV_MODE COMBINE and every parameter of `s` on texture unit `unit`.
 void applyStage(const gl::Api& gl, int unit, const ref::Stage& s);
 
+// The internal format of the RGBA8 textures: RGBA8 on desktop; on ES 1.1 internalformat must
+// match format (es_full_spec_1.1 3.7.1), so RGBA, which the harness's RGBA8 framebuffer-class
+// formats store at eight bits per channel too.
+GLint rgbaInternalFormat(const gl::Api& gl);
+
 // An RGBA8 texture with NEAREST filtering and CLAMP_TO_EDGE on `unit`, TEXTURE_2D enabled there.
 gl::Texture bindTexture(const gl::Api& gl, int unit, const core::Image8& rgba);
 // NEAREST minification and magnification, CLAMP_TO_EDGE in s and t on the texture bound to

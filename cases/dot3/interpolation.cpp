@@ -30,37 +30,37 @@ constexpr InterpolationCase kInterpolationCases[] = {
     {{"flat_light_vectors",
       "The light vectors with ShadeModel(FLAT): each triangle takes its provoking vertex's "
       "color, per pixel",
-      combineDot3Requirements},
+      combineDot3Requirements, esCombineRequirements},
      InterpolationDrawing::LightVectorQuadrants,
      true},
     {{"perspective",
       "A quad receding under Frustum: primary color and texture coordinates interpolated "
       "perspective-correctly (equation 3.8), per pixel",
-      combineDot3Requirements},
+      combineDot3Requirements, esCombineRequirements},
      InterpolationDrawing::PerspectiveQuads},
     {{"vector_shortening",
       "Interpolated light vectors 0-170 degrees apart, shown and used for DOT3, per pixel; "
       "their shortening and the lighting error against per-pixel normalization measured",
-      combineDot3Requirements},
+      combineDot3Requirements, esCombineRequirements},
      InterpolationDrawing::VectorBands},
     {{"normalization_cube_map",
       "Light vectors renormalized by a normalization cube map on unit 0 and dotted with the "
       "normal map of unit 1 through crossbar, per pixel; shortening and lighting error "
       "measured",
-      cubeMapCrossbarRequirements},
+      cubeMapCrossbarRequirements, esCubeMapCrossbarRequirements},
      InterpolationDrawing::VectorBands,
      false,
      true},
     {{"flat_primitives",
       "ShadeModel(FLAT) light vectors for all six polygon modes: the provoking vertex of "
       "table 2.12 per primitive, per pixel",
-      combineDot3Requirements},
+      combineDot3Requirements, esCombineRequirements},
      InterpolationDrawing::PrimitivePanels,
      true},
     {{"smooth_primitives",
       "ShadeModel(SMOOTH) light vectors for all six polygon modes: barycentric on "
       "triangles, convex combinations on quads and polygons, per pixel",
-      combineDot3Requirements},
+      combineDot3Requirements, esCombineRequirements},
      InterpolationDrawing::PrimitivePanels},
 };
 

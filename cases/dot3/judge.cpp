@@ -31,8 +31,8 @@ Verdict judge(CaseContext& ctx, const core::Image8& actual, const core::ByteBoun
                                       j.rule, r.compared, r.maxDistance));
     } else {
         std::string where = j.drawnAt ? "; drawn there: " + j.drawnAt(r.firstX, r.firstY) : "";
-        v = Verdict::fail(
-            fmt::format("{} is violated at {}{}; {}", j.rule, describe(r), where, j.section));
+        v = Verdict::fail(fmt::format("{} is violated at {}{}; {}", j.rule, describe(r), where,
+                                      ctx.es() && !j.esSection.empty() ? j.esSection : j.section));
     }
     v.metrics["failing_pixels"] = static_cast<double>(r.failing);
     v.metrics["max_distance_ulp"] = r.maxDistance;

@@ -11,6 +11,8 @@ namespace glassay::cases::dot3 {
 struct Judgement {
     std::string rule;     // what must hold, e.g. "DOT3_RGB with RGB_SCALE 2 (ARB tokens)"
     std::string section;  // where the spec says so
+    // Where OpenGL ES 1.1 says so, when its sections differ (empty: `section` holds for both).
+    std::string esSection;
     // Optional: what was drawn at a pixel, for the message (the lattice names its tile's stage).
     std::function<std::string(int x, int y)> drawnAt;
 };

@@ -31,19 +31,19 @@ constexpr LatticeCase kLatticeCases[] = {
     {{"combine",
       "Every COMBINE function x operand x source (TEXTURE, CONSTANT, PRIMARY_COLOR, PREVIOUS) "
       "x scale pairwise, 25 environments in one image, per pixel",
-      combineDot3Requirements},
+      combineDot3Requirements, esCombineRequirements},
      LatticeDraw::Combine,
      "sources TEXTURE, CONSTANT, PRIMARY_COLOR, PREVIOUS"},
     {{"crossbar",
       "The lattice with crossbar sources TEXTURE0 and TEXTURE1 beside TEXTURE, CONSTANT and "
       "PREVIOUS on unit 1, per pixel",
-      crossbarRequirements},
+      crossbarRequirements, esCrossbarRequirements},
      LatticeDraw::Crossbar,
      "sources TEXTURE0, TEXTURE1, TEXTURE, CONSTANT, PREVIOUS"},
     {{"unit0",
       "The lattice on texture unit 0, where PREVIOUS is the primary color, with TEXTURE, "
       "CONSTANT and crossbar TEXTURE1, per pixel",
-      crossbarRequirements},
+      crossbarRequirements, esCrossbarRequirements},
      LatticeDraw::Unit0,
      "on unit 0: sources PREVIOUS (= PRIMARY_COLOR), TEXTURE, CONSTANT, TEXTURE1"},
 };
@@ -156,6 +156,9 @@ Judgement latticeJudgement(const LatticeInputs& in, const char* what) {
     j.section =
         "glspec21 3.8.13 tables 3.20, 3.23, 3.24, 3.25; ARB_texture_env_combine; "
         "ARB_texture_env_dot3; ARB_texture_env_crossbar";
+    j.esSection =
+        "es_full_spec_1.1 3.7.12 tables 3.17, 3.18, 3.19; OES_texture_env_crossbar (extension "
+        "pack, chapter 2, table 2.1) for TEXTUREn";
     j.drawnAt = [&in](int x, int y) {
         const int k = in.tileAt(x, y);
         if (k >= static_cast<int>(in.tested.size())) return std::string("no tile (left clear)");

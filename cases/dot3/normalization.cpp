@@ -100,13 +100,15 @@ gl::Texture bindCubeMap(const gl::Api& gl, int unit, const ref::CubeMap& map) {
     // streaming application fills them, and the cube map feature's faults (which model bugs
     // of the TexImage2D path) stay out of this family's results.
     for (int f = 0; f < 6; ++f) {
-        gl.TexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f, 0, GL_RGBA8, map.size, map.size, 0,
-                      GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+        gl.TexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f, 0, rgbaInternalFormat(gl), map.size,
+                      map.size, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
         gl.TexSubImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f, 0, 0, 0, map.size, map.size, GL_RGBA,
                          GL_UNSIGNED_BYTE, map.faces[f].data.data());
     }
     setNearestClampToEdge(gl, GL_TEXTURE_CUBE_MAP);
-    gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
+    // ES 1.1 has no r wrap mode (OES_texture_cube_map adds none); the face selection of table
+    // 3.19 never wraps r anyway.
+    if (!gl.es()) gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
     gl.Enable(GL_TEXTURE_CUBE_MAP);
     return tex;
 }
@@ -260,6 +262,10 @@ Judgement bandJudgement(bool cubeMap, int w, int h) {
     j.section = cubeMap ? "glspec21 3.8.6 and table 3.19 (face and face coordinates), 3.8.8 "
                           "(NEAREST), 3.8.13 tables 3.23-3.24; ARB_texture_env_crossbar"
                         : "glspec21 3.5.1 equation 3.8; 3.8.13 tables 3.23-3.24";
+    j.esSection = cubeMap ? "OES_texture_cube_map (face selection as glspec 3.8.6 table 3.19); "
+                            "es_full_spec_1.1 3.7.8 (NEAREST), 3.7.12 tables 3.17-3.18; "
+                            "OES_texture_env_crossbar (extension pack, chapter 2)"
+                          : "es_full_spec_1.1 3.5.1 equation 3.6; 3.7.12 tables 3.17-3.18";
     j.drawnAt = [w, h](int, int y) {
         const Band b = bandAt(y, w, h);
         return fmt::format("{} half, band {} (vertex vectors {:.0f} degrees apart)",

@@ -5,9 +5,13 @@
 // apart. glspec21 3.5.1 equation 3.8 divides every datum by the vertex's clip w; appendix J.5:
 // from 2.1 on this holds for all fragment attributes except depth. Before 2.1 the GL let
 // PERSPECTIVE_CORRECTION_HINT trade it for interpolation linear in window coordinates, so on such
-// a context either reading passes and the one taken is reported as a choice.
+// a context either reading passes and the one taken is reported as a choice. OpenGL ES 1.1 has
+// the older rule (es_full_spec_1.1 3.5.1: equation 3.6 may be approximated, acceptable for
+// colors, distorting for texture coordinates), stated per datum: the primary color (left quad)
+// and the texture coordinates (right quad) each take either reading.
 #include <fmt/format.h>
 
+#include "cases/common/portable.hpp"
 #include "cases/dot3/bodies.hpp"
 #include "cases/dot3/bump_mapping.hpp"
 #include "cases/dot3/judge.hpp"
@@ -78,7 +82,7 @@ void frustumProjection(const gl::Api& gl, int w, int h) {
     gl.Viewport(0, 0, w, h);
     gl.MatrixMode(GL_PROJECTION);
     gl.LoadIdentity();
-    gl.Frustum(-kNear, kNear, -kNear, kNear, kNear, kFar);
+    frustum(gl, -kNear, kNear, -kNear, kNear, kNear, kFar);
     gl.MatrixMode(GL_MODELVIEW);
     gl.LoadIdentity();
 }
@@ -129,17 +133,58 @@ core::ByteBounds perspectiveBounds(const PerspectiveQuad (&quads)[2],
                             {});
 }
 
+// `correct` with the columns of the quads `fromLinear` names (0: x < w / 2) taken from `linear`.
+core::ByteBounds mixedBounds(const core::ByteBounds& correct, const core::ByteBounds& linear,
+                             std::array<bool, 2> fromLinear, int w) {
+    if (!fromLinear[0] && !fromLinear[1]) return correct;
+    core::ByteBounds out = correct;
+    const int h = correct.lo.height;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            if (!fromLinear[x < w / 2 ? 0 : 1]) continue;
+            for (int c = 0; c < 4; ++c) {
+                out.lo.at(x, y, c) = linear.lo.at(x, y, c);
+                out.hi.at(x, y, c) = linear.hi.at(x, y, c);
+                out.exact.at(x, y, c) = linear.exact.at(x, y, c);
+            }
+        }
+    return out;
+}
+
+// Per quad, whether the screen-linear reading explains `actual` better than the correct one. The
+// specs that allow the approximation (GL before 2.1, ES 1.1 3.5.1) allow it per datum, so the
+// color (left) and the texture coordinates (right) may differ: the four pairs are tried.
+std::array<bool, 2> closerReadings(const core::Image8& actual, const core::ByteBounds& correct,
+                                   const core::ByteBounds& linear, int w) {
+    std::array<bool, 2> best = {false, false};
+    long fewest = -1;
+    for (int m = 0; m < 4; ++m) {
+        const std::array<bool, 2> pair = {(m & 1) != 0, (m & 2) != 0};
+        const long failing = static_cast<long>(
+            analysis::dot3::checkBounds(actual, mixedBounds(correct, linear, pair, w)).failing);
+        if (fewest < 0 || failing < fewest) {
+            fewest = failing;
+            best = pair;
+        }
+    }
+    return best;
+}
+
 Judgement perspectiveJudgement(bool linearAllowed, int w) {
     Judgement j;
     j.rule = linearAllowed
                  ? "under a perspective projection the primary color (left quad) and texture "
-                   "coordinates (right quad) interpolate per equation 3.8 or, before GL 2.1, "
-                   "linearly in window coordinates"
+                   "coordinates (right quad) interpolate per equation 3.8 or, where the spec "
+                   "lets it be approximated (GL before 2.1, ES 1.1), linearly in window "
+                   "coordinates"
                  : "under a perspective projection the primary color (left quad) and the texture "
                    "coordinates (right quad) interpolate perspective-correctly";
     j.section =
         "glspec21 3.5.1 equation 3.8 (each datum divided by its vertex's clip w); appendix J.5 "
         "(required for all attributes but depth from 2.1); 3.8.8 (NEAREST)";
+    j.esSection =
+        "es_full_spec_1.1 3.5.1 equation 3.6 (each datum divided by its vertex's clip w; the GL "
+        "may approximate it by interpolation linear in window coordinates); 3.7.8 (NEAREST)";
     j.drawnAt = [w](int x, int) {
         return x < w / 2 ? std::string("left quad, REPLACE(PRIMARY_COLOR): the interpolated color")
                          : std::string(
@@ -179,23 +224,27 @@ Verdict perspectiveInterpolation(CaseContext& ctx) {
         linear =
             perspectiveBounds(quads, chains, tex, ref::Interpolation::ScreenLinear, located, w, h);
     }
-    // Before GL 2.1 the screen-linear reading is allowed too (see the top of the file).
-    const bool linearAllowed = !ctx.glInfo.atLeast(2, 1);
-    bool useLinear = false;
+    // Before GL 2.1 (and on ES 1.1) the screen-linear reading is allowed too, per quad (see the
+    // top of the file).
+    const bool linearAllowed = ctx.es() || !ctx.glInfo.atLeast(2, 1);
+    std::array<bool, 2> useLinear = {false, false};  // left (color), right (texture)
     if (linearAllowed) {
         auto t = ctx.phase(Phase::Analysis);
-        useLinear = analysis::dot3::checkBounds(actual, linear).failing <
-                    analysis::dot3::checkBounds(actual, correct).failing;
+        useLinear = closerReadings(actual, correct, linear, w);
     }
-    Verdict v =
-        judge(ctx, actual, useLinear ? linear : correct, perspectiveJudgement(linearAllowed, w));
+    Verdict v = judge(ctx, actual, mixedBounds(correct, linear, useLinear, w),
+                      perspectiveJudgement(linearAllowed, w));
     // How many pixels tell the two readings apart: the case's power to see the difference.
     v.metrics["pixels_where_screen_linear_is_outside"] = static_cast<double>(
         analysis::dot3::checkBounds(analysis::dot3::exactImage(linear), correct).failing);
-    if (linearAllowed)
-        v.info["choice.color_interpolation"] =
-            useLinear ? "linear in window coordinates (allowed before GL 2.1)"
-                      : "perspective-correct (equation 3.8)";
+    if (linearAllowed) {
+        auto reading = [](bool lin) {
+            return lin ? "linear in window coordinates (allowed before GL 2.1 and on ES 1.1)"
+                       : "perspective-correct (equation 3.8)";
+        };
+        v.info["choice.color_interpolation"] = reading(useLinear[0]);
+        if (ctx.es()) v.info["choice.texcoord_interpolation"] = reading(useLinear[1]);
+    }
     return v;
 }
 

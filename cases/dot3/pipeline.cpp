@@ -26,18 +26,18 @@ struct PipelineCase : GroupRow<PipelineCase> {
 constexpr PipelineCase kPipelineCases[] = {
     {{"flat_quad",
       "Two-stage DOT3 bump mapping of a two-triangle quad, light at four positions, per pixel",
-      combineDot3Requirements},
+      combineDot3Requirements, esCombineRequirements},
      PipelineDrawing::BumpedQuadrants,
      1},
     {{"tessellated_quad",
       "Two-stage DOT3 bump mapping of an 8x8-cell quad, light at four positions, per pixel",
-      combineDot3Requirements},
+      combineDot3Requirements, esCombineRequirements},
      PipelineDrawing::BumpedQuadrants,
      8},
     {{"light_vectors",
       "The encoded per-vertex light vectors alone (stage 0 REPLACE of the primary color), "
       "smooth shaded, per pixel",
-      combineDot3Requirements},
+      combineDot3Requirements, esCombineRequirements},
      PipelineDrawing::LightVectorQuadrants},
     // GL 2.1: before it the light vectors could interpolate linearly in window coordinates
     // (dot3.interpolation.perspective accepts and reports that on older contexts).

@@ -25,6 +25,9 @@ constexpr GLenum kModes[] = {GL_TRIANGLES, GL_TRIANGLE_STRIP, GL_TRIANGLE_FAN,
 constexpr const char* kModeNames[] = {"TRIANGLES", "TRIANGLE_STRIP", "TRIANGLE_FAN",
                                       "QUADS",     "QUAD_STRIP",     "POLYGON"};
 constexpr int kPanelColumns = 3, kPanelRows = 2, kStripPairs = 5;
+// OpenGL ES 1.1 draws the first row only: it has no QUADS, QUAD_STRIP or POLYGON
+// (es_full_spec_1.1 2.6.1), so its second row stays clear.
+constexpr int kEsPanels = 3;
 
 // One panel: the vertices in the order they are sent, and the reference's triangles with, per
 // triangle, its flat-shading vertex (table 2.12) and the polygon it belongs to.
@@ -165,9 +168,10 @@ Verdict primitivePanels(CaseContext& ctx, bool flat) {
     const int w = ctx.width(), h = ctx.height();
     std::vector<Panel> panels;
     for (int p = 0; p < 6; ++p) panels.push_back(buildPanel(p, panelSpan(p, w, h)));
+    const int drawn = gl.es() ? kEsPanels : 6;
     const LightVectorView view;
     const core::Image8 actual = view.render(ctx, flat, [&] {
-        for (int p = 0; p < 6; ++p) drawPanel(gl, panels[p], kModes[p]);
+        for (int p = 0; p < drawn; ++p) drawPanel(gl, panels[p], kModes[p]);
     });
     core::ByteBounds bounds;
     {
@@ -190,7 +194,7 @@ Verdict primitivePanels(CaseContext& ctx, bool flat) {
                                   [&](int x, int y) {
                                       ref::PixelSetup p;
                                       const int k = panelRow[y] * kPanelColumns + panelColumn[x];
-                                      if (k < 0) return p;
+                                      if (k < 0 || k >= drawn) return p;
                                       const bool polygonal = kModes[k] == GL_QUADS ||
                                                              kModes[k] == GL_QUAD_STRIP ||
                                                              kModes[k] == GL_POLYGON;
@@ -212,9 +216,20 @@ Verdict primitivePanels(CaseContext& ctx, bool flat) {
                     "vertices on quads and polygons";
     j.section = flat ? "glspec21 2.14.7 and table 2.12"
                      : "glspec21 3.5.1 (equation 3.8; polygons with more than three edges)";
+    if (gl.es()) {
+        j.rule = flat ? "with ShadeModel(FLAT) each triangle of TRIANGLES, TRIANGLE_STRIP and "
+                        "TRIANGLE_FAN carries the encoded light vector of the vertex table 2.10 "
+                        "names (3i, i+2, i+2); the second row, where desktop GL draws QUADS, "
+                        "QUAD_STRIP and POLYGON, stays clear"
+                      : "with ShadeModel(SMOOTH) the encoded light vectors of TRIANGLES, "
+                        "TRIANGLE_STRIP and TRIANGLE_FAN interpolate barycentrically; the second "
+                        "row (no quads or polygons on ES 1.1) stays clear";
+        j.esSection = flat ? "es_full_spec_1.1 2.12.6 and table 2.10; 2.6.1 (primitive types)"
+                           : "es_full_spec_1.1 3.5.1 equation 3.6; 2.6.1 (primitive types)";
+    }
     j.drawnAt = [&](int x, int y) {
         const int k = panelAt(x, y, w, h);
-        return k < 0
+        return k < 0 || k >= drawn
                    ? std::string("nothing")
                    : fmt::format("the {} panel (DrawArrays mode {})", kModeNames[k], kModeNames[k]);
     };

@@ -52,6 +52,24 @@ inline Requirements cubeMapCrossbarRequirements() {
                  allOf(cubeMapCombineDot3, extension("GL_ARB_texture_env_crossbar")));
 }
 
+// ---- OpenGL ES 1.1 ----------------------------------------------------------------------------
+// COMBINE with DOT3_RGB / DOT3_RGBA on two texture units: core in ES 1.1 (es_full_spec_1.1
+// 3.7.12, table 3.17; at least two units, table 6.21). Empty: nothing beyond the context.
+inline Requirements esCombineRequirements() {
+    return {};
+}
+
+// TEXTUREn sources: not core in ES 1.1 (appendix D.2: every GL 1.5 environment but the crossbar),
+// only with OES_texture_env_crossbar (extension pack, chapter 2).
+inline Requirements esCrossbarRequirements() {
+    return extension("GL_OES_texture_env_crossbar");
+}
+
+// The crossbar with a cube map on one unit: OES_texture_cube_map as well.
+inline Requirements esCubeMapCrossbarRequirements() {
+    return allOf(extension("GL_OES_texture_cube_map"), esCrossbarRequirements());
+}
+
 // Perspective-correct interpolation of every attribute but depth: required from GL 2.1
 // (appendix J.5); before it the GL may interpolate linearly in window coordinates.
 inline Requirements perspectiveCorrectRequirements() {

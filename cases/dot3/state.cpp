@@ -35,37 +35,44 @@ constexpr EnumState kEnumState[] = {
     {GL_OPERAND1_ALPHA, "OPERAND1_ALPHA", GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA},
     {GL_OPERAND2_ALPHA, "OPERAND2_ALPHA", GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA},
 };
-constexpr const char* kStateSource =
+constexpr const char* kDesktopStateSource =
     "glspec21 3.8.13 and table 6.2x; ARB_texture_env_combine, New State";
+// ES 1.1 states the same initial values (3.7.12, last paragraph) and queries (table 6.15).
+constexpr const char* kEsStateSource = "es_full_spec_1.1 3.7.12 and table 6.15";
+const char* stateSource(const CaseContext& ctx) {
+    return ctx.es() ? kEsStateSource : kDesktopStateSource;
+}
 
 Verdict initialState(CaseContext& ctx) {
     const auto& gl = ctx.gl;
+    const char* source = stateSource(ctx);
     Rules rules(gl);
     for (const auto& s : kEnumState)
         rules.expectEnum(fmt::format("GetTexEnviv({}) in a new context", s.name),
-                         texEnvInt(gl, s.pname), s.initial, kStateSource);
+                         texEnvInt(gl, s.pname), s.initial, source);
     for (GLenum pname : {GL_RGB_SCALE, GL_ALPHA_SCALE}) {
         GLfloat v = -1;
         gl.GetTexEnvfv(GL_TEXTURE_ENV, pname, &v);
         rules.expectFloat(fmt::format("GetTexEnvfv({}) in a new context", tokenName(pname)), v,
-                          1.0f, kStateSource);
+                          1.0f, source);
     }
-    rules.expectNoError("GetTexEnviv / GetTexEnvfv of the combiner state", kStateSource);
+    rules.expectNoError("GetTexEnviv / GetTexEnvfv of the combiner state", source);
     return rules.verdict("every combiner parameter starts at its initial value");
 }
 
 Verdict roundTrip(CaseContext& ctx) {
     const auto& gl = ctx.gl;
+    const char* source = stateSource(ctx);
     Rules rules(gl);
     gl.ActiveTexture(GL_TEXTURE1);
     gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_COMBINE);
     for (const auto& s : kEnumState) {
         GLASSAY_EXPECT_ERROR_AT(
             rules, GL_NO_ERROR, gl.TexEnvi(GL_TEXTURE_ENV, s.pname, static_cast<GLint>(s.other)),
-            fmt::format("s.pname = {}, s.other = {}", s.name, tokenName(s.other)), kStateSource);
+            fmt::format("s.pname = {}, s.other = {}", s.name, tokenName(s.other)), source);
         rules.expectEnum(
             fmt::format("GetTexEnviv({}) after setting {}", s.name, tokenName(s.other)),
-            texEnvInt(gl, s.pname), s.other, kStateSource);
+            texEnvInt(gl, s.pname), s.other, source);
     }
     const GLfloat color[4] = {0.25f, 0.5f, 0.75f, 1.0f};
     gl.TexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, color);
@@ -73,11 +80,12 @@ Verdict roundTrip(CaseContext& ctx) {
     gl.GetTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, got);
     for (int i = 0; i < 4; ++i)
         rules.expectFloat(fmt::format("GetTexEnvfv(TEXTURE_ENV_COLOR)[{}]", i), got[i], color[i],
-                          kStateSource);
-    // Unit 0 keeps its own environment (the state is per texture unit, table 6.2x "2* x").
+                          source);
+    // Unit 0 keeps its own environment (the state is per texture unit, "2* x" in the state
+    // tables: glspec21 6.2x, es_full_spec_1.1 6.15).
     gl.ActiveTexture(GL_TEXTURE0);
     rules.expectEnum("GetTexEnviv(COMBINE_RGB) of unit 0 after setting unit 1",
-                     texEnvInt(gl, GL_COMBINE_RGB), GL_MODULATE, kStateSource);
+                     texEnvInt(gl, GL_COMBINE_RGB), GL_MODULATE, source);
     return rules.verdict("every combiner parameter reads back what was set, per unit");
 }
 
@@ -93,11 +101,11 @@ struct StateCase : GroupRow<StateCase> {
 
 constexpr StateCase kStateCases[] = {
     {{"initial_values", "Every COMBINE parameter starts at the value of the spec's state table",
-      combineDot3Requirements},
+      combineDot3Requirements, esCombineRequirements},
      StateCheck::InitialValues},
     {{"round_trip",
       "Every COMBINE parameter and TEXTURE_ENV_COLOR reads back what was set, per unit",
-      combineDot3Requirements},
+      combineDot3Requirements, esCombineRequirements},
      StateCheck::RoundTrip},
 };
 

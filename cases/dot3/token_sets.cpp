@@ -75,6 +75,10 @@ Judgement tokenSetJudgement(const TokenSetCase& c,
                       "RGB_SCALE or ALPHA_SCALE)"
                     : "ARB_texture_env_dot3 table 3.20; glspec21 3.8.13 and table 3.23 (results "
                       "multiplied by RGB_SCALE and ALPHA_SCALE, then clamped)";
+    if (c.es)
+        j.section =
+            "es_full_spec_1.1 3.7.12 and table 3.17 (DOT3_RGB / DOT3_RGBA results multiplied by "
+            "RGB_SCALE and ALPHA_SCALE, then clamped)";
     j.drawnAt = [&bands, h](int, int y) {
         return describeStage(bands[bandOf(y, h)][1]) + " on unit 1 after REPLACE(TEXTURE)";
     };
@@ -84,7 +88,10 @@ Judgement tokenSetJudgement(const TokenSetCase& c,
 }  // namespace
 
 std::string TokenSetCase::id() const {
-    return fmt::format("dot3.{}.{}_scale{}", tokens == ref::TokenSet::Ext ? "ext" : "arb",
+    return fmt::format("dot3.{}.{}_scale{}",
+                       es                             ? "core"
+                       : tokens == ref::TokenSet::Ext ? "ext"
+                                                      : "arb",
                        function == ref::Function::Dot3Rgb ? "dot3_rgb" : "dot3_rgba", rgbScale);
 }
 
@@ -94,10 +101,13 @@ std::string TokenSetCase::description() const {
         "{}{} with RGB_SCALE {} and ALPHA_SCALE 1, 2, 4: all four channels per pixel against the "
         "{} semantics",
         functionName(function), ext ? "_EXT" : "", rgbScale,
-        ext ? "EXT (unscaled)" : "ARB (scaled)");
+        es    ? "core ES 1.1 (scaled)"
+        : ext ? "EXT (unscaled)"
+              : "ARB (scaled)");
 }
 
 Requirements TokenSetCase::requirements() const {
+    if (es) return esCombineRequirements();
     return tokens == ref::TokenSet::Ext ? extDot3MultitextureRequirements()
                                         : combineDot3Requirements();
 }
