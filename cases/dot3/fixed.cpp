@@ -163,6 +163,10 @@ struct QueriedEnv {
                                          GL_SRC0_RGB,         GL_SRC1_RGB,         GL_OPERAND1_RGB,
                                          GL_SRC1_ALPHA,       GL_OPERAND1_ALPHA,   GL_RGB_SCALE,
                                          GL_ALPHA_SCALE,      GL_TEXTURE_ENV_COLOR};
+    static constexpr const char* kNames[] = {
+        "TEXTURE_ENV_MODE", "COMBINE_RGB",  "COMBINE_ALPHA",    "SRC0_RGB",
+        "SRC1_RGB",         "OPERAND1_RGB", "SRC1_ALPHA",       "OPERAND1_ALPHA",
+        "RGB_SCALE",        "ALPHA_SCALE",  "TEXTURE_ENV_COLOR"};
     std::array<std::array<GLfixed, 4>, std::size(kPnames)> x{};
     std::array<std::array<GLint, 4>, std::size(kPnames)> i{};
     std::array<std::array<GLfloat, 4>, std::size(kPnames)> f{};
@@ -202,9 +206,9 @@ void checkQueries(Rules& rules, const FixedCase& c, const QueriedEnv& fx, const 
         const int count = pname == GL_TEXTURE_ENV_COLOR ? 4 : 1;
         for (int ch = 0; ch < count; ++ch) {
             const auto what = [&](const char* get) {
-                return fmt::format("{}({}){} on unit {} after glTexEnvx{}", get, tokenName(pname),
-                                   count > 1 ? fmt::format("[{}]", ch) : "", unit,
-                                   c.form == FixedForm::Vector ? "v" : "");
+                return fmt::format("{}({}){} on unit {} after glTexEnvx{}", get,
+                                   QueriedEnv::kNames[k], count > 1 ? fmt::format("[{}]", ch) : "",
+                                   unit, c.form == FixedForm::Vector ? "v" : "");
             };
             rules.expectInt(what("GetTexEnvxv") + ", against the float path", fx.x[k][ch],
                             fl.x[k][ch], kFixedSource);

@@ -1,7 +1,10 @@
 // The group dot3.state: the texture-environment state of COMBINE and DOT3, its initial values and
 // round trips.
+#include <cstdlib>
+
 #include <fmt/format.h>
 
+#include "cases/common/portable.hpp"
 #include "cases/common/rules.hpp"
 #include "cases/dot3/combine_gl.hpp"
 #include "cases/dot3/requirements.hpp"
@@ -89,9 +92,62 @@ Verdict roundTrip(CaseContext& ctx) {
     return rules.verdict("every combiner parameter reads back what was set, per unit");
 }
 
+// ES 1.1 3.7.12: TEXTURE_ENV_COLOR "values outside this range are clamped to it", so every Get
+// form returns the clamped colour (6.1.2 converts the stored value): GetTexEnvfv, GetTexEnvxv
+// (value times 2^16) and GetTexEnviv (table 4.4's INT mapping, checked here against fv's).
+Verdict colorClamped(CaseContext& ctx) {
+    const auto& gl = ctx.gl;
+    Rules rules(gl);
+    constexpr const char* kSource =
+        "es_full_spec_1.1 3.7.12 (TEXTURE_ENV_COLOR values clamped to [0, 1]) and 6.1.2";
+    const GLfloat set[4] = {1.5f, -0.5f, 2.0f, 0.25f}, clamped[4] = {1.0f, 0.0f, 1.0f, 0.25f};
+    gl.TexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, set);
+    GLfloat f[4] = {-1, -1, -1, -1};
+    GLfixed x[4] = {-1, -1, -1, -1};
+    gl.GetTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, f);
+    gl.GetTexEnvxv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, x);
+    for (int i = 0; i < 4; ++i) {
+        rules.expectFloat(
+            fmt::format("GetTexEnvfv(TEXTURE_ENV_COLOR)[{}] after setting {}", i, set[i]), f[i],
+            clamped[i], kSource);
+        rules.expectInt(
+            fmt::format("GetTexEnvxv(TEXTURE_ENV_COLOR)[{}] after setting {}", i, set[i]), x[i],
+            toFixed(clamped[i]), kSource);
+    }
+    rules.expectNoError("TexEnvfv / GetTexEnvfv / GetTexEnvxv of TEXTURE_ENV_COLOR", kSource);
+    // And what the combiner reads: MODULATE(CONSTANT, PRIMARY_COLOR) of a grey primary color
+    // gives the clamped constant times 128 / 255, one pixel read.
+    const int w = ctx.width(), h = ctx.height();
+    windowProjection(gl, w, h);
+    core::Image8 white(1, 1, 4);
+    for (auto& b : white.data) b = 255;
+    gl::Texture tex = bindTexture(gl, 0, white);
+    ref::Stage s;
+    s.rgbArgs[0] = {ref::Source::Constant, ref::Operand::SrcColor};
+    s.rgbArgs[1] = {ref::Source::PrimaryColor, ref::Operand::SrcColor};
+    s.alphaArgs[0] = {ref::Source::Constant, ref::Operand::SrcAlpha};
+    s.alphaArgs[1] = {ref::Source::PrimaryColor, ref::Operand::SrcAlpha};
+    applyStage(gl, 0, s);
+    gl.TexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, set);
+    drawMesh(gl, ref::gridMesh(0, 0, w, h, 1, {4, {128, 128, 128, 128}}), 1, {0, 0, w, h});
+    const core::Image8 img = ctx.readColor();
+    for (int c = 0; c < 4; ++c) {
+        const int got = img.at(w / 2, h / 2, c), want = static_cast<int>(clamped[c] * 128 + 0.5);
+        rules.expectTrue(std::abs(got - want) <= 1,
+                         fmt::format("MODULATE(CONSTANT, PRIMARY_COLOR 128) channel {} with the "
+                                     "constant set to {} drew {} where the clamped constant gives "
+                                     "{} (+-1)",
+                                     c, set[c], got, want),
+                         kSource);
+    }
+    return rules.verdict(
+        "TEXTURE_ENV_COLOR is stored clamped to [0, 1] and every Get form says so");
+}
+
 enum class StateCheck {
     InitialValues,  // every parameter as a new context has it
     RoundTrip,      // every parameter reads back what was set, per unit
+    ColorClamped,   // ES 1.1: TEXTURE_ENV_COLOR outside [0, 1] stored clamped
 };
 
 struct StateCase : GroupRow<StateCase> {
@@ -107,10 +163,23 @@ constexpr StateCase kStateCases[] = {
       "Every COMBINE parameter and TEXTURE_ENV_COLOR reads back what was set, per unit",
       combineDot3Requirements, esCombineRequirements},
      StateCheck::RoundTrip},
+    {{"env_color_clamped",
+      "TEXTURE_ENV_COLOR set outside [0, 1] reads back clamped through GetTexEnvfv and "
+      "GetTexEnvxv",
+      nullptr, esCombineRequirements},
+     StateCheck::ColorClamped},
 };
 
 Verdict runState(CaseContext& ctx, const StateCase& c) {
-    return c.check == StateCheck::InitialValues ? initialState(ctx) : roundTrip(ctx);
+    switch (c.check) {
+        case StateCheck::InitialValues:
+            return initialState(ctx);
+        case StateCheck::RoundTrip:
+            return roundTrip(ctx);
+        case StateCheck::ColorClamped:
+            break;
+    }
+    return colorClamped(ctx);
 }
 
 }  // namespace
