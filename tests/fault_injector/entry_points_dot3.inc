@@ -16,6 +16,11 @@ GLASSAY_ENTRY_POINT(glTexEnvf, void, (GLenum target, GLenum pname, GLfloat param
                     (target, pname, param))
 GLASSAY_ENTRY_POINT(glTexEnvfv, void, (GLenum target, GLenum pname, const GLfloat* params),
                     (target, pname, params))
+// OpenGL ES 1.1's fixed-point forms (es_full_spec_1.1 3.7.12), declared in gl_headers.hpp.
+GLASSAY_ENTRY_POINT(glTexEnvx, void, (GLenum target, GLenum pname, GLfixed param),
+                    (target, pname, param))
+GLASSAY_ENTRY_POINT(glTexEnvxv, void, (GLenum target, GLenum pname, const GLfixed* params),
+                    (target, pname, params))
 GLASSAY_ENTRY_POINT(glShadeModel, void, (GLenum mode), (mode))
 GLASSAY_ENTRY_POINT(glGetPointerv, void, (GLenum pname, void** params), (pname, params))
 GLASSAY_ENTRY_POINT(glVertexPointer, void,

@@ -232,6 +232,38 @@ std::span<const Hook> drawHooks() {
     return hooks;
 }
 
+// ---- The fixed-point entry points (OpenGL ES 1.1) ----------------------------------------------
+//
+// A driver whose glTexEnvx / glTexEnvxv convert the numeric parameters as integers instead of
+// 16.16 (es_full_spec_1.1 2.1.2: a fixed argument means value / 2^16): RGB_SCALE 0x20000 arrives
+// as 131072.0 (rejected, so the scale stays as it was), TEXTURE_ENV_COLOR as values far above 1
+// (clamped to 1). Symbolic constants are unscaled either way (2.3) and pass through untouched.
+bool numericEnvParameter(GLenum pname) {
+    return pname == GL_RGB_SCALE || pname == GL_ALPHA_SCALE || pname == GL_TEXTURE_ENV_COLOR;
+}
+
+void texEnvxAsInteger(Next<ep::glTexEnvx> next, GLenum target, GLenum pname, GLfixed param) {
+    const auto texEnvf = next.real<ep::glTexEnvf>();
+    if (!texEnvf || !numericEnvParameter(pname)) return next(target, pname, param);
+    texEnvf(target, pname, static_cast<GLfloat>(param));
+}
+
+void texEnvxvAsInteger(Next<ep::glTexEnvxv> next, GLenum target, GLenum pname,
+                       const GLfixed* params) {
+    const auto texEnvfv = next.real<ep::glTexEnvfv>();
+    if (!texEnvfv || !params || !numericEnvParameter(pname)) return next(target, pname, params);
+    const int n = pname == GL_TEXTURE_ENV_COLOR ? 4 : 1;
+    GLfloat asFloat[4] = {};
+    for (int i = 0; i < n; ++i) asFloat[i] = static_cast<GLfloat>(params[i]);
+    texEnvfv(target, pname, asFloat);
+}
+
+std::span<const Hook> texEnvxAsIntegerHooks() {
+    static const Hook hooks[] = {hook<ep::glTexEnvx>(&texEnvxAsInteger),
+                                 hook<ep::glTexEnvxv>(&texEnvxvAsInteger)};
+    return hooks;
+}
+
 }  // namespace
 
 std::span<const Fault> dot3_faults() {
@@ -298,6 +330,10 @@ std::span<const Fault> dot3_faults() {
          "with ShadeModel(FLAT) an independent triangle takes its first vertex's color instead "
          "of its third's (table 2.12), for COMBINE draws",
          dot3::flatFirstVertexHooks()},
+        {"texenvx-as-integer",
+         "glTexEnvx/glTexEnvxv (OpenGL ES 1.1) convert RGB_SCALE, ALPHA_SCALE and "
+         "TEXTURE_ENV_COLOR as integers instead of 16.16 fixed point (no division by 2^16)",
+         texEnvxAsIntegerHooks()},
         {"color-screen-linear",
          "under a perspective projection colors interpolate linearly in window coordinates "
          "(texture coordinates stay perspective-correct), for COMBINE draws",

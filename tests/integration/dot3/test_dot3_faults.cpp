@@ -4,6 +4,7 @@
 // notices the dot3 faults.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <ostream>
 #include <set>
 #include <string>
@@ -47,8 +48,67 @@ const FaultCase kFaults[] = {
     {"color-screen-linear", {"dot3.interpolation.perspective", "dot3.pipeline.perspective_quad"}},
 };
 
+// The same proofs on OpenGL ES 1.1 (gles1.dot3.*, EGL). Two faults have no ES case to fail:
+// dot3-ext-scaled breaks the EXT tokens, which ES 1.1 does not have (its DOT3 is core,
+// es_full_spec_1.1 3.7.12), and color-screen-linear imitates what ES 1.1 allows (3.5.1: colors
+// may interpolate linearly in window coordinates), proven to pass below. texenvx-as-integer
+// breaks the fixed-point entry points only ES has; its cases fail on the queries, not on pixels.
+struct EsFaultCase {
+    const char* fault;
+    std::vector<const char*> mustFail;
+    bool pixels = true;  // the failure names pixels (an image check), not a broken query
+};
+
+const EsFaultCase kEsFaults[] = {
+    {"dot3-as-modulate",
+     {"gles1.dot3.core.dot3_rgb_scale1", "gles1.dot3.pipeline.flat_quad",
+      "gles1.dot3.fixed.dot3_rgb_scale2_texenvx"}},
+    {"dot3-arb-unscaled",
+     {"gles1.dot3.core.dot3_rgb_scale2", "gles1.dot3.core.dot3_rgba_scale4",
+      "gles1.dot3.fixed.dot3_rgba_scale4_texenvxv"}},
+    {"dot3-rgba-keeps-combine-alpha",
+     {"gles1.dot3.core.dot3_rgba_scale1", "gles1.dot3.fixed.dot3_rgba_scale2_texenvxv"}},
+    {"operand-one-minus-color-as-color", {"gles1.dot3.lattice.combine"}},
+    {"operand-src-alpha-as-color", {"gles1.dot3.lattice.combine"}},
+    {"operand-alpha-one-minus-ignored", {"gles1.dot3.lattice.combine"}},
+    {"crossbar-reads-current-unit",
+     {"gles1.dot3.lattice.crossbar", "gles1.dot3.interpolation.normalization_cube_map"}},
+    {"previous-is-primary-color", {"gles1.dot3.core.dot3_rgb_scale1"}},
+    {"constant-color-lost",
+     {"gles1.dot3.lattice.combine", "gles1.dot3.fixed.dot3_rgb_scale1_texenvx"}},
+    {"add-signed-unbiased", {"gles1.dot3.lattice.combine"}},
+    {"add-biased", {"gles1.dot3.lattice.combine"}},
+    {"subtract-reversed", {"gles1.dot3.lattice.combine"}},
+    {"interpolate-weight-inverted", {"gles1.dot3.lattice.combine"}},
+    {"replace-reads-arg1", {"gles1.dot3.lattice.combine"}},
+    {"modulate-ignores-arg1", {"gles1.dot3.pipeline.flat_quad"}},
+    {"rgb-scale-ignored", {"gles1.dot3.lattice.combine"}},
+    {"alpha-scale-ignored",
+     {"gles1.dot3.core.dot3_rgb_scale1", "gles1.dot3.fixed.dot3_rgb_scale1_texenvx"}},
+    {"combine-primary-color-flat",
+     {"gles1.dot3.pipeline.light_vectors", "gles1.dot3.interpolation.smooth_primitives"}},
+    {"previous-on-unit0-reads-texture", {"gles1.dot3.lattice.unit0"}},
+    {"flat-shading-first-vertex",
+     {"gles1.dot3.interpolation.flat_light_vectors", "gles1.dot3.interpolation.flat_primitives"}},
+    {"texenvx-as-integer",
+     {"gles1.dot3.fixed.dot3_rgb_scale2_texenvx", "gles1.dot3.fixed.dot3_rgba_scale4_texenvxv"},
+     false},
+};
+
+const std::vector<std::string> kEs = {"--backend", "egl", "--api", "gles1"};
+
+std::vector<std::string> esRun(const std::filesystem::path& dir) {
+    std::vector<std::string> args = {"run", "--out", dir.string(), "--jobs", "2"};
+    args.insert(args.end(), kEs.begin(), kEs.end());
+    return args;
+}
+
 // Names the parameter in gtest's listings (its default printer dumps the struct's bytes).
 void PrintTo(const FaultCase& fc, std::ostream* os) {
+    *os << fc.fault;
+}
+
+void PrintTo(const EsFaultCase& fc, std::ostream* os) {
     *os << fc.fault;
 }
 
@@ -86,6 +146,87 @@ TEST_P(Dot3Fault, FailsTheCaseThatChecksItsRule) {
 INSTANTIATE_TEST_SUITE_P(Faults, Dot3Fault, ::testing::ValuesIn(kFaults),
                          [](const ::testing::TestParamInfo<FaultCase>& info) {
                              std::string n = info.param.fault;
+                             for (char& c : n)
+                                 if (c == '-') c = '_';
+                             return n;
+                         });
+
+class Dot3EsFault : public ::testing::TestWithParam<EsFaultCase> {};
+
+TEST_P(Dot3EsFault, FailsTheEsCaseThatChecksItsRule) {
+    const EsFaultCase& fc = GetParam();
+    const auto dir = freshDir(std::string("dot3-es-") + fc.fault);
+    std::vector<std::string> args = esRun(dir);
+    for (const char* id : fc.mustFail) args.insert(args.end(), {"--filter", id});
+    const Finished f = runGlassay(args, withFaults(fc.fault));
+    EXPECT_EQ(f.exitCode, 1) << f.out << f.err;
+    const auto j = readJson(dir / "results.json");
+    for (const char* id : fc.mustFail) {
+        const auto c = findCase(j, id);
+        ASSERT_FALSE(c.is_null()) << id;
+        EXPECT_EQ(c["status"], "fail") << id << ": " << c["message"];
+        const std::string msg = c["message"];
+        if (fc.pixels)
+            EXPECT_NE(msg.find("pixels (first at"), std::string::npos) << msg;
+        else
+            EXPECT_NE(msg.find("es_full_spec_1.1 2.1.2"), std::string::npos) << msg;
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(EsFaults, Dot3EsFault, ::testing::ValuesIn(kEsFaults),
+                         [](const ::testing::TestParamInfo<EsFaultCase>& info) {
+                             std::string n = info.param.fault;
+                             for (char& c : n)
+                                 if (c == '-') c = '_';
+                             return n;
+                         });
+
+// ES 1.1 lets colors interpolate linearly in window coordinates (es_full_spec_1.1 3.5.1): the
+// fault that does so passes the perspective case there, which reports the choice.
+TEST(Dot3EsFaults, ColorScreenLinearIsAllowedOnEs) {
+    const auto dir = freshDir("dot3-es-color-screen-linear");
+    std::vector<std::string> args = esRun(dir);
+    args.insert(args.end(), {"--filter", "gles1.dot3.interpolation.perspective"});
+    const Finished f = runGlassay(args, withFaults("color-screen-linear"));
+    EXPECT_EQ(f.exitCode, 0) << f.out << f.err;
+    const auto c = findCase(readJson(dir / "results.json"), "gles1.dot3.interpolation.perspective");
+    ASSERT_FALSE(c.is_null());
+    EXPECT_EQ(c["status"], "pass") << c["message"];
+    const std::string choice = c["info"]["choice.color_interpolation"];
+    EXPECT_EQ(choice.rfind("linear", 0), 0u) << choice;
+}
+
+// The harness's harmless faults change no ES verdict: every gles1.dot3 case that does not pass
+// under one ends the same way without it (a genuine driver failure stays).
+class Dot3EsHarmless : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(Dot3EsHarmless, ChangesNoEsVerdict) {
+    const std::string fault = GetParam();
+    const auto faulty = freshDir("dot3-es-" + fault), base = freshDir("dot3-es-base-" + fault);
+    std::vector<std::string> args = esRun(faulty);
+    args.insert(args.end(), {"--filter", "gles1.dot3.*"});
+    runGlassay(args, withFaults(fault));
+    const auto j = readJson(faulty / "results.json");
+    EXPECT_GT(j["summary"]["pass"].get<int>(), 20);
+    std::vector<std::string> again = esRun(base);
+    for (const auto& c : j["cases"])
+        if (c["status"] != "pass") again.insert(again.end(), {"--filter", c["id"]});
+    if (again.size() == esRun(base).size()) return;
+    runGlassay(again);
+    const auto b = readJson(base / "results.json");
+    for (const auto& c : j["cases"]) {
+        if (c["status"] == "pass") continue;
+        const auto ref = findCase(b, c["id"]);
+        ASSERT_FALSE(ref.is_null()) << c["id"];
+        EXPECT_EQ(c["status"], ref["status"]) << c["id"] << ": " << c["message"];
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Harmless, Dot3EsHarmless,
+                         ::testing::Values("harmless-readback-ulp", "harmless-extra-finish",
+                                           "harmless-renderer-suffix"),
+                         [](const ::testing::TestParamInfo<const char*>& info) {
+                             std::string n = info.param;
                              for (char& c : n)
                                  if (c == '-') c = '_';
                              return n;
