@@ -5,6 +5,7 @@
 // a nearest-level pick in place of the blend moves a pixel by tens of units.
 #include <cctype>
 #include <string>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -110,6 +111,10 @@ struct BaselineCase {
                            ref::minFilterName(filter));
     }
     Requirements requirements() const { return kGl12; }
+    // Mipmapped 2D textures and REPLACE are core ES 1.1 (es_full_spec_1.1 3.7.7, 3.7.12): the
+    // same filters, the same equations.
+    std::vector<ClientApi> apis() const { return apisOf(true); }
+    Requirements requirements(ClientApi a) const { return a == ClientApi::Gles1 ? kEsCore : kGl12; }
 };
 
 constexpr BaselineCase kBaseline[] = {

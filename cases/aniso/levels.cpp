@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <set>
 #include <string>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -21,6 +22,7 @@ namespace {
 
 constexpr const char* kLevelSource = "EXT_texture_filter_anisotropic 3.8.5 (levels it may access)";
 constexpr int kTextureSize = 64;
+constexpr int kInitialMaxLevel = 1000;  // TEXTURE_MAX_LEVEL's initial value (glspec21 table 6.16)
 
 // Footprints in base-level texels: magnified (lambda below 0, where a shifted base shows), up to
 // 16:1 tilts, and isotropic minification far past the last allowed level (where reading past
@@ -63,8 +65,12 @@ LevelScan renderAndScan(CaseContext& ctx, const LevelRun& run, const ref::MipCha
         // Anisotropy first: a driver that changes its level handling once anisotropy is on sees
         // the level parameters after it.
         if (aniso > 1) gl.TexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY, aniso);
-        gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, run.base);
-        gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, run.max);
+        // ES 1.1 has neither parameter (es_full_spec_1.1 table 3.13): its runs are those whose
+        // range is the initial 0 .. 1000.
+        if (!gl.es()) {
+            gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, run.base);
+            gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, run.max);
+        }
         gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER,
                          static_cast<GLint>(glMinFilter(run.filter)));
         gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
@@ -189,8 +195,11 @@ Verdict explicitOne(CaseContext& ctx, ref::MinFilter filter) {
 // One check of the levels a filter reads: that only BASE_LEVEL .. MAX_LEVEL are (levelRange), or
 // that anisotropy set back to 1.0 is the isotropic filter (explicitOne, base and max unused).
 struct LevelsCase {
-    enum class Check { ReadsOnlyAllowedLevels, ExplicitOneIsIsotropic } check;
+    enum class Check { ReadsOnlyAllowedLevels, ExplicitOneIsIsotropic };
+    Check check;
     LevelRun run;
+    // ES 1.1's form of a desktop row whose BASE_LEVEL it cannot set: the same rule at level 0.
+    bool esTwin = false;
 
     // The filter as the ids name it.
     std::string filterName() const {
@@ -225,14 +234,25 @@ struct LevelsCase {
             run.base == 0 ? std::string("level 0") : fmt::format("BASE_LEVEL {}", run.base));
     }
     Requirements requirements() const { return kAnyAniso; }
+    // On ES 1.1 the level range is always 0 .. the last level (no BASE_LEVEL / MAX_LEVEL, table
+    // 3.13): the run that keeps the initial range, and the explicit 1.0, which needs no range.
+    std::vector<ClientApi> apis() const {
+        if (esTwin) return {ClientApi::Gles1};
+        return apisOf(check == Check::ExplicitOneIsIsotropic ||
+                      (run.base == 0 && run.max == kInitialMaxLevel));
+    }
+    Requirements requirements(ClientApi a) const {
+        return a == ClientApi::Gles1 ? kEsAniso : kAnyAniso;
+    }
 };
 
 using Check = LevelsCase::Check;
 constexpr LevelsCase kLevels[] = {
     {Check::ReadsOnlyAllowedLevels, {ref::MinFilter::LinearMipmapLinear, 1, 3}},
     {Check::ReadsOnlyAllowedLevels, {ref::MinFilter::LinearMipmapNearest, 2, 4}},
-    {Check::ReadsOnlyAllowedLevels, {ref::MinFilter::Linear, 0, 1000}},
-    {Check::ReadsOnlyAllowedLevels, {ref::MinFilter::Nearest, 1, 1000}},
+    {Check::ReadsOnlyAllowedLevels, {ref::MinFilter::Linear, 0, kInitialMaxLevel}},
+    {Check::ReadsOnlyAllowedLevels, {ref::MinFilter::Nearest, 1, kInitialMaxLevel}},
+    {Check::ReadsOnlyAllowedLevels, {ref::MinFilter::Nearest, 0, kInitialMaxLevel}, true},
     {Check::ExplicitOneIsIsotropic, {ref::MinFilter::LinearMipmapLinear, 0, 0}},
     {Check::ExplicitOneIsIsotropic, {ref::MinFilter::Linear, 0, 0}},
 };

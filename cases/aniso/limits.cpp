@@ -2,6 +2,7 @@
 // ARB_texture_filter_anisotropic / GL 4.6).
 #include <algorithm>
 #include <string>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -82,31 +83,38 @@ Verdict belowOneIsInvalid(CaseContext& ctx) {
     return rules.verdict("TEXTURE_MAX_ANISOTROPY 0.5 is rejected with INVALID_VALUE");
 }
 
-// One limit or query, checked by `check` where `needs` holds.
+// One limit or query, checked by `check` where `needs` holds (on ES 1.1 where `esNeeds` does; a
+// row without it is desktop-only: ARB_texture_filter_anisotropic is no ES extension).
 struct LimitsCase {
     const char* variant;
     const char* summary;
     const Requirements* needs;
     Verdict (*check)(CaseContext&);
+    const Requirements* esNeeds = nullptr;
 
     std::string id() const { return fmt::format("aniso.limits.{}", variant); }
     std::string description() const { return summary; }
     Requirements requirements() const { return *needs; }
+    std::vector<ClientApi> apis() const { return apisOf(esNeeds != nullptr); }
+    Requirements requirements(ClientApi a) const {
+        return a == ClientApi::Gles1 ? *esNeeds : *needs;
+    }
 };
 
 const LimitsCase kLimits[] = {
     {"max_anisotropy_ext",
      "MAX_TEXTURE_MAX_ANISOTROPY_EXT is at least 2.0 under EXT_texture_filter_anisotropic",
-     &kExtAniso, maxUnderExt},
+     &kExtAniso, maxUnderExt, &kEsAniso},
     {"max_anisotropy_arb",
      "MAX_TEXTURE_MAX_ANISOTROPY is at least 16.0 under ARB_texture_filter_anisotropic / GL 4.6",
      &kArbAniso, maxUnderArb},
-    {"initial_value", "A new texture's TEXTURE_MAX_ANISOTROPY is 1.0", &kAnyAniso, initialValue},
+    {"initial_value", "A new texture's TEXTURE_MAX_ANISOTROPY is 1.0", &kAnyAniso, initialValue,
+     &kEsAniso},
     {"parameter_round_trip", "TEXTURE_MAX_ANISOTROPY set with TexParameterf reads back unchanged",
-     &kAnyAniso, parameterRoundTrip},
+     &kAnyAniso, parameterRoundTrip, &kEsAniso},
     {"below_one_is_invalid",
      "TEXTURE_MAX_ANISOTROPY below 1.0 gives INVALID_VALUE and changes nothing", &kAnyAniso,
-     belowOneIsInvalid},
+     belowOneIsInvalid, &kEsAniso},
 };
 
 }  // namespace

@@ -3,6 +3,7 @@
 // warn below a stated bar; they never fail. The bodies are in quality_sharpness.cpp (planes at
 // fixed tilts) and quality_motion.cpp (a receding plane in motion).
 #include <string>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -23,6 +24,10 @@ struct QualityCase {
     std::string id() const { return fmt::format("aniso.quality.{}", variant); }
     std::string description() const { return summary; }
     Requirements requirements() const { return kAnyAniso; }
+    std::vector<ClientApi> apis() const { return apisOf(true); }
+    Requirements requirements(ClientApi a) const {
+        return a == ClientApi::Gles1 ? kEsAniso : kAnyAniso;
+    }
 };
 
 const QualityCase kQuality[] = {

@@ -56,18 +56,19 @@ struct FilterRun {
 
 void drawPlane(const gl::Api& gl, const ref::RecedingPlane& p, int w, int h, double slide) {
     setUpWindowTexturing(gl, w, h);
-    gl.Begin(GL_QUADS);
+    WindowQuads quad;
+    quad.stSize = 4;
     const double xs[4] = {0, static_cast<double>(w), static_cast<double>(w), 0};
     const double ys[4] = {0, 0, static_cast<double>(h), static_cast<double>(h)};
     for (int k = 0; k < 4; ++k) {
         // (u w, v w, w) is affine in window coordinates, so the GL's interpolation of (s, t, q)
         // and division per fragment reproduce the homography exactly.
         const glm::dvec3 hc = p.homogeneous(xs[k], ys[k], slide);
-        gl.TexCoord4f(static_cast<float>(hc.x / kTextureSize),
-                      static_cast<float>(hc.y / kTextureSize), 0.0f, static_cast<float>(hc.z));
-        gl.Vertex2f(static_cast<float>(xs[k]), static_cast<float>(ys[k]));
+        quad.corner(static_cast<float>(xs[k]), static_cast<float>(ys[k]),
+                    {static_cast<float>(hc.x / kTextureSize),
+                     static_cast<float>(hc.y / kTextureSize), 0.0f, static_cast<float>(hc.z)});
     }
-    gl.End();
+    drawWindowQuads(gl, quad);
     gl.Disable(GL_TEXTURE_2D);
 }
 

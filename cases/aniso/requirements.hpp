@@ -1,5 +1,8 @@
 #pragma once
 // What the aniso cases need from the GL. Skip messages name the alternatives in this order.
+#include <vector>
+
+#include "harness/gl/client_api.hpp"
 #include "harness/requirements.hpp"
 
 namespace glassay::cases::aniso {
@@ -20,5 +23,19 @@ inline const Requirements kAnisoWithSamplers =
 
 // Mipmapped 2D textures with BASE_LEVEL / MAX_LEVEL (GL 1.2) and REPLACE: the baselines.
 inline const Requirements kGl12 = glVersion(1, 2);
+
+// OpenGL ES 1.1 has anisotropy only through EXT_texture_filter_anisotropic (OpenGL ES extension
+// #41); mipmapped 2D textures and REPLACE are core there (es_full_spec_1.1 3.7.7, 3.7.12). It has
+// no sampler objects and no TEXTURE_BASE_LEVEL / TEXTURE_MAX_LEVEL (table 3.13 lists MIN_FILTER,
+// MAG_FILTER, WRAP_S, WRAP_T and GENERATE_MIPMAP only), so the cases that need those stay
+// desktop-only.
+inline const Requirements kEsAniso = extension("GL_EXT_texture_filter_anisotropic");
+inline const Requirements kEsCore = {};
+
+// The APIs of a row that runs on both, or on desktop alone.
+inline std::vector<ClientApi> apisOf(bool onEs) {
+    if (onEs) return {ClientApi::Gl, ClientApi::Gles1};
+    return {ClientApi::Gl};
+}
 
 }  // namespace glassay::cases::aniso

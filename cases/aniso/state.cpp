@@ -6,6 +6,7 @@
 #include <cmath>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -16,6 +17,9 @@
 #include "reference/spec_minimums.hpp"
 
 namespace glassay::cases::aniso {
+
+// The ES-only fixed-point forms (state_fixed_point.cpp).
+void addStateFixedPoint(Registry& r);
 
 namespace {
 
@@ -186,6 +190,12 @@ struct StateCase {
             entryPoint(), onSampler() ? "; a new sampler's value is 1.0" : "");
     }
     Requirements requirements() const { return onSampler() ? kAnisoWithSamplers : kAnyAniso; }
+    // ES 1.1 has no sampler objects; the eight texture calls all exist there (es_full_spec_1.1
+    // 3.7.5, 6.1.3).
+    std::vector<ClientApi> apis() const { return apisOf(!onSampler()); }
+    Requirements requirements(ClientApi a) const {
+        return a == ClientApi::Gles1 ? kEsAniso : requirements();
+    }
 };
 
 using Check = StateCase::Check;
@@ -210,6 +220,7 @@ Verdict checkState(CaseContext& ctx, const StateCase& c) {
 
 void addState(Registry& r) {
     addRows(r, kState, checkState);
+    addStateFixedPoint(r);
 }
 
 }  // namespace glassay::cases::aniso

@@ -3,6 +3,7 @@
 // of a textured plane at its own tilt and turn (an affine plane-to-texture mapping), so the
 // level of detail of every pixel is known exactly. Shared by the rule, baseline and quality
 // cases.
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -41,7 +42,9 @@ const Band* judgedBand(const std::vector<Band>& bands, int y);
 analysis::aniso::RowSpan judgedRows(const Band& b);
 std::vector<analysis::aniso::RowSpan> judgedRows(const std::vector<Band>& bands);
 
-// Uploads every level of the chain to a new TEXTURE_2D, REPEAT in s and t.
+// Uploads every level of the chain to a new TEXTURE_2D, REPEAT in s and t: as RGBA8 on desktop,
+// as RGBA on ES 1.1, where internalformat must match format (es_full_spec_1.1 3.7.1) and the
+// store is 8 bits per component on the drivers glassay runs.
 gl::Texture uploadMipChain(const gl::Api& gl, const ref::MipChain& chain);
 
 // uploadMipChain, filtered by `filter` in minification and glMagFilter(filter) in magnification.
@@ -51,6 +54,18 @@ gl::Texture uploadFilteredMipChain(const gl::Api& gl, const ref::MipChain& chain
 // Window coordinates in pixels through an orthographic projection (identity modelview), and
 // TEXTURE_2D enabled under REPLACE, so a fragment's color is its filtered texel unchanged.
 void setUpWindowTexturing(const gl::Api& gl, int width, int height);
+
+// Window-space quads, corners in the order (x0,y0) (x1,y0) (x1,y1) (x0,y1), with `stSize`
+// texture coordinates a corner (2 for (s,t), 4 for (s,t,0,q)). Desktop draws them as it always
+// has, between Begin(QUADS) and End; ES 1.1 has neither (es_full_spec_1.1 2.6, 2.8), so there
+// they are two triangles each from vertex arrays.
+struct WindowQuads {
+    int stSize = 2;
+    std::vector<float> xy;  // 2 a corner
+    std::vector<float> st;  // stSize a corner
+    void corner(float x, float y, std::initializer_list<float> texCoord);
+};
+void drawWindowQuads(const gl::Api& gl, const WindowQuads& quads);
 
 // Draws the bands with the bound TEXTURE_2D under REPLACE, an orthographic projection onto
 // window coordinates and texture coordinates s = u / baseWidth, t = v / baseHeight.
