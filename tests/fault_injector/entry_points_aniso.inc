@@ -3,3 +3,9 @@
 GLASSAY_ENTRY_POINT(glGetFloatv, void, (GLenum pname, GLfloat* data), (pname, data))
 GLASSAY_ENTRY_POINT(glGetTexParameterfv, void, (GLenum target, GLenum pname, GLfloat* params),
                     (target, pname, params))
+// OpenGL ES 1.1's fixed-point forms (es_full_spec_1.1 table C.1)
+GLASSAY_ENTRY_POINT(glTexParameterx, void, (GLenum target, GLenum pname, GLfixed param),
+                    (target, pname, param))
+GLASSAY_ENTRY_POINT(glTexParameterxv, void, (GLenum target, GLenum pname, const GLfixed* params),
+                    (target, pname, params))
+GLASSAY_ENTRY_POINT(glGetFixedv, void, (GLenum pname, GLfixed* params), (pname, params))

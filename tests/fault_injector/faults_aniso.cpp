@@ -4,6 +4,7 @@
 // state the sampler derives once anisotropy is on.
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "fault_effects.hpp"
 #include "fault_registry.hpp"
@@ -132,6 +133,61 @@ void clamp_to_two_vector(Next<E> next, Object object, GLenum pname, const GLfloa
     next(object, pname, &t);
 }
 
+// ---- the fixed-point forms of OpenGL ES 1.1 ----------------------------------------------------
+
+// TexParameterx{,v} carry the degree as 16.16 (es_full_spec_1.1 2.3, table C.1): the faults above
+// that change the stored degree change it the same way there, in 16.16, so that the same driver
+// bug shows whichever form an application calls.
+constexpr GLfixed kFixedOne = 0x10000;
+
+// What each fault makes of a 16.16 degree `v` (pname TEXTURE_MAX_ANISOTROPY).
+enum class FixedFault { Truncate, AcceptBelowOne, OneEnables, ClampToTwo };
+GLfixed faultyFixed(FixedFault f, GLfixed v) {
+    switch (f) {
+        case FixedFault::Truncate:
+            return v >= kFixedOne ? v & ~(kFixedOne - 1) : v;
+        case FixedFault::AcceptBelowOne:
+            return v < kFixedOne ? kFixedOne : v;
+        case FixedFault::OneEnables:
+            return v == kFixedOne ? 16 * kFixedOne : v;
+        case FixedFault::ClampToTwo:
+            return std::min(v, 2 * kFixedOne);
+    }
+    return v;
+}
+template <FixedFault F>
+void fixed_scalar(Next<ep::glTexParameterx> next, GLenum target, GLenum pname, GLfixed v) {
+    next(target, pname, pname == kAniso ? faultyFixed(F, v) : v);
+}
+template <FixedFault F>
+void fixed_vector(Next<ep::glTexParameterxv> next, GLenum target, GLenum pname, const GLfixed* v) {
+    if (pname != kAniso || !v) return next(target, pname, v);
+    const GLfixed t = faultyFixed(F, *v);
+    next(target, pname, &t);
+}
+
+// aniso-samples-base-level-only through TexParameterx{,v}.
+void aniso_samples_base_only_x(Next<ep::glTexParameterx> next, GLenum target, GLenum pname,
+                               GLfixed v) {
+    if (pname != kAniso || v <= kFixedOne) return next(target, pname, v);
+    next(target, pname, kFixedOne);
+    if (auto seti = next.real<ep::glTexParameteri>())
+        seti(target, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+}
+void aniso_samples_base_only_xv(Next<ep::glTexParameterxv> next, GLenum target, GLenum pname,
+                                const GLfixed* v) {
+    if (pname != kAniso || !v || *v <= kFixedOne) return next(target, pname, v);
+    next(target, pname, &kFixedOne);
+    if (auto seti = next.real<ep::glTexParameteri>())
+        seti(target, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+}
+
+// aniso-max-reported-as-one through GetFixedv.
+void max_reported_as_one_x(Next<ep::glGetFixedv> next, GLenum pname, GLfixed* data) {
+    next(pname, data);
+    if (pname == GL_MAX_TEXTURE_MAX_ANISOTROPY_EXT && data) *data = kFixedOne;
+}
+
 // ---- the isotropic baselines -------------------------------------------------------------------
 
 // LINEAR_MIPMAP_LINEAR on 2D textures samples only the nearer level (no blend between levels).
@@ -142,26 +198,46 @@ void trilinear_as_nearest_level(Next<ep::glTexParameteri> next, GLenum target, G
     next(target, pname, v);
 }
 
+// Whether the context the call went to is OpenGL ES ("OpenGL ES-CM 1.1 ...", es_full_spec_1.1
+// 6.1.5).
+template <class E>
+bool onEs(const Next<E>& next) {
+    auto getString = next.template real<ep::glGetString>();
+    const auto* version =
+        getString ? reinterpret_cast<const char*>(getString(GL_VERSION)) : nullptr;
+    return version && std::strncmp(version, "OpenGL ES", 9) == 0;
+}
+
 // The level of detail of mipmapped 2D textures comes out one level too coarse (as a driver
-// that takes the size of level 1 for the base level's): imitated by a LOD bias of 1.
+// that takes the size of level 1 for the base level's): imitated by a LOD bias of 1. ES 1.1 has
+// no per-texture bias; there it is the texture unit's (EXT_texture_lod_bias, TexEnv of
+// TEXTURE_FILTER_CONTROL), set and cleared by the same MIN_FILTER calls.
 void lod_one_level_coarse(Next<ep::glTexParameteri> next, GLenum target, GLenum pname, GLint v) {
     next(target, pname, v);
     if (target != GL_TEXTURE_2D || pname != GL_TEXTURE_MIN_FILTER) return;
     const bool mip = v == GL_LINEAR_MIPMAP_LINEAR || v == GL_LINEAR_MIPMAP_NEAREST ||
                      v == GL_NEAREST_MIPMAP_LINEAR || v == GL_NEAREST_MIPMAP_NEAREST;
-    if (auto setf = next.real<ep::glTexParameterf>())
+    if (onEs(next)) {
+        if (auto setEnv = next.real<ep::glTexEnvf>())
+            setEnv(GL_TEXTURE_FILTER_CONTROL_EXT, GL_TEXTURE_LOD_BIAS_EXT, mip ? 1.0f : 0.0f);
+    } else if (auto setf = next.real<ep::glTexParameterf>()) {
         setf(target, GL_TEXTURE_LOD_BIAS, mip ? 1.0f : 0.0f);
+    }
 }
 
 }  // namespace
 
 std::span<const Fault> aniso_faults() {
-    static const Hook max_hooks[] = {hook<ep::glGetFloatv>(&max_reported_as_one)};
+    using enum FixedFault;
+    static const Hook max_hooks[] = {hook<ep::glGetFloatv>(&max_reported_as_one),
+                                     hook<ep::glGetFixedv>(&max_reported_as_one_x)};
     static const Hook truncate_hooks[] = {
         hook<ep::glTexParameterf>(&truncate_scalar<ep::glTexParameterf, GLenum>),
         hook<ep::glTexParameterfv>(&truncate_vector<ep::glTexParameterfv, GLenum>),
         hook<ep::glSamplerParameterf>(&truncate_scalar<ep::glSamplerParameterf, GLuint>),
         hook<ep::glSamplerParameterfv>(&truncate_vector<ep::glSamplerParameterfv, GLuint>),
+        hook<ep::glTexParameterx>(&fixed_scalar<Truncate>),
+        hook<ep::glTexParameterxv>(&fixed_vector<Truncate>),
     };
     static const Hook sampler_hooks[] = {
         hook<ep::glSamplerParameterf>(&sampler_drops<ep::glSamplerParameterf, GLfloat>),
@@ -182,12 +258,16 @@ std::span<const Fault> aniso_faults() {
             &accept_below_one_vector<ep::glSamplerParameterfv, GLuint, GLfloat>),
         hook<ep::glSamplerParameteriv>(
             &accept_below_one_vector<ep::glSamplerParameteriv, GLuint, GLint>),
+        hook<ep::glTexParameterx>(&fixed_scalar<AcceptBelowOne>),
+        hook<ep::glTexParameterxv>(&fixed_vector<AcceptBelowOne>),
     };
     static const Hook one_hooks[] = {
         hook<ep::glTexParameterf>(&one_enables_scalar<ep::glTexParameterf, GLenum>),
         hook<ep::glTexParameterfv>(&one_enables_vector<ep::glTexParameterfv, GLenum>),
         hook<ep::glSamplerParameterf>(&one_enables_scalar<ep::glSamplerParameterf, GLuint>),
         hook<ep::glSamplerParameterfv>(&one_enables_vector<ep::glSamplerParameterfv, GLuint>),
+        hook<ep::glTexParameterx>(&fixed_scalar<OneEnables>),
+        hook<ep::glTexParameterxv>(&fixed_vector<OneEnables>),
     };
     static const Hook base_hooks[] = {hook<ep::glTexParameteri>(&base_level_minus_one)};
     static const Hook max_level_hooks[] = {hook<ep::glTexParameteri>(&max_level_plus_one)};
@@ -197,12 +277,16 @@ std::span<const Fault> aniso_faults() {
     static const Hook base_only_hooks[] = {
         hook<ep::glTexParameterf>(&aniso_samples_base_only_f),
         hook<ep::glTexParameterfv>(&aniso_samples_base_only<ep::glTexParameterfv>),
+        hook<ep::glTexParameterx>(&aniso_samples_base_only_x),
+        hook<ep::glTexParameterxv>(&aniso_samples_base_only_xv),
     };
     static const Hook clamp_two_hooks[] = {
         hook<ep::glTexParameterf>(&clamp_to_two_scalar<ep::glTexParameterf, GLenum>),
         hook<ep::glTexParameterfv>(&clamp_to_two_vector<ep::glTexParameterfv, GLenum>),
         hook<ep::glSamplerParameterf>(&clamp_to_two_scalar<ep::glSamplerParameterf, GLuint>),
         hook<ep::glSamplerParameterfv>(&clamp_to_two_vector<ep::glSamplerParameterfv, GLuint>),
+        hook<ep::glTexParameterx>(&fixed_scalar<ClampToTwo>),
+        hook<ep::glTexParameterxv>(&fixed_vector<ClampToTwo>),
     };
 
     static const Fault faults[] = {

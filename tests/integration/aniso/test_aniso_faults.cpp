@@ -1,7 +1,8 @@
 // Each aniso fault fails the aniso cases aimed at its bug, which pass without it; together they
 // change no verdict of another feature; the harmless one-unit readback change changes no aniso
 // verdict. Runs on the default driver (llvmpipe through OSMesa), and on softpipe for the one
-// quality bar llvmpipe cannot show (it renders every degree of anisotropy above 1 alike).
+// quality bar llvmpipe cannot show (it renders every degree of anisotropy above 1 alike). The
+// same proofs run on OpenGL ES 1.1 (EGL), with every harmless fault.
 #include <gtest/gtest.h>
 
 #include <map>
@@ -19,6 +20,7 @@ struct FaultTarget {
     std::vector<std::string> cases;  // each must fail under the fault
 };
 
+// Desktop GL, through OSMesa.
 const std::vector<FaultTarget> kTargets = {
     {"aniso-max-reported-as-one",
      {"aniso.limits.max_anisotropy_ext", "aniso.limits.max_anisotropy_arb"}},
@@ -42,6 +44,33 @@ const std::vector<FaultTarget> kTargets = {
     {"aniso-degree-clamped-to-two", {"aniso.state.texture_round_trip"}},
 };
 
+// OpenGL ES 1.1, through EGL: the same faults, on the cases ES can express. ES 1.1 has no sampler
+// objects and no TEXTURE_BASE_LEVEL / MAX_LEVEL (es_full_spec_1.1 table 3.13), so
+// aniso-sampler-ignores-degree, aniso-base-level-minus-one and aniso-max-level-plus-one have no
+// ES case to fail. The fixed-point forms carry the stored-degree faults too.
+const std::vector<FaultTarget> kEsTargets = {
+    {"aniso-max-reported-as-one", {"gles1.aniso.limits.max_anisotropy_ext"}},
+    {"aniso-degree-truncated",
+     {"gles1.aniso.state.texture_round_trip", "gles1.aniso.state.texture_fixed_point_set"}},
+    {"aniso-below-one-accepted",
+     {"gles1.aniso.limits.below_one_is_invalid", "gles1.aniso.state.texture_below_one",
+      "gles1.aniso.state.texture_fixed_point_set"}},
+    {"aniso-one-enables-anisotropic",
+     {"gles1.aniso.levels.explicit_one_is_isotropic_trilinear",
+      "gles1.aniso.state.texture_fixed_point_set"}},
+    {"aniso-mipmaps-without-mipmap-filter", {"gles1.aniso.levels.linear_reads_base_only"}},
+    {"aniso-trilinear-as-nearest-level", {"gles1.aniso.baseline.linear_mipmap_linear"}},
+    {"aniso-lod-one-level-coarse",
+     {"gles1.aniso.baseline.linear_mipmap_nearest", "gles1.aniso.baseline.linear_mipmap_linear"}},
+    {"aniso-samples-base-level-only",
+     {"gles1.aniso.state.texture_round_trip", "gles1.aniso.state.texture_fixed_point_set"}},
+    {"aniso-degree-clamped-to-two", {"gles1.aniso.state.texture_round_trip"}},
+};
+
+// What a run of each API is started with.
+const std::vector<std::string> kDesktopArgs = {};
+const std::vector<std::string> kEsArgs = {"--backend", "egl", "--api", "gles1"};
+
 // Faults aimed at a quality bar: the case warns and its message holds `bar` under the fault,
 // and lacks it without, on `driver` (softpipe where llvmpipe itself renders every level alike).
 struct QualityTarget {
@@ -58,13 +87,24 @@ const std::vector<QualityTarget> kQualityTargets = {
      "anisotropy 2 and 4 rendered alike"},
 };
 
+const std::vector<QualityTarget> kEsQualityTargets = {
+    {"aniso-samples-base-level-only", "llvmpipe", "gles1.aniso.quality.filter_comparison",
+     "of a row pattern the ideal averages flat"},
+    {"aniso-degree-clamped-to-two", "softpipe", "gles1.aniso.quality.sharpness_vs_ideal",
+     "anisotropy 2 and 4 rendered alike"},
+};
+
+// The faults that must change no verdict.
+const std::vector<std::string> kHarmless = {"harmless-readback-ulp", "harmless-extra-finish",
+                                            "harmless-renderer-suffix"};
+
 // A glassay run started now and judged later: the runs below go concurrently, since each spends
 // most of its time starting workers and contexts, not computing.
 class GlassayRun {
   public:
     GlassayRun(const std::string& dirName, const std::vector<std::string>& filters,
-               const Env& env = {})
-        : dir_(freshDir(dirName)), process_(args(dir_, filters), env) {}
+               const Env& env = {}, const std::vector<std::string>& apiArgs = kDesktopArgs)
+        : dir_(freshDir(dirName)), process_(args(dir_, filters, apiArgs), env) {}
     std::map<std::string, std::string> statuses() {
         std::map<std::string, std::string> s;
         for (const auto& [id, c] : cases()) s[id] = c["status"];
@@ -83,8 +123,10 @@ class GlassayRun {
 
   private:
     static std::vector<std::string> args(const std::filesystem::path& dir,
-                                         const std::vector<std::string>& filters) {
+                                         const std::vector<std::string>& filters,
+                                         const std::vector<std::string>& apiArgs) {
         std::vector<std::string> a = {"run", "--out", dir.string(), "--jobs", "1"};
+        a.insert(a.end(), apiArgs.begin(), apiArgs.end());
         for (const auto& f : filters) a.insert(a.end(), {"--filter", f});
         return a;
     }
@@ -98,15 +140,15 @@ Env onDriver(Env env, const std::string& driver) {
     return env;
 }
 
-std::vector<std::string> allTargets() {
+std::vector<std::string> allTargets(const std::vector<FaultTarget>& targets) {
     std::vector<std::string> ids;
-    for (const auto& t : kTargets) ids.insert(ids.end(), t.cases.begin(), t.cases.end());
+    for (const auto& t : targets) ids.insert(ids.end(), t.cases.begin(), t.cases.end());
     return ids;
 }
 
-std::string allFaults() {
+std::string allFaults(const std::vector<FaultTarget>& targets) {
     std::string names;
-    for (const auto& t : kTargets) {
+    for (const auto& t : targets) {
         if (!names.empty()) names += ',';
         names += t.fault;
     }
@@ -114,36 +156,41 @@ std::string allFaults() {
 }
 
 // Without a fault the targeted cases pass; under each fault, the cases aimed at it fail.
-TEST(AnisoFaults, EachFaultFailsTheCasesAimedAtItsBugWhichPassWithoutIt) {
-    GlassayRun clean("aniso-targets-clean", allTargets());
+void expectEachFaultFailsItsCases(const std::string& prefix,
+                                  const std::vector<FaultTarget>& targets,
+                                  const std::vector<std::string>& apiArgs) {
+    GlassayRun clean(prefix + "targets-clean", allTargets(targets), {}, apiArgs);
     std::vector<std::unique_ptr<GlassayRun>> faulty;
-    for (const auto& t : kTargets) {
-        std::string dir = "aniso-";
-        dir += t.fault;
-        faulty.push_back(std::make_unique<GlassayRun>(dir, t.cases, withFaults(t.fault)));
-    }
+    for (const auto& t : targets)
+        faulty.push_back(
+            std::make_unique<GlassayRun>(prefix + t.fault, t.cases, withFaults(t.fault), apiArgs));
     const auto s = clean.statuses();
-    for (const auto& id : allTargets()) EXPECT_EQ(s.at(id), "pass") << id << " without a fault";
-    for (std::size_t i = 0; i < kTargets.size(); ++i) {
+    for (const auto& id : allTargets(targets)) {
+        ASSERT_TRUE(s.contains(id)) << id << " did not run";
+        EXPECT_EQ(s.at(id), "pass") << id << " without a fault";
+    }
+    for (std::size_t i = 0; i < targets.size(); ++i) {
         const auto f = faulty[i]->statuses();
-        for (const auto& id : kTargets[i].cases)
-            EXPECT_EQ(f.at(id), "fail") << kTargets[i].fault << " on " << id;
+        for (const auto& id : targets[i].cases)
+            EXPECT_EQ(f.at(id), "fail") << targets[i].fault << " on " << id;
     }
 }
 
 // Under each quality fault the case aimed at it warns naming the bar it missed, which it does not
 // name without the fault.
-TEST(AnisoFaults, EachQualityFaultMissesTheBarAimedAtIt) {
+void expectEachQualityFaultMissesItsBar(const std::string& prefix,
+                                        const std::vector<QualityTarget>& targets,
+                                        const std::vector<std::string>& apiArgs) {
     std::vector<std::unique_ptr<GlassayRun>> clean, faulty;
-    for (const auto& t : kQualityTargets) {
-        const std::string dir = std::string("aniso-quality-") + t.fault;
+    for (const auto& t : targets) {
+        const std::string dir = prefix + "quality-" + t.fault;
         clean.push_back(std::make_unique<GlassayRun>(dir + "-clean", std::vector{t.caseId},
-                                                     onDriver({}, t.driver)));
-        faulty.push_back(std::make_unique<GlassayRun>(dir, std::vector{t.caseId},
-                                                      onDriver(withFaults(t.fault), t.driver)));
+                                                     onDriver({}, t.driver), apiArgs));
+        faulty.push_back(std::make_unique<GlassayRun>(
+            dir, std::vector{t.caseId}, onDriver(withFaults(t.fault), t.driver), apiArgs));
     }
-    for (std::size_t i = 0; i < kQualityTargets.size(); ++i) {
-        const auto& t = kQualityTargets[i];
+    for (std::size_t i = 0; i < targets.size(); ++i) {
+        const auto& t = targets[i];
         const auto c = clean[i]->cases().at(t.caseId), f = faulty[i]->cases().at(t.caseId);
         EXPECT_EQ(c["message"].get<std::string>().find(t.bar), std::string::npos)
             << t.caseId << " on " << t.driver << " without a fault: " << c["message"];
@@ -153,10 +200,18 @@ TEST(AnisoFaults, EachQualityFaultMissesTheBarAimedAtIt) {
     }
 }
 
+TEST(AnisoFaults, EachFaultFailsTheCasesAimedAtItsBugWhichPassWithoutIt) {
+    expectEachFaultFailsItsCases("aniso-", kTargets, kDesktopArgs);
+}
+
+TEST(AnisoFaults, EachQualityFaultMissesTheBarAimedAtIt) {
+    expectEachQualityFaultMissesItsBar("aniso-", kQualityTargets, kDesktopArgs);
+}
+
 TEST(AnisoFaults, TogetherTheyChangeNoVerdictOfAnotherFeature) {
     const std::vector<std::string> others = {"cubemap.*", "dot3.*", "stencil.*"};
     GlassayRun cleanRun("aniso-others-clean", others);
-    GlassayRun faultyRun("aniso-others-faulty", others, withFaults(allFaults()));
+    GlassayRun faultyRun("aniso-others-faulty", others, withFaults(allFaults(kTargets)));
     const auto clean = cleanRun.statuses(), faulty = faultyRun.statuses();
     ASSERT_FALSE(clean.empty());
     for (const auto& [id, status] : clean) EXPECT_EQ(faulty.at(id), status) << id;
@@ -168,6 +223,56 @@ TEST(AnisoFaults, TheHarmlessReadbackUlpChangesNoAnisoVerdict) {
     const auto clean = cleanRun.statuses(), ulp = ulpRun.statuses();
     ASSERT_FALSE(clean.empty());
     for (const auto& [id, status] : clean) EXPECT_EQ(ulp.at(id), status) << id;
+}
+
+TEST(AnisoFaultsEs, EachFaultFailsTheCasesAimedAtItsBugWhichPassWithoutIt) {
+    expectEachFaultFailsItsCases("aniso-es-", kEsTargets, kEsArgs);
+}
+
+TEST(AnisoFaultsEs, EachQualityFaultMissesTheBarAimedAtIt) {
+    expectEachQualityFaultMissesItsBar("aniso-es-", kEsQualityTargets, kEsArgs);
+}
+
+// The filters of the other features that have ES 1.1 cases in this build.
+std::vector<std::string> esOtherFeatures() {
+    const Finished listed = runGlassay({"list", "--api", "gles1"});
+    std::vector<std::string> filters;
+    for (const char* feature : {"cubemap", "dot3", "stencil"}) {
+        const std::string prefix = std::string("gles1.") + feature + ".";
+        if (listed.out.starts_with(prefix) || listed.out.find("\n" + prefix) != std::string::npos)
+            filters.push_back(prefix + "*");
+    }
+    return filters;
+}
+
+// The ES faults together leave the other features' ES 1.1 cases as they were (where there are
+// any: a feature without ES cases has nothing to change).
+TEST(AnisoFaultsEs, TogetherTheyChangeNoVerdictOfAnotherFeature) {
+    const std::vector<std::string> others = esOtherFeatures();
+    if (others.empty()) GTEST_SKIP() << "no other feature has OpenGL ES 1.1 cases in this build";
+    GlassayRun cleanRun("aniso-es-others-clean", others, {}, kEsArgs);
+    GlassayRun faultyRun("aniso-es-others-faulty", others, withFaults(allFaults(kEsTargets)),
+                         kEsArgs);
+    const auto clean = cleanRun.statuses(), faulty = faultyRun.statuses();
+    ASSERT_FALSE(clean.empty());
+    for (const auto& [id, status] : clean) EXPECT_EQ(faulty.at(id), status) << id;
+}
+
+// Each harmless fault changes no ES aniso verdict.
+TEST(AnisoFaultsEs, TheHarmlessFaultsChangeNoAnisoVerdict) {
+    GlassayRun cleanRun("aniso-es-all-clean", {"gles1.aniso.*"}, {}, kEsArgs);
+    std::vector<std::unique_ptr<GlassayRun>> harmless;
+    for (const auto& fault : kHarmless)
+        harmless.push_back(std::make_unique<GlassayRun>("aniso-es-all-" + fault,
+                                                        std::vector<std::string>{"gles1.aniso.*"},
+                                                        withFaults(fault), kEsArgs));
+    const auto clean = cleanRun.statuses();
+    ASSERT_FALSE(clean.empty());
+    for (std::size_t i = 0; i < kHarmless.size(); ++i) {
+        const auto statuses = harmless[i]->statuses();
+        for (const auto& [id, status] : clean)
+            EXPECT_EQ(statuses.at(id), status) << kHarmless[i] << " on " << id;
+    }
 }
 
 }  // namespace
