@@ -6,12 +6,18 @@
 #include <fmt/format.h>
 
 #include "analysis/cubemap/cube_samples.hpp"
+#include "cases/common/portable.hpp"
+#include "cases/cubemap/es_arrays.hpp"
 #include "reference/cubemap/face_selection.hpp"
 #include "reference/cubemap/texel_code.hpp"
 
 namespace glassay::cases::cubemap {
 
 namespace rc = reference::cubemap;
+
+GLint rgbaFormat(const gl::Api& gl) {
+    return gl.es() ? GL_RGBA : GL_RGBA8;
+}
 
 void uploadCodedCube(const gl::Api& gl, int size, int levels) {
     gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
@@ -26,15 +32,17 @@ void uploadCodedCube(const gl::Api& gl, int size, int levels) {
                     const auto c = rc::encodeTexel({face, level, i, j});
                     std::copy(c.begin(), c.end(), texels.begin() + (size_t(j) * n + i) * 4);
                 }
-            gl.TexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face, level, GL_RGBA8, n, n, 0, GL_RGBA,
-                          GL_UNSIGNED_BYTE, texels.data());
+            gl.TexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face, level, rgbaFormat(gl), n, n, 0,
+                          GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
         }
     }
     gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER,
                      levels > 1 ? GL_NEAREST_MIPMAP_NEAREST : GL_NEAREST);
     gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
-        gl.TexParameteri(GL_TEXTURE_CUBE_MAP, wrap, GL_CLAMP_TO_EDGE);
+    gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    if (gl.es()) return;
+    gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
     gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAX_LEVEL, levels - 1);
 }
 
@@ -46,7 +54,7 @@ void uploadCoded2D(const gl::Api& gl, int size, int label) {
             const auto c = rc::encodeTexel({label, 0, i, j});
             std::copy(c.begin(), c.end(), texels.begin() + (size_t(j) * size + i) * 4);
         }
-    gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, size, size, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+    gl.TexImage2D(GL_TEXTURE_2D, 0, rgbaFormat(gl), size, size, 0, GL_RGBA, GL_UNSIGNED_BYTE,
                   texels.data());
     gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
@@ -60,7 +68,7 @@ void setUpCodedDrawing(const gl::Api& gl, int width, int height) {
     gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
     gl.MatrixMode(GL_PROJECTION);
     gl.LoadIdentity();
-    gl.Ortho(0, width, 0, height, -1, 1);
+    ortho(gl, 0, float(width), 0, float(height), -1, 1);
     gl.MatrixMode(GL_MODELVIEW);
     gl.LoadIdentity();
     gl.Viewport(0, 0, width, height);
@@ -71,16 +79,35 @@ void drawExplicitTriangles(const gl::Api& gl, std::span<const rc::CubeTriangle> 
     size_t k = 0;
     while (k < triangles.size()) {
         const int level = triangles[k].level;
-        gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_BASE_LEVEL, level);
-        gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAX_LEVEL, level);
-        gl.Begin(GL_TRIANGLES);
-        for (; k < triangles.size() && triangles[k].level == level; ++k)
-            for (const auto& v : triangles[k].v) {
-                gl.TexCoord3f(float(v.coord.x), float(v.coord.y), float(v.coord.z));
-                gl.Vertex2f(float(v.window.x), float(v.window.y));
-            }
-        gl.End();
+        if (!gl.es()) {
+            gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_BASE_LEVEL, level);
+            gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAX_LEVEL, level);
+        }
+        const size_t first = k;
+        while (k < triangles.size() && triangles[k].level == level) ++k;
+        drawCubeTriangles(gl, triangles.subspan(first, k - first));
     }
+}
+
+void drawCubeTriangles(const gl::Api& gl, std::span<const rc::CubeTriangle> triangles) {
+    if (gl.es()) {
+        TriangleArrays a;
+        for (const auto& tri : triangles)
+            for (const auto& v : tri.v) {
+                a.position.insert(a.position.end(), {float(v.window.x), float(v.window.y)});
+                a.texCoord.insert(a.texCoord.end(),
+                                  {float(v.coord.x), float(v.coord.y), float(v.coord.z)});
+            }
+        drawTriangleArrays(gl, a);
+        return;
+    }
+    gl.Begin(GL_TRIANGLES);
+    for (const auto& tri : triangles)
+        for (const auto& v : tri.v) {
+            gl.TexCoord3f(float(v.coord.x), float(v.coord.y), float(v.coord.z));
+            gl.Vertex2f(float(v.window.x), float(v.window.y));
+        }
+    gl.End();
 }
 
 rc::SamplePrecision queryPrecision(const gl::Api& gl) {

@@ -12,10 +12,15 @@
 
 namespace glassay::cases::cubemap {
 
+// The internal format of the RGBA images: RGBA8 on desktop; GL_RGBA on ES 1.1, where
+// internalformat must equal format and sized formats do not exist (es_full_spec_1.1 3.7.1).
+GLint rgbaFormat(const gl::Api& gl);
+
 // Uploads `levels` levels (level L is max(1, size >> L) square) of all six faces of the bound
 // TEXTURE_CUBE_MAP, every texel encoding its face, level and (i, j)
 // (reference/cubemap/texel_code.hpp). Sets NEAREST (NEAREST_MIPMAP_NEAREST with levels > 1) and
-// CLAMP_TO_EDGE.
+// CLAMP_TO_EDGE. On ES 1.1 there is no TEXTURE_MAX_LEVEL nor TEXTURE_WRAP_R (es_full_spec_1.1
+// table 3.13): `levels` must then be 1 or the whole chain.
 void uploadCodedCube(const gl::Api& gl, int size, int levels);
 
 // A 2D texture (bound to TEXTURE_2D) of the same code, every texel labelled with face `label`:
@@ -29,8 +34,13 @@ void uploadCoded2D(const gl::Api& gl, int size, int label);
 void setUpCodedDrawing(const gl::Api& gl, int width, int height);
 
 // Draws with glTexCoord3f / glVertex2f at window positions; triangles of one level in one
-// Begin/End after setting BASE_LEVEL = MAX_LEVEL to that level.
+// Begin/End after setting BASE_LEVEL = MAX_LEVEL to that level. ES 1.1 has no such levels
+// (es_full_spec_1.1 table 3.13): there every triangle is of level 0.
 void drawExplicitTriangles(const gl::Api& gl, std::span<const reference::cubemap::CubeTriangle> t);
+
+// The triangles as they are, levels untouched: one Begin/End of glTexCoord3f / glVertex2f on
+// desktop, client arrays of (s t r) and window positions on ES 1.1.
+void drawCubeTriangles(const gl::Api& gl, std::span<const reference::cubemap::CubeTriangle> t);
 
 // 2^-SUBPIXEL_BITS and the spec's 1 part in 10^5.
 reference::cubemap::SamplePrecision queryPrecision(const gl::Api& gl);

@@ -34,11 +34,18 @@ std::string uploadBrokenCube(const gl::Api& gl, Breakage breakage) {
     std::vector<std::uint8_t> texels(kSize * kSize * 4, 0x80);
     switch (breakage) {
         case Breakage::FaceSize:
-            gl.TexImage2D(GL_TEXTURE_CUBE_MAP_NEGATIVE_Y, 0, GL_RGBA8, kSize / 2, kSize / 2, 0,
-                          GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
+            gl.TexImage2D(GL_TEXTURE_CUBE_MAP_NEGATIVE_Y, 0, rgbaFormat(gl), kSize / 2, kSize / 2,
+                          0, GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
             return fmt::format("level 0 of -Y is {0}x{0}, the other faces {1}x{1}", kSize / 2,
                                kSize);
         case Breakage::FaceFormat:
+            // ES 1.1 has base formats only, internalformat equal to format (es_full_spec_1.1
+            // 3.7.1): RGB there.
+            if (gl.es()) {
+                gl.TexImage2D(GL_TEXTURE_CUBE_MAP_NEGATIVE_Z, 0, GL_RGB, kSize, kSize, 0, GL_RGB,
+                              GL_UNSIGNED_BYTE, texels.data());
+                return "level 0 of -Z has internal format RGB, the other faces RGBA";
+            }
             gl.TexImage2D(GL_TEXTURE_CUBE_MAP_NEGATIVE_Z, 0, GL_RGB8, kSize, kSize, 0, GL_RGBA,
                           GL_UNSIGNED_BYTE, texels.data());
             return "level 0 of -Z has internal format RGB8, the other faces RGBA8";
@@ -46,21 +53,11 @@ std::string uploadBrokenCube(const gl::Api& gl, Breakage breakage) {
             break;
     }
     // Level 2 of +Z twice its size: that face alone is not mipmap complete.
-    gl.TexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_Z, 2, GL_RGBA8, kSize / 2, kSize / 2, 0, GL_RGBA,
-                  GL_UNSIGNED_BYTE, texels.data());
+    gl.TexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_Z, 2, rgbaFormat(gl), kSize / 2, kSize / 2, 0,
+                  GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
     return fmt::format(
         "level 2 of +Z is {0}x{0} where a mipmap needs {1}x{1}, with NEAREST_MIPMAP_NEAREST",
         kSize / 2, kSize / 4);
-}
-
-void drawLevelsAsUploaded(const gl::Api& gl, const rc::ExplicitScene& scene) {
-    gl.Begin(GL_TRIANGLES);
-    for (const auto& tri : scene.triangles)
-        for (const auto& v : tri.v) {
-            gl.TexCoord3f(float(v.coord.x), float(v.coord.y), float(v.coord.z));
-            gl.Vertex2f(float(v.window.x), float(v.window.y));
-        }
-    gl.End();
 }
 
 // The pixels that do not keep the primary color, the first of them and an error image of them.
@@ -85,7 +82,7 @@ Textured findTextured(const core::Image8& actual) {
 }
 
 Verdict judge(const core::Image8& actual, const Textured& t, const std::string& what,
-              Breakage breakage) {
+              Breakage breakage, bool es) {
     const int fx = t.firstX, fy = t.firstY;
     Verdict v = t.count == 0
                     ? Verdict::pass(fmt::format(
@@ -94,10 +91,13 @@ Verdict judge(const core::Image8& actual, const Textured& t, const std::string& 
                     : Verdict::fail(fmt::format(
                           "{} of {} pixels do not keep the primary color (first at {},{}: RGBA "
                           "{},{},{},{}) although {}: a texture that is not {}cube complete must "
-                          "act as if texture mapping were disabled; glspec21 3.8.10",
+                          "act as if texture mapping were disabled; {}",
                           t.count, actual.pixelCount(), fx, fy, actual.at(fx, fy, 0),
                           actual.at(fx, fy, 1), actual.at(fx, fy, 2), actual.at(fx, fy, 3), what,
-                          breakage == Breakage::MipLevel ? "mipmap " : ""));
+                          breakage == Breakage::MipLevel ? "mipmap " : "",
+                          es ? "OES_texture_cube_map, 3.8.1 (cube complete) and 3.8.5 (mipmap "
+                               "cube complete)"
+                             : "glspec21 3.8.10"));
     v.metrics["textured_pixels"] = double(t.count);
     return v;
 }
@@ -125,7 +125,7 @@ Verdict incompleteCube(CaseContext& ctx, Breakage breakage) {
     const std::string what = setUpBrokenCube(ctx, tex, breakage, scene);
     {
         auto t = ctx.phase(Phase::Render);
-        drawLevelsAsUploaded(ctx.gl, scene);
+        drawCubeTriangles(ctx.gl, scene.triangles);
     }
     const core::Image8 actual = ctx.readColor();
     Textured textured;
@@ -135,7 +135,7 @@ Verdict incompleteCube(CaseContext& ctx, Breakage breakage) {
     }
     ctx.savePng("actual", actual);
     ctx.savePng("error", textured.error);
-    return judge(actual, textured, what, breakage);
+    return judge(actual, textured, what, breakage, ctx.gl.es());
 }
 
 struct CompletenessCase {
@@ -146,6 +146,11 @@ struct CompletenessCase {
     std::string id() const { return std::string("cubemap.completeness.") + name; }
     std::string description() const { return what; }
     Requirements requirements() const { return cubeMaps(); }
+    // Cube completeness on ES 1.1: OES_texture_cube_map, 3.8.1 and 3.8.5 (mipmap cube complete).
+    std::vector<ClientApi> apis() const { return apisOf(true); }
+    Requirements requirements(ClientApi a) const {
+        return a == ClientApi::Gl ? requirements() : esCubeMaps();
+    }
 };
 
 constexpr CompletenessCase kCompleteness[] = {

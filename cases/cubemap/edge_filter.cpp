@@ -290,6 +290,17 @@ struct EdgeFilterCase {
         if (check != EdgeCheck::WrapMode) return seamlessFiltering();
         return wrap == rc::CubeWrap::MirroredRepeat ? mirroredRepeatCubeMaps() : cubeMaps();
     }
+    // ES 1.1 has REPEAT and CLAMP_TO_EDGE (es_full_spec_1.1 3.7.6), MIRRORED_REPEAT with
+    // OES_texture_mirrored_repeat; no CLAMP, no CLAMP_TO_BORDER and no seamless switch.
+    std::vector<ClientApi> apis() const {
+        return apisOf(check == EdgeCheck::WrapMode &&
+                      (wrap == rc::CubeWrap::ClampToEdge || wrap == rc::CubeWrap::Repeat ||
+                       wrap == rc::CubeWrap::MirroredRepeat));
+    }
+    Requirements requirements(ClientApi a) const {
+        if (a == ClientApi::Gl) return requirements();
+        return wrap == rc::CubeWrap::MirroredRepeat ? esMirroredRepeatCubeMaps() : esCubeMaps();
+    }
 };
 
 constexpr EdgeFilterCase kEdgeFilter[] = {

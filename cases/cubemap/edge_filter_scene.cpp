@@ -33,12 +33,15 @@ void uploadCube(const gl::Api& gl, const rc::CubeImages& img, rc::CubeWrap wrap,
                 const rc::Rgba8& border) {
     gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
     for (int f = 0; f < rc::kFaceCount; ++f)
-        gl.TexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f, 0, GL_RGBA8, img.size, img.size, 0,
+        gl.TexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f, 0, rgbaFormat(gl), img.size, img.size, 0,
                       GL_RGBA, GL_UNSIGNED_BYTE, img.texels[f].data());
     gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
     gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    for (GLenum p : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
-        gl.TexParameteri(GL_TEXTURE_CUBE_MAP, p, glWrap(wrap));
+    gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_S, glWrap(wrap));
+    gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_T, glWrap(wrap));
+    // ES 1.1 has neither TEXTURE_WRAP_R nor a border color (es_full_spec_1.1 table 3.13).
+    if (gl.es()) return;
+    gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_R, glWrap(wrap));
     const GLfloat color[4] = {border[0] / 255.f, border[1] / 255.f, border[2] / 255.f,
                               border[3] / 255.f};
     gl.TexParameterfv(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_BORDER_COLOR, color);

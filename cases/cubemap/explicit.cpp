@@ -4,7 +4,9 @@
 // bound; ties go to any tied face by a deterministic rule, reported as information.
 #include <fmt/format.h>
 
+#include "cases/common/portable.hpp"
 #include "cases/cubemap/coded_cube.hpp"
+#include "cases/cubemap/es_arrays.hpp"
 #include "cases/cubemap/requirements.hpp"
 #include "harness/gl/objects.hpp"
 #include "harness/registry.hpp"
@@ -68,6 +70,33 @@ Verdict explicitCoordinates(CaseContext& ctx, int size, bool mipPanels) {
     return v;
 }
 
+// The scene's triangles at their eye positions: Begin/End of glTexCoord3f / glVertex3f on
+// desktop, client arrays on ES 1.1 (which has no Begin/End, es_full_spec_1.1 2.7).
+void drawPerspective(const gl::Api& gl, const rc::PerspectiveScene& scene) {
+    if (gl.es()) {
+        TriangleArrays a;
+        a.positionSize = 3;
+        for (size_t k = 0; k < scene.triangles.size(); ++k)
+            for (int i = 0; i < 3; ++i) {
+                const auto& c = scene.triangles[k].v[i].coord;
+                const auto& p = scene.eyePositions[k * 3 + i];
+                a.texCoord.insert(a.texCoord.end(), {float(c.x), float(c.y), float(c.z)});
+                a.position.insert(a.position.end(), {float(p.x), float(p.y), float(p.z)});
+            }
+        drawTriangleArrays(gl, a);
+        return;
+    }
+    gl.Begin(GL_TRIANGLES);
+    for (size_t k = 0; k < scene.triangles.size(); ++k)
+        for (int i = 0; i < 3; ++i) {
+            const auto& c = scene.triangles[k].v[i].coord;
+            const auto& p = scene.eyePositions[k * 3 + i];
+            gl.TexCoord3f(float(c.x), float(c.y), float(c.z));
+            gl.Vertex3f(float(p.x), float(p.y), float(p.z));
+        }
+    gl.End();
+}
+
 // The face tiles on a plane receding under glFrustum: clip w varies per vertex, and every pixel
 // must sample the face and texel of the perspective-correct (s t r) of glspec21 3.5.1, eq. 3.8.
 Verdict perspectiveCoordinates(CaseContext& ctx, int size) {
@@ -84,21 +113,13 @@ Verdict perspectiveCoordinates(CaseContext& ctx, int size) {
         scene = rc::perspectiveScene(w, h);
         gl.MatrixMode(GL_PROJECTION);
         gl.LoadIdentity();
-        gl.Frustum(-1, 1, -1, 1, rc::kPerspectiveNear, rc::kPerspectiveFar);
+        frustum(gl, -1, 1, -1, 1, float(rc::kPerspectiveNear), float(rc::kPerspectiveFar));
         gl.MatrixMode(GL_MODELVIEW);
         precision = queryPrecision(gl);
     }
     {
         auto t = ctx.phase(Phase::Render);
-        gl.Begin(GL_TRIANGLES);
-        for (size_t k = 0; k < scene.triangles.size(); ++k)
-            for (int i = 0; i < 3; ++i) {
-                const auto& c = scene.triangles[k].v[i].coord;
-                const auto& p = scene.eyePositions[k * 3 + i];
-                gl.TexCoord3f(float(c.x), float(c.y), float(c.z));
-                gl.Vertex3f(float(p.x), float(p.y), float(p.z));
-            }
-        gl.End();
+        drawPerspective(gl, scene);
     }
     rc::PixelExpectations expected;
     {
@@ -157,6 +178,13 @@ struct ExplicitCase {
                "texel of the perspective-correct interpolation";
     }
     Requirements requirements() const { return powerOfTwo(size) ? cubeMaps() : npotCubeMaps(); }
+    // ES 1.1 has no TEXTURE_BASE_LEVEL / TEXTURE_MAX_LEVEL to force a level with
+    // (es_full_spec_1.1 table 3.13): the mip-level rows are desktop-only.
+    std::vector<ClientApi> apis() const { return apisOf(drawing != Drawing::MipLevels); }
+    Requirements requirements(ClientApi a) const {
+        if (a == ClientApi::Gl) return requirements();
+        return powerOfTwo(size) ? esCubeMaps() : esNpotCubeMaps();
+    }
 };
 
 constexpr ExplicitCase kExplicit[] = {

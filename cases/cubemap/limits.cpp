@@ -2,7 +2,9 @@
 // NV_texgen_reflection, ARB_seamless_cube_map; glspec21 2.11.4 and 3.8.1).
 #include <fmt/format.h>
 
+#include "cases/common/portable.hpp"
 #include "cases/common/rules.hpp"
+#include "cases/cubemap/coded_cube.hpp"
 #include "cases/cubemap/requirements.hpp"
 #include "harness/gl/enum_names.hpp"
 #include "harness/gl/objects.hpp"
@@ -17,7 +19,10 @@ Verdict maxSize(CaseContext& ctx) {
     GLint size = 0;
     ctx.gl.GetIntegerv(GL_MAX_CUBE_MAP_TEXTURE_SIZE, &size);
     const auto& m = reference::kMaxCubeMapTextureSize;
-    return atLeast(m.name, size, m.minimum, m.source);
+    // The same minimum on ES 1.1, MAX_CUBE_MAP_TEXTURE_SIZE_OES.
+    return atLeast(
+        m.name, size, m.minimum,
+        ctx.gl.es() ? "OES_texture_cube_map, New Implementation Dependent State" : m.source);
 }
 
 // MAX_CUBE_MAP_TEXTURE_SIZE is a promise: a face that large can be specified. The proxy target
@@ -85,25 +90,49 @@ Verdict facesMustBeSquare(CaseContext& ctx) {
     gl.BindTexture(GL_TEXTURE_CUBE_MAP, tex.id());
     Rules rules(gl);
     const std::vector<unsigned char> texels(16 * 8 * 4, 0x80);
+    const char* source = gl.es() ? "OES_texture_cube_map, Errors and 3.8.1"
+                                 : "ARB_texture_cube_map, Errors; glspec21 3.8.1";
     for (GLenum face = GL_TEXTURE_CUBE_MAP_POSITIVE_X; face <= GL_TEXTURE_CUBE_MAP_NEGATIVE_Z;
          ++face) {
         const std::string where = "face = " + gl::enumName(face);
-        GLASSAY_EXPECT_ERROR_AT(
-            rules, GL_INVALID_VALUE,
-            gl.TexImage2D(face, 0, GL_RGBA8, 16, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels.data()),
-            where, "ARB_texture_cube_map, Errors; glspec21 3.8.1");
-        GLASSAY_EXPECT_ERROR_AT(
-            rules, GL_NO_ERROR,
-            gl.TexImage2D(face, 0, GL_RGBA8, 8, 8, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels.data()),
-            where, "glspec21 3.8.1");
+        GLASSAY_EXPECT_ERROR_AT(rules, GL_INVALID_VALUE,
+                                gl.TexImage2D(face, 0, rgbaFormat(gl), 16, 8, 0, GL_RGBA,
+                                              GL_UNSIGNED_BYTE, texels.data()),
+                                where, source);
+        GLASSAY_EXPECT_ERROR_AT(rules, GL_NO_ERROR,
+                                gl.TexImage2D(face, 0, rgbaFormat(gl), 8, 8, 0, GL_RGBA,
+                                              GL_UNSIGNED_BYTE, texels.data()),
+                                where, gl.es() ? "OES_texture_cube_map 3.8.1" : "glspec21 3.8.1");
     }
     return rules.verdict("every face rejects a 16x8 image with INVALID_VALUE and accepts 8x8");
+}
+
+// ES 1.1 sets S, T and R together, through TEXTURE_GEN_STR_OES (OES_texture_cube_map 2.11.4);
+// what it rejects is the rules group's (rules.cpp).
+Verdict texgenModesEs(CaseContext& ctx) {
+    const auto& gl = ctx.gl;
+    Rules rules(gl);
+    constexpr const char* kSource = "OES_texture_cube_map 2.11.4 and New State";
+    for (GLenum mode : {GL_REFLECTION_MAP, GL_NORMAL_MAP}) {
+        GLASSAY_EXPECT_ERROR_AT(rules, GL_NO_ERROR, texGenMode(gl, GLint(mode)),
+                                "coord = TEXTURE_GEN_STR_OES, mode = " + gl::enumName(mode),
+                                kSource);
+        GLint got = 0;
+        gl.GetTexGeniv(GL_TEXTURE_GEN_STR_OES, GL_TEXTURE_GEN_MODE, &got);
+        rules.expectEnum(fmt::format("glGetTexGenivOES(TEXTURE_GEN_STR_OES) after "
+                                     "glTexGeniOES(TEXTURE_GEN_STR_OES, TEXTURE_GEN_MODE, {})",
+                                     gl::enumName(mode)),
+                         got, mode, kSource);
+    }
+    return rules.verdict(
+        "REFLECTION_MAP_OES and NORMAL_MAP_OES accepted for TEXTURE_GEN_STR_OES and read back");
 }
 
 // REFLECTION_MAP and NORMAL_MAP generate s, t and r; they are an error for q, as SPHERE_MAP is
 // for r.
 Verdict texgenModes(CaseContext& ctx) {
     const auto& gl = ctx.gl;
+    if (gl.es()) return texgenModesEs(ctx);
     Rules rules(gl);
     constexpr const char* kSource = "ARB_texture_cube_map 2.10.4 and Errors; glspec21 2.11.4";
     for (GLenum mode : {GL_REFLECTION_MAP, GL_NORMAL_MAP}) {
@@ -151,23 +180,31 @@ struct LimitCase {
     const char* what;
     Requirements (*needs)();
     Verdict (*check)(CaseContext&);
+    Requirements (*esNeeds)() = nullptr;  // null: desktop-only
 
     std::string id() const { return std::string("cubemap.limits.") + name; }
     std::string description() const { return what; }
     Requirements requirements() const { return needs(); }
+    std::vector<ClientApi> apis() const { return apisOf(esNeeds != nullptr); }
+    Requirements requirements(ClientApi a) const {
+        return a == ClientApi::Gl ? needs() : esNeeds();
+    }
 };
 
 constexpr LimitCase kLimits[] = {
-    {"max_texture_size", "MAX_CUBE_MAP_TEXTURE_SIZE is at least 16", cubeMaps, maxSize},
+    {"max_texture_size", "MAX_CUBE_MAP_TEXTURE_SIZE is at least 16", cubeMaps, maxSize, esCubeMaps},
+    // ES 1.1 has no proxy textures and no GetTexLevelParameter (es_full_spec_1.1 3.7.1, 6.1.3):
+    // desktop-only.
     {"max_size_face_definable",
      "A face of MAX_CUBE_MAP_TEXTURE_SIZE is accepted (proxy), one twice as large refused",
      cubeMaps, maxSizeFaceDefinable},
     {"faces_must_be_square", "TexImage2D on a cube face rejects width != height with INVALID_VALUE",
-     cubeMaps, facesMustBeSquare},
+     cubeMaps, facesMustBeSquare, esCubeMaps},
     // Texgen is fixed-function: a core profile has none of it.
     {"texgen_modes",
      "REFLECTION_MAP and NORMAL_MAP texgen are accepted for S, T, R and rejected for Q",
-     reflectionTexgen, texgenModes},
+     reflectionTexgen, texgenModes, esCubeMaps},
+    // ES 1.1 has no seamless switch: desktop-only.
     {"seamless_toggle", "TEXTURE_CUBE_MAP_SEAMLESS starts disabled and follows Enable/Disable",
      seamlessSwitch, seamlessToggle},
 };

@@ -2,6 +2,9 @@
 // What the cubemap cases need from the GL, written once so that every case of the family asks
 // for the same versions and extensions. The order of the alternatives is the order a skip
 // message names them in.
+#include <vector>
+
+#include "harness/gl/client_api.hpp"
 #include "harness/requirements.hpp"
 
 namespace glassay::cases::cubemap {
@@ -41,6 +44,29 @@ inline Requirements seamlessFiltering() {
 // SPHERE_MAP texgen into a 2D texture: GL 1.0.
 inline Requirements sphereMaps() {
     return {};
+}
+
+// On OpenGL ES 1.1 cube maps, REFLECTION_MAP_OES and NORMAL_MAP_OES texgen all come from
+// OES_texture_cube_map (es_full_spec_1.1 has neither; the extension pack, section 4).
+inline Requirements esCubeMaps() {
+    return extension("GL_OES_texture_cube_map");
+}
+
+// ES 1.1 texture images are powers of two (es_full_spec_1.1 3.7.1, equations 3.12 and 3.13):
+// other sizes need OES_texture_npot.
+inline Requirements esNpotCubeMaps() {
+    return allOf(esCubeMaps(), extension("GL_OES_texture_npot"));
+}
+
+// MIRRORED_REPEAT on ES 1.1: OES_texture_mirrored_repeat (extension pack, section 3).
+inline Requirements esMirroredRepeatCubeMaps() {
+    return allOf(esCubeMaps(), extension("GL_OES_texture_mirrored_repeat"));
+}
+
+// The APIs of a row: desktop GL, and OpenGL ES 1.1 where ES can express the case.
+inline std::vector<ClientApi> apisOf(bool onEs) {
+    if (onEs) return {ClientApi::Gl, ClientApi::Gles1};
+    return {ClientApi::Gl};
 }
 
 }  // namespace glassay::cases::cubemap

@@ -21,6 +21,12 @@ struct TexgenCase {
     std::string id() const { return std::string("cubemap.texgen.") + name; }
     std::string description() const { return what; }
     Requirements requirements() const { return cubeMaps(); }
+    // ES 1.1 has both modes through glTexGeniOES on TEXTURE_GEN_STR_OES (OES_texture_cube_map
+    // 2.11.4), normals from a normal array.
+    std::vector<ClientApi> apis() const { return apisOf(true); }
+    Requirements requirements(ClientApi a) const {
+        return a == ClientApi::Gl ? requirements() : esCubeMaps();
+    }
 };
 
 constexpr rc::CubeTexgen kReflection = rc::CubeTexgen::ReflectionMap;
