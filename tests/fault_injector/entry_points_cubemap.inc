@@ -17,3 +17,8 @@ GLASSAY_ENTRY_POINT(glEnable, void, (GLenum cap), (cap))
 GLASSAY_ENTRY_POINT(glVertex3f, void, (GLfloat x, GLfloat y, GLfloat z), (x, y, z))
 GLASSAY_ENTRY_POINT(glTexCoord4f, void, (GLfloat s, GLfloat t, GLfloat r, GLfloat q), (s, t, r, q))
 GLASSAY_ENTRY_POINT(glGetTexLevelParameteriv, void, (GLenum target, GLint level, GLenum pname, GLint* params), (target, level, pname, params))
+// The ES 1.1 path of the cubemap faults: client arrays and OES_texture_cube_map's texgen query.
+GLASSAY_ENTRY_POINT(glNormalPointer, void, (GLenum type, GLsizei stride, const void* pointer),
+                    (type, stride, pointer))
+GLASSAY_ENTRY_POINT(glGetTexGenivOES, void, (GLenum coord, GLenum pname, GLint* params),
+                    (coord, pname, params))

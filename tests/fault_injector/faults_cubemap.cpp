@@ -11,6 +11,10 @@
 #include "fault_effects.hpp"
 #include "fault_registry.hpp"
 
+#ifndef GL_TEXTURE_GEN_STR_OES
+#define GL_TEXTURE_GEN_STR_OES 0x8D60  // OES_texture_cube_map: S, T and R together
+#endif
+
 namespace glassay::fault_injector {
 
 namespace {
@@ -21,6 +25,104 @@ bool is_cube_face(GLenum target) {
 
 GLenum opposite_face(GLenum face) {  // +X <-> -X, +Y <-> -Y, +Z <-> -Z
     return GL_TEXTURE_CUBE_MAP_POSITIVE_X + ((face - GL_TEXTURE_CUBE_MAP_POSITIVE_X) ^ 1);
+}
+
+// The OpenGL ES 1.1 path. ES has no Begin/End, glTexCoord3f nor glNormal3f: the cases give it
+// their vertices in client arrays drawn with glDrawArrays. The faults that imitate a per-vertex
+// bug on desktop imitate the same bug there by drawing from a rewritten copy of the arrays the
+// program set, then setting the program's pointers back. Only tightly packed or strided
+// GL_FLOAT arrays are rewritten; anything else is drawn untouched.
+template <class E>
+bool es_context(const Next<E>& next) {
+    auto get = next.template real<ep::glGetString>();
+    const auto* v = get ? reinterpret_cast<const char*>(get(GL_VERSION)) : nullptr;
+    return v && std::strncmp(v, "OpenGL ES", 9) == 0;
+}
+
+// One float client array as the program set it: `size` components, 3 for normals.
+struct FloatArray {
+    const unsigned char* base = nullptr;
+    GLint size = 0, stride = 0;
+
+    explicit operator bool() const { return base != nullptr; }
+    const float* at(GLint k) const {
+        return reinterpret_cast<const float*>(base + std::size_t(k) * std::size_t(stride));
+    }
+};
+
+template <class E>
+FloatArray float_array(const Next<E>& next, GLenum cap, GLenum sizeName, GLenum typeName,
+                       GLenum strideName, GLenum pointerName) {
+    auto enabled = next.template real<ep::glIsEnabled>();
+    auto geti = next.template real<ep::glGetIntegerv>();
+    auto getp = next.template real<ep::glGetPointerv>();
+    if (!enabled || !geti || !getp || !enabled(cap)) return {};
+    GLint size = 3, type = 0, stride = 0;
+    if (sizeName) geti(sizeName, &size);
+    geti(typeName, &type);
+    geti(strideName, &stride);
+    void* pointer = nullptr;
+    getp(pointerName, &pointer);
+    if (type != GL_FLOAT || !pointer) return {};
+    FloatArray a;
+    a.base = static_cast<const unsigned char*>(pointer);
+    a.size = size;
+    a.stride = stride ? stride : GLint(sizeof(float)) * size;
+    return a;
+}
+
+template <class E>
+FloatArray tex_coord_array(const Next<E>& next) {
+    return float_array(next, GL_TEXTURE_COORD_ARRAY, GL_TEXTURE_COORD_ARRAY_SIZE,
+                       GL_TEXTURE_COORD_ARRAY_TYPE, GL_TEXTURE_COORD_ARRAY_STRIDE,
+                       GL_TEXTURE_COORD_ARRAY_POINTER);
+}
+template <class E>
+FloatArray vertex_array(const Next<E>& next) {
+    return float_array(next, GL_VERTEX_ARRAY, GL_VERTEX_ARRAY_SIZE, GL_VERTEX_ARRAY_TYPE,
+                       GL_VERTEX_ARRAY_STRIDE, GL_VERTEX_ARRAY_POINTER);
+}
+template <class E>
+FloatArray normal_array(const Next<E>& next) {
+    return float_array(next, GL_NORMAL_ARRAY, 0, GL_NORMAL_ARRAY_TYPE, GL_NORMAL_ARRAY_STRIDE,
+                       GL_NORMAL_ARRAY_POINTER);
+}
+
+// Draws with the texture coordinates (`size` per vertex, vertices first .. first + count - 1)
+// replaced by `coords`, then restores the program's array.
+void draw_with_tex_coords(Next<ep::glDrawArrays> next, const FloatArray& program, GLint size,
+                          const std::vector<float>& coords, GLenum mode, GLint first,
+                          GLsizei count) {
+    auto pointer = next.real<ep::glTexCoordPointer>();
+    if (!pointer) return next(mode, first, count);
+    pointer(size, GL_FLOAT, 0, coords.data());
+    next(mode, first, count);
+    pointer(program.size, GL_FLOAT, program.stride, program.base);
+}
+
+void draw_with_normals(Next<ep::glDrawArrays> next, const FloatArray& program,
+                       const std::vector<float>& normals, GLenum mode, GLint first, GLsizei count) {
+    auto pointer = next.real<ep::glNormalPointer>();
+    if (!pointer) return next(mode, first, count);
+    pointer(GL_FLOAT, 0, normals.data());
+    next(mode, first, count);
+    pointer(GL_FLOAT, program.stride, program.base);
+}
+
+// The texgen mode of TEXTURE_GEN_STR_OES while it is enabled, else 0 (only asked on ES, where
+// the enum exists).
+GLint es_texgen_mode(const Next<ep::glDrawArrays>& next) {
+    auto enabled = next.real<ep::glIsEnabled>();
+    auto get = next.real<ep::glGetTexGenivOES>();
+    if (!enabled || !get || !enabled(GL_TEXTURE_GEN_STR_OES)) return 0;
+    GLint mode = 0;
+    get(GL_TEXTURE_GEN_STR_OES, GL_TEXTURE_GEN_MODE, &mode);
+    return mode;
+}
+
+bool cube_map_enabled(const Next<ep::glDrawArrays>& next) {
+    auto enabled = next.real<ep::glIsEnabled>();
+    return enabled && enabled(GL_TEXTURE_CUBE_MAP);
 }
 
 // A driver whose pixel-transfer path of glTexImage2D has the face enum -> slot table with +X
@@ -85,9 +187,8 @@ void remap_face(Next<ep::glTexImage2D> next, GLenum target, GLint level, GLint i
 // from vertex to vertex, so fragments of one tied direction land on different faces.
 std::atomic<unsigned> tie_vertex_count{0};
 
-void inconsistent_ties(Next<ep::glTexCoord3f> next, GLfloat s, GLfloat t, GLfloat r) {
-    GLfloat c[3] = {s, t, r};
-    const float m = std::fmax(std::fabs(s), std::fmax(std::fabs(t), std::fabs(r)));
+void break_tie(GLfloat c[3]) {
+    const float m = std::fmax(std::fabs(c[0]), std::fmax(std::fabs(c[1]), std::fabs(c[2])));
     int tied[3], n = 0;
     for (int a = 0; a < 3; ++a)
         if (m > 0 && std::fabs(c[a]) == m) tied[n++] = a;
@@ -95,7 +196,26 @@ void inconsistent_ties(Next<ep::glTexCoord3f> next, GLfloat s, GLfloat t, GLfloa
         const int a = tied[tie_vertex_count.fetch_add(1, std::memory_order_relaxed) % n];
         c[a] *= 1.0f + 1.0f / 4096;
     }
+}
+
+void inconsistent_ties(Next<ep::glTexCoord3f> next, GLfloat s, GLfloat t, GLfloat r) {
+    GLfloat c[3] = {s, t, r};
+    break_tie(c);
     next(c[0], c[1], c[2]);
+}
+
+// The same on ES 1.1: each vertex of a drawn (s t r) array, with a cube map enabled.
+void inconsistent_ties_es(Next<ep::glDrawArrays> next, GLenum mode, GLint first, GLsizei count) {
+    const FloatArray tc =
+        cube_map_enabled(next) && es_context(next) ? tex_coord_array(next) : FloatArray{};
+    if (!tc || tc.size != 3 || first < 0 || count <= 0) return next(mode, first, count);
+    std::vector<float> coords(std::size_t(first + count) * 3);
+    for (GLint k = first; k < first + count; ++k) {
+        float* c = &coords[std::size_t(k) * 3];
+        std::memcpy(c, tc.at(k), 3 * sizeof(float));
+        break_tie(c);
+    }
+    draw_with_tex_coords(next, tc, 3, coords, mode, first, count);
 }
 
 // REFLECTION_MAP computed as r = u - nf (nf . u), without the factor 2. With NORMALIZE off the
@@ -128,6 +248,19 @@ void reflection_without_factor_2(Next<ep::glNormal3f> next, GLfloat x, GLfloat y
     next(x, y, z);
 }
 
+// The same on ES 1.1: the normal array of a draw under REFLECTION_MAP_OES texgen, shrunk.
+void reflection_without_factor_2_es(Next<ep::glDrawArrays> next, GLenum mode, GLint first,
+                                    GLsizei count) {
+    const FloatArray na = es_context(next) && es_texgen_mode(next) == GL_REFLECTION_MAP
+                              ? normal_array(next)
+                              : FloatArray{};
+    if (!na || first < 0 || count <= 0) return next(mode, first, count);
+    std::vector<float> normals(std::size_t(first + count) * 3);
+    for (GLint k = first; k < first + count; ++k)
+        for (int c = 0; c < 3; ++c) normals[std::size_t(k) * 3 + c] = na.at(k)[c] * 0.70710678f;
+    draw_with_normals(next, na, normals, mode, first, count);
+}
+
 // NORMAL_MAP returning the eye-space vertex position instead of the normal: as if the mode were
 // EYE_LINEAR with planes that pick xe, ye, ze. EYE_PLANE is multiplied by the inverse modelview
 // when it is set (glspec21 2.11.4), so the plane for coordinate c is row c of the modelview.
@@ -143,6 +276,32 @@ void normal_map_eye_position(Next<ep::glTexGeni> next, GLenum coord, GLenum pnam
     const GLfloat plane[4] = {m[c], m[4 + c], m[8 + c], m[12 + c]};
     next(coord, pname, GL_EYE_LINEAR);
     planes(coord, GL_EYE_PLANE, plane);
+}
+
+// The same on ES 1.1, which has no EYE_LINEAR to switch to: under NORMAL_MAP_OES texgen each
+// normal n is replaced by M^T (M p + t), M the modelview's upper 3x3 and t its translation, so
+// that nf = M^-T n is the eye-space position M p + t itself (2.11.3; with NORMALIZE on, its
+// direction, which is all a cube map looks up).
+void normal_map_eye_position_es(Next<ep::glDrawArrays> next, GLenum mode, GLint first,
+                                GLsizei count) {
+    auto getf = next.real<ep::glGetFloatv>();
+    const bool on = getf && es_context(next) && es_texgen_mode(next) == GL_NORMAL_MAP;
+    const FloatArray na = on ? normal_array(next) : FloatArray{};
+    const FloatArray va = na ? vertex_array(next) : FloatArray{};
+    if (!va || va.size < 2 || first < 0 || count <= 0) return next(mode, first, count);
+    GLfloat m[16];
+    getf(GL_MODELVIEW_MATRIX, m);
+    std::vector<float> normals(std::size_t(first + count) * 3);
+    for (GLint k = first; k < first + count; ++k) {
+        const float* p = va.at(k);
+        const float z = va.size >= 3 ? p[2] : 0.f;
+        float e[3];
+        for (int r = 0; r < 3; ++r) e[r] = m[r] * p[0] + m[4 + r] * p[1] + m[8 + r] * z + m[12 + r];
+        for (int c = 0; c < 3; ++c)  // row c of M^T is column c of M
+            normals[std::size_t(k) * 3 + c] =
+                m[c * 4] * e[0] + m[c * 4 + 1] * e[1] + m[c * 4 + 2] * e[2];
+    }
+    draw_with_normals(next, na, normals, mode, first, count);
 }
 
 // SPHERE_MAP with m = 2 sqrt(rx^2 + ry^2 + rz^2), the +1 dropped: for the unit r of unit normals
@@ -186,8 +345,13 @@ void completeness_by_pos_x(Next<ep::glTexImage2D> next, GLenum target, GLint lev
     }
     const int size = pos_x_size[level].load(std::memory_order_relaxed);
     const int ifmt = pos_x_format[level].load(std::memory_order_relaxed);
+    // On ES 1.1 internalformat must equal format (es_full_spec_1.1 3.7.1): +X's base format is
+    // then the format too. Desktop's sized formats leave the format as given.
+    const bool baseFormat = ifmt == GL_RGBA || ifmt == GL_RGB || ifmt == GL_ALPHA ||
+                            ifmt == GL_LUMINANCE || ifmt == GL_LUMINANCE_ALPHA;
     if (size > 0 && (size != width || ifmt != internalformat))
-        return next(target, level, ifmt, size, size, border, format, type, nullptr);
+        return next(target, level, ifmt, size, size, border, baseFormat ? GLenum(ifmt) : format,
+                    type, nullptr);
     next(target, level, internalformat, width, height, border, format, type, pixels);
 }
 
@@ -282,6 +446,34 @@ void affine_vertex(Next<ep::glVertex3f> next, GLfloat x, GLfloat y, GLfloat z) {
     next(x, y, z);
 }
 
+// The same on ES 1.1: the (s t r) array of a draw with a cube map enabled becomes
+// (s w, t w, r w, w), w from the vertex array and the current matrices.
+void affine_es(Next<ep::glDrawArrays> next, GLenum mode, GLint first, GLsizei count) {
+    auto getf = next.real<ep::glGetFloatv>();
+    const bool on = getf && cube_map_enabled(next) && es_context(next);
+    const FloatArray tc = on ? tex_coord_array(next) : FloatArray{};
+    const FloatArray va = tc && tc.size == 3 ? vertex_array(next) : FloatArray{};
+    if (!va || va.size < 2 || first < 0 || count <= 0) return next(mode, first, count);
+    GLfloat mv[16], p[16], row[4];
+    getf(GL_MODELVIEW_MATRIX, mv);
+    getf(GL_PROJECTION_MATRIX, p);
+    for (int c = 0; c < 4; ++c) {  // column-major: element (row 3, col c) of p * mv
+        row[c] = 0;
+        for (int k = 0; k < 4; ++k) row[c] += p[k * 4 + 3] * mv[c * 4 + k];
+    }
+    std::vector<float> coords(std::size_t(first + count) * 4);
+    for (GLint k = first; k < first + count; ++k) {
+        const float* v = va.at(k);
+        const float z = va.size >= 3 ? v[2] : 0.f, vw = va.size >= 4 ? v[3] : 1.f;
+        float w = row[0] * v[0] + row[1] * v[1] + row[2] * z + row[3] * vw;
+        if (w <= 0) w = 1;
+        float* out = &coords[std::size_t(k) * 4];
+        for (int c = 0; c < 3; ++c) out[c] = tc.at(k)[c] * w;
+        out[3] = w;
+    }
+    draw_with_tex_coords(next, tc, 4, coords, mode, first, count);
+}
+
 // The cube proxy checks nothing: PROXY_TEXTURE_CUBE_MAP reads back whatever size was asked
 // for, even beyond MAX_CUBE_MAP_TEXTURE_SIZE, as though it were supported.
 std::atomic<int> proxy_cube_size{0};
@@ -312,11 +504,14 @@ std::span<const Fault> cubemap_faults() {
         hook<ep::glTexImage2D>(&remap_face<GL_TEXTURE_CUBE_MAP_NEGATIVE_Z, mirror_s>)};
     static const Hook transpose_hooks[] = {
         hook<ep::glTexImage2D>(&remap_face<GL_TEXTURE_CUBE_MAP_POSITIVE_Y, transpose>)};
-    static const Hook tie_hooks[] = {hook<ep::glTexCoord3f>(&inconsistent_ties)};
+    static const Hook tie_hooks[] = {hook<ep::glTexCoord3f>(&inconsistent_ties),
+                                     hook<ep::glDrawArrays>(&inconsistent_ties_es)};
     static const Hook factor_hooks[] = {hook<ep::glBegin>(&note_reflection_primitive),
                                         hook<ep::glEnd>(&end_reflection_primitive),
-                                        hook<ep::glNormal3f>(&reflection_without_factor_2)};
-    static const Hook normal_map_hooks[] = {hook<ep::glTexGeni>(&normal_map_eye_position)};
+                                        hook<ep::glNormal3f>(&reflection_without_factor_2),
+                                        hook<ep::glDrawArrays>(&reflection_without_factor_2_es)};
+    static const Hook normal_map_hooks[] = {hook<ep::glTexGeni>(&normal_map_eye_position),
+                                            hook<ep::glDrawArrays>(&normal_map_eye_position_es)};
     static const Hook sphere_hooks[] = {hook<ep::glTexGeni>(&sphere_map_without_plus_one)};
     static const Hook completeness_hooks[] = {hook<ep::glTexImage2D>(&completeness_by_pos_x)};
     static const Hook wrap_hooks[] = {hook<ep::glTexParameteri>(&cube_wrap_forced_clamp_to_edge)};
@@ -325,7 +520,8 @@ std::span<const Fault> cubemap_faults() {
     static const Hook seamless_always_hooks[] = {hook<ep::glBegin>(&cube_seamless_always)};
     static const Hook affine_hooks[] = {
         hook<ep::glBegin>(&affine_begin), hook<ep::glEnd>(&affine_end),
-        hook<ep::glTexCoord3f>(&affine_tex_coord), hook<ep::glVertex3f>(&affine_vertex)};
+        hook<ep::glTexCoord3f>(&affine_tex_coord), hook<ep::glVertex3f>(&affine_vertex),
+        hook<ep::glDrawArrays>(&affine_es)};
     static const Hook proxy_hooks[] = {hook<ep::glTexImage2D>(&proxy_record_size),
                                        hook<ep::glGetTexLevelParameteriv>(&proxy_report_size)};
     static const Fault faults[] = {
