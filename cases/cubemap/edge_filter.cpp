@@ -41,6 +41,7 @@ struct EdgeDrawing {
     const rc::SamplePrecision& precision;
     const rc::PixelExpectations& px;
     const core::Image8& actual;
+    bool es = false;  // OpenGL ES 1.1: its sections are cited
 
     // The colors a sample may filter to under `mode` without seamless filtering, or with it
     // (`acrossFaces`).
@@ -141,9 +142,11 @@ Verdict wrapVerdict(const EdgeDrawing& d, const ac::FilterCheck& check, std::siz
     const char* model = d.seamless ? "blended across the edge from the neighbouring face"
                                    : "filtered as its own 2D image";
     const char* source =
-        d.seamless
-            ? "ARB_seamless_cube_map, Seamless Cube Map Filtering"
-            : "glspec21 3.8.6 (the selected face's image), 3.8.7 (wrap modes), 3.8.8 (LINEAR)";
+        d.seamless ? "ARB_seamless_cube_map, Seamless Cube Map Filtering"
+        : d.es     ? "OES_texture_cube_map 3.8.10 (the selected face's image); es_full_spec_1.1 "
+                     "3.7.6 (wrap modes), 3.7.7 (LINEAR)"
+                   : "glspec21 3.8.6 (the selected face's image), 3.8.7 (wrap modes), 3.8.8 "
+                     "(LINEAR)";
     Verdict v;
     if (check.errors == 0) {
         v = Verdict::pass(fmt::format(
@@ -174,7 +177,7 @@ Verdict wrapAtFaceEdges(CaseContext& ctx, rc::CubeWrap wrap, bool seamless) {
     rc::SamplePrecision precision;
     const auto expected = drawEdgeScene(ctx, tex, img, wrap, seamless, precision);
     const core::Image8 actual = ctx.readColor();
-    const EdgeDrawing drawing{img, wrap, seamless, precision, *expected, actual};
+    const EdgeDrawing drawing{img, wrap, seamless, precision, *expected, actual, ctx.gl.es()};
     const ac::FilterCheck check = checkIntervals(ctx, drawing);
     std::size_t edgePixels = 0;
     {

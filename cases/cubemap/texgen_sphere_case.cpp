@@ -73,9 +73,14 @@ Verdict judge(CaseContext& ctx, const rc::PixelExpectations& expected, rc::CubeT
         fmt::format("{}{}, interpolated", formula, normalize ? " (NORMALIZE)" : ""));
     if (sphereMap) nameTheSphereMap(v.message);
     if (v.status == Status::Fail)
-        v.message += fmt::format("\nexpected (s,t,r) from {} of glspec21 2.11.4{}", formula,
-                                 normalize ? " with nf normalized (2.11.3)"
-                                           : "; nf not normalized (NORMALIZE off, 2.11.3)");
+        v.message += fmt::format(
+            "\nexpected (s,t,r) from {} of {}{}", formula,
+            // ES 1.1 sets one mode for s, t and r together (OES_texture_cube_map 2.11.4).
+            ctx.gl.es() ? "OES_texture_cube_map 2.11.4, the mode glTexGeniOES set on "
+                          "TEXTURE_GEN_STR_OES applying to s, t and r alike"
+                        : "glspec21 2.11.4",
+            normalize ? " with nf normalized (2.11.3)"
+                      : "; nf not normalized (NORMALIZE off, 2.11.3)");
     v.metrics["triangles"] = double(triangles);
     if (sphereMap) {
         const rc::SphereMapAreas a = rc::sphereMapAreas();
