@@ -79,7 +79,6 @@ const FaultCase kEsFaults[] = {
      "must act as if texture mapping were disabled"},
     {"cube-wrap-forced-clamp-to-edge", "gles1.cubemap.edge_filter.repeat",
      "it is what WRAP CLAMP_TO_EDGE gives", "softpipe"},
-    {"cube-coords-affine", "gles1.cubemap.explicit.perspective_16", "table 3.19"},
 };
 
 const std::vector<std::string> kEsArgs = {"--backend", "egl", "--api", "gles1"};
@@ -160,6 +159,26 @@ std::string testName(const ::testing::TestParamInfo<FaultCase>& info) {
 
 INSTANTIATE_TEST_SUITE_P(Faults, CubemapFault, ::testing::ValuesIn(kFaults), testName);
 INSTANTIATE_TEST_SUITE_P(Faults, CubemapFaultOnGles1, ::testing::ValuesIn(kEsFaults), testName);
+
+// What fails desktop's perspective case is an answer ES 1.1 allows (es_full_spec_1.1 3.5.1
+// lets (s t r) be interpolated linearly in window coordinates): there the case passes under the
+// same fault and reports the reading the driver took.
+TEST(CubemapFaultsOnGles1, AffineCoordinatesAreAnAllowedReadingOnEs) {
+    nlohmann::json j;
+    const auto failing = run("gles1-affine", {"*cubemap.explicit.perspective_16"},
+                             withFaults("cube-coords-affine"), &j, {"--backend", "egl"});
+    EXPECT_EQ(failing, (std::vector<std::string>{"cubemap.explicit.perspective_16"}));
+    const auto es = findCase(j, "gles1.cubemap.explicit.perspective_16");
+    ASSERT_FALSE(es.is_null());
+    EXPECT_EQ(es["status"], "pass") << es["message"];
+    EXPECT_EQ(es["info"]["choice.texcoord_interpolation"],
+              "linear in window coordinates (equation 3.5)");
+    nlohmann::json clean;
+    run("gles1-affine-clean", {"gles1.cubemap.explicit.perspective_16"}, {}, &clean, kEsArgs);
+    EXPECT_EQ(findCase(clean, "gles1.cubemap.explicit.perspective_16")["info"]
+                  ["choice.texcoord_interpolation"],
+              "perspective-correct (equation 3.4)");
+}
 
 // All cubemap faults at once leave every other feature's results as they are without them: a
 // case that does not pass under them must not pass without them either (only those are rerun).
