@@ -12,14 +12,14 @@ namespace {
 // The capabilities that change a full-screen quad's colour or coverage (fixed-function
 // fragment operations, es_full_spec_1.1 sections 3.9-4.1, and the desktop ones they lack).
 std::vector<GLenum> capabilitiesToDisable(const gl::Api& gl, const gl::Info& info) {
-    std::vector<GLenum> caps = {GL_DEPTH_TEST,    GL_ALPHA_TEST,   GL_BLEND,
-                                GL_FOG,           GL_LIGHTING,     GL_CULL_FACE,
-                                GL_SCISSOR_TEST,  GL_COLOR_LOGIC_OP, GL_DITHER,
-                                GL_POLYGON_OFFSET_FILL};
+    std::vector<GLenum> caps = {
+        GL_DEPTH_TEST, GL_ALPHA_TEST,   GL_BLEND,          GL_FOG,    GL_LIGHTING,
+        GL_CULL_FACE,  GL_SCISSOR_TEST, GL_COLOR_LOGIC_OP, GL_DITHER, GL_POLYGON_OFFSET_FILL};
     GLint planes = 0;
     gl.GetIntegerv(GL_MAX_CLIP_PLANES, &planes);
     for (GLint i = 0; i < planes; ++i) caps.push_back(GL_CLIP_PLANE0 + i);
-    if (!gl.es() && info.has("GL_EXT_stencil_two_side")) caps.push_back(GL_STENCIL_TEST_TWO_SIDE_EXT);
+    if (!gl.es() && info.has("GL_EXT_stencil_two_side"))
+        caps.push_back(GL_STENCIL_TEST_TWO_SIDE_EXT);
     return caps;
 }
 
@@ -51,7 +51,8 @@ class SavedState {
         gl.GetIntegerv(GL_VERTEX_ARRAY_STRIDE, &vertexStride_);
         gl.GetPointerv(GL_VERTEX_ARRAY_POINTER, &vertexPointer_);
         GLint units = 1;
-        if (gl.ActiveTexture && gl.ClientActiveTexture) gl.GetIntegerv(GL_MAX_TEXTURE_UNITS, &units);
+        if (gl.ActiveTexture && gl.ClientActiveTexture)
+            gl.GetIntegerv(GL_MAX_TEXTURE_UNITS, &units);
         for (GLenum cap : capabilitiesToDisable(gl, info)) keep(cap, false);
         keep(GL_STENCIL_TEST, true);
         for (GLenum array : {GL_COLOR_ARRAY, GL_NORMAL_ARRAY}) keepArray(array, false);
@@ -100,9 +101,13 @@ class SavedState {
     SavedState& operator=(const SavedState&) = delete;
 
   private:
-    static constexpr GLenum kStencilQueries[] = {
-        GL_STENCIL_FUNC, GL_STENCIL_REF, GL_STENCIL_VALUE_MASK, GL_STENCIL_FAIL,
-        GL_STENCIL_PASS_DEPTH_FAIL, GL_STENCIL_PASS_DEPTH_PASS, GL_STENCIL_WRITEMASK};
+    static constexpr GLenum kStencilQueries[] = {GL_STENCIL_FUNC,
+                                                 GL_STENCIL_REF,
+                                                 GL_STENCIL_VALUE_MASK,
+                                                 GL_STENCIL_FAIL,
+                                                 GL_STENCIL_PASS_DEPTH_FAIL,
+                                                 GL_STENCIL_PASS_DEPTH_PASS,
+                                                 GL_STENCIL_WRITEMASK};
     struct Enable {
         GLenum cap;
         bool was;

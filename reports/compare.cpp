@@ -118,7 +118,8 @@ void appendApiChanges(EnvironmentDiff& diff, std::vector<FieldChange>& entries, 
     auto extensions = [](const std::map<std::string, json>& m, const std::string& api) {
         std::vector<std::string> out;
         const auto it = m.find(api);
-        if (it != m.end() && it->second.contains("extensions") && it->second["extensions"].is_array())
+        if (it != m.end() && it->second.contains("extensions") &&
+            it->second["extensions"].is_array())
             for (const json& e : it->second["extensions"])
                 if (e.is_string()) out.push_back(e.get<std::string>());
         return out;
@@ -131,7 +132,8 @@ void appendApiChanges(EnvironmentDiff& diff, std::vector<FieldChange>& entries, 
         }
         EnvironmentDiff lists;
         appendListChanges(lists, extensions(before, api), extensions(after, api));
-        for (const std::string& e : lists.extensionsAdded) diff.extensionsAdded.push_back(api + ": " + e);
+        for (const std::string& e : lists.extensionsAdded)
+            diff.extensionsAdded.push_back(api + ": " + e);
         for (const std::string& e : lists.extensionsRemoved)
             diff.extensionsRemoved.push_back(api + ": " + e);
     }

@@ -226,8 +226,8 @@ void appendApis(std::string& out, const nlohmann::json& apis) {
         fmt::format_to(std::back_inserter(out),
                        "<tr><td>{}</td><td>{}</td><td>{}</td><td><details><summary>{}</summary>"
                        "<ul class=\"extensions\">{}</ul></details></td></tr>\n",
-                       api, orDash(shardField(a, "gl_version")), orDash(shardField(a, "gl_renderer")),
-                       count, list);
+                       api, orDash(shardField(a, "gl_version")),
+                       orDash(shardField(a, "gl_renderer")), count, list);
     }
     out += "</tbody></table>\n";
 }

@@ -138,10 +138,9 @@ Verdict perspectiveCoordinates(CaseContext& ctx, int size) {
             auto t = ctx.phase(Phase::Reference);
             expected = rc::expectPixels(w, h, triangles, size, precision);
         }
-        return judgeCubeDrawing(
-            ctx, expected, {}, "TEXTURE_BASE_LEVEL = TEXTURE_MAX_LEVEL",
-            fmt::format("{0}x{0} faces under {1}, (s,t,r) interpolated {2}", size,
-                        ctx.es() ? "glFrustumf" : "glFrustum", reading));
+        return judgeCubeDrawing(ctx, expected, {}, "TEXTURE_BASE_LEVEL = TEXTURE_MAX_LEVEL",
+                                fmt::format("{0}x{0} faces under {1}, (s,t,r) interpolated {2}",
+                                            size, ctx.es() ? "glFrustumf" : "glFrustum", reading));
     };
     Verdict v = judge(scene.triangles, ctx.es() ? "perspective-correctly (es_full_spec_1.1 "
                                                   "3.5.1, equation 3.4)"
@@ -162,13 +161,13 @@ Verdict perspectiveCoordinates(CaseContext& ctx, int size) {
                                      : "perspective-correct (equation 3.4)";
     }
     if (v.status == Status::Fail)
-        v.message += ctx.es()
-                         ? "\nexpected (s,t,r) interpolated perspective-correctly (es_full_spec_1.1 "
-                           "3.5.1, equation 3.4) or linearly in window coordinates (equation 3.5), "
-                           "with clip w from 2.2 to 8.8 across the drawing: neither explains it"
-                         : "\nexpected (s,t,r) interpolated perspective-correctly, (a fa/wa + b "
-                           "fb/wb + c fc/wc) / (a/wa + b/wb + c/wc) with clip w from 2.2 to 8.8 "
-                           "across the drawing; glspec21 3.5.1, equation 3.8";
+        v.message +=
+            ctx.es() ? "\nexpected (s,t,r) interpolated perspective-correctly (es_full_spec_1.1 "
+                       "3.5.1, equation 3.4) or linearly in window coordinates (equation 3.5), "
+                       "with clip w from 2.2 to 8.8 across the drawing: neither explains it"
+                     : "\nexpected (s,t,r) interpolated perspective-correctly, (a fa/wa + b "
+                       "fb/wb + c fc/wc) / (a/wa + b/wb + c/wc) with clip w from 2.2 to 8.8 "
+                       "across the drawing; glspec21 3.5.1, equation 3.8";
     v.metrics["face_size"] = size;
     return v;
 }

@@ -87,7 +87,8 @@ CLI::App* addBenchCommand(CLI::App& app, BenchOptions& o) {
     b->add_option("--device", o.device, "EGL device index (eglQueryDevicesEXT order)")
         ->check(CLI::NonNegativeNumber);
     b->add_option("--filter", o.filters, "Shell-style glob over the id (repeatable)");
-    b->add_option("--api", o.apis, "APIs to run (gl, gles1; default: every API the backend can create)")
+    b->add_option("--api", o.apis,
+                  "APIs to run (gl, gles1; default: every API the backend can create)")
         ->delimiter(',');
     b->add_option("--jobs", o.jobs, "Worker processes in parallel")
         ->check(CLI::Range(1, 256))
@@ -117,8 +118,8 @@ int benchCommand(const BenchOptions& o, const Registry& registry) {
     for (const std::string& name : o.apis) {
         const auto api = clientApiFromString(name);
         if (!api)
-            throw runner::UsageError("--api " + name + ": unknown API (known: " +
-                                     knownClientApis() + ")");
+            throw runner::UsageError("--api " + name +
+                                     ": unknown API (known: " + knownClientApis() + ")");
         b.base.apis.push_back(*api);
     }
     b.base.timeoutS = o.timeoutS;

@@ -125,8 +125,8 @@ std::string caseTable(const std::string& title, const std::vector<CaseRow>& rows
 // Where each API's time goes: its cases cost a fresh context of their own API each.
 std::string apiTable(const RunSummary& s) {
     std::string out = fmt::format("{:<30}{:>6}{:>10}{:>9}{:>9}{:>9}{:>9}{:>9}{:>8}\n",
-                                  "per API (core-seconds)", "cases", "durations", "context",
-                                  "FBO", "render", "readback", "refer.", "share");
+                                  "per API (core-seconds)", "cases", "durations", "context", "FBO",
+                                  "render", "readback", "refer.", "share");
     std::vector<std::string> order;
     for (ClientApi a : kClientApis)
         if (s.apis.count(std::string(toString(a)))) order.emplace_back(toString(a));
@@ -134,9 +134,10 @@ std::string apiTable(const RunSummary& s) {
         if (std::find(order.begin(), order.end(), a) == order.end()) order.push_back(a);
     for (const std::string& a : order) {
         const Costs& c = s.apis.at(a);
-        out += fmt::format("  {:<28}{:>6}{:>10.3f}{:>9.3f}{:>9.3f}{:>9.3f}{:>9.3f}{:>9.3f}{:>7.1f}%\n",
-                           a, c.cases, c.duration, c.context, c.fbo, c.render, c.readback,
-                           c.reference, pct(c.duration, s.total.duration));
+        out +=
+            fmt::format("  {:<28}{:>6}{:>10.3f}{:>9.3f}{:>9.3f}{:>9.3f}{:>9.3f}{:>9.3f}{:>7.1f}%\n",
+                        a, c.cases, c.duration, c.context, c.fbo, c.render, c.readback, c.reference,
+                        pct(c.duration, s.total.duration));
     }
     return out;
 }

@@ -66,8 +66,8 @@ struct ApiFlag {
         for (const std::string& n : names) {
             const auto api = clientApiFromString(n);
             if (!api)
-                throw runner::UsageError("--api " + n + ": unknown API (known: " +
-                                         knownClientApis() + ")");
+                throw runner::UsageError("--api " + n +
+                                         ": unknown API (known: " + knownClientApis() + ")");
             if (std::find(out.begin(), out.end(), *api) == out.end()) out.push_back(*api);
         }
         return out;

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "harness/gate/judge.hpp"
+#include "harness/gl/client_api.hpp"
 #include "harness/gate/lists.hpp"
 #include "reports/writers.hpp"
 
@@ -51,10 +52,10 @@ void checkSameEnvironment(const Shard& a, const Shard& b) {
         const auto other = after.find(api);
         if (other == after.end()) continue;
         const std::string prefix = api == "gl" ? "" : api + " ";
-        for (const auto& [key, name] : {std::pair{"gl_renderer", "GL_RENDERER"},
-                                        std::pair{"gl_version", "GL_VERSION"}})
-            fields.push_back({prefix + name,
-                              {context.value(key, ""), other->second.value(key, "")}});
+        for (const auto& [key, name] :
+             {std::pair{"gl_renderer", "GL_RENDERER"}, std::pair{"gl_version", "GL_VERSION"}})
+            fields.push_back(
+                {prefix + name, {context.value(key, ""), other->second.value(key, "")}});
     }
     for (const auto& [name, values] : fields) {
         if (values.first != values.second)
@@ -84,10 +85,13 @@ reports::Environment mergedEnvironment(const std::vector<Shard>& shards) {
                 it->second = a;  // a shard that had a context says more than one that had none
         }
     e.apis = nlohmann::json::array();
-    for (const std::string& order : {"gl", "gles1"})
-        if (apis.count(order)) e.apis.push_back(apis.at(order));
-    for (const auto& [api, a] : apis)
-        if (api != "gl" && api != "gles1") e.apis.push_back(a);
+    for (ClientApi a : kClientApis) {  // the APIs glassay knows in their order, then the rest
+        const auto it = apis.find(std::string(toString(a)));
+        if (it == apis.end()) continue;
+        e.apis.push_back(it->second);
+        apis.erase(it);
+    }
+    for (const auto& [api, a] : apis) e.apis.push_back(a);
     return e;
 }
 

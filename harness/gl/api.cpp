@@ -19,11 +19,11 @@ void* resolveDesktop(ProcLoader loader, void* user, const char* name) {
 void Api::load(ProcLoader loader, void* user, ClientApi api) {
     client = api;
     const bool es = api == ClientApi::Gles1;
-#define GLASSAY_GL_FUNCTION(name)                                                      \
-    name = reinterpret_cast<decltype(name)>(es ? loader("gl" #name, user)              \
+#define GLASSAY_GL_FUNCTION(name)                                         \
+    name = reinterpret_cast<decltype(name)>(es ? loader("gl" #name, user) \
                                                : resolveDesktop(loader, user, "gl" #name));
-#define GLASSAY_GL_FUNCTION_ES(name, esName)                                           \
-    name = reinterpret_cast<decltype(name)>(es ? loader(#esName, user)                 \
+#define GLASSAY_GL_FUNCTION_ES(name, esName)                           \
+    name = reinterpret_cast<decltype(name)>(es ? loader(#esName, user) \
                                                : resolveDesktop(loader, user, "gl" #name));
 #define GLASSAY_GLES_FUNCTION(name, prototype) \
     name = es ? reinterpret_cast<decltype(name)>(loader("gl" #name, user)) : nullptr;

@@ -34,7 +34,9 @@ struct Api {
 #undef GLASSAY_GLES_FUNCTION
 
     ClientApi client = ClientApi::Gl;  // the API of the context they were resolved in
-    bool es() const { return client != ClientApi::Gl; }
+    bool es() const {
+        return client != ClientApi::Gl;
+    }
 
     // Resolves every entry point of `client`; those the implementation lacks, and the other
     // API's own, stay null.

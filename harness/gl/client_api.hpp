@@ -20,8 +20,10 @@ inline constexpr std::array kClientApis = {ClientApi::Gl, ClientApi::Gles1};
 // Its name on the command line, in results.json and as an id prefix: "gl", "gles1".
 constexpr std::string_view toString(ClientApi a) {
     switch (a) {
-        case ClientApi::Gl: return "gl";
-        case ClientApi::Gles1: return "gles1";
+        case ClientApi::Gl:
+            return "gl";
+        case ClientApi::Gles1:
+            return "gles1";
     }
     return "?";
 }

@@ -103,9 +103,9 @@ Launcher::Started startProbe(Launcher& launcher, const backend::Options& b, doub
         if (!reply) {
             const std::string what =
                 api == ClientApi::Gl ? "no context" : fmt::format("no {} context", toString(api));
-            throw NoContextError(fmt::format(
-                "{} could be created on backend {}: the process creating it {}; {}", what, b.name,
-                why, tailForMessage(w->outputTail())));
+            throw NoContextError(
+                fmt::format("{} could be created on backend {}: the process creating it {}; {}",
+                            what, b.name, why, tailForMessage(w->outputTail())));
         }
         if (reply->contains("error")) {
             const std::string err = (*reply)["error"].get<std::string>();

@@ -73,9 +73,9 @@ std::vector<ClientApi> apisOfRun(const RunOptions& o, const ApiProbe& probe,
                                  const std::vector<const Case*>& cases) {
     std::vector<ClientApi> out;
     for (ClientApi api : askedApis(o)) {
-        const bool dropped = o.apis.empty() && std::find(probe.byDesign.begin(),
-                                                         probe.byDesign.end(),
-                                                         api) != probe.byDesign.end();
+        const bool dropped =
+            o.apis.empty() &&
+            std::find(probe.byDesign.begin(), probe.byDesign.end(), api) != probe.byDesign.end();
         if (dropped) continue;
         out.push_back(api);
         auto why = probe.unavailable.find(api);

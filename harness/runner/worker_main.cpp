@@ -73,8 +73,8 @@ int workerMain(const WorkerArgs& args, const Registry& registry) {
     for (std::string line; std::getline(std::cin, line);) {
         if (line == "info" || line.rfind("info ", 0) == 0) {
             // "info" describes desktop GL; "info gles1" an OpenGL ES 1.1 context.
-            const auto api = line == "info" ? std::optional(ClientApi::Gl)
-                                            : clientApiFromString(line.substr(5));
+            const auto api =
+                line == "info" ? std::optional(ClientApi::Gl) : clientApiFromString(line.substr(5));
             if (!backend || !api) {
                 reply({{"error", backend ? "unknown API in: " + line : openError}});
                 continue;

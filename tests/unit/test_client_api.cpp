@@ -50,9 +50,9 @@ TEST(ClientApi, AMultiApiRowIsRegisteredOncePerApiWithItsOwnRequirements) {
     addRows(r, kDesktop, [](CaseContext&, const DesktopRow&) { return Verdict::pass(); });
     std::vector<std::string> ids;
     for (const Case& c : r.all()) ids.push_back(c.info.id);
-    EXPECT_EQ(ids, (std::vector<std::string>{"stencil.rows.a", "gles1.stencil.rows.a",
-                                             "stencil.rows.b", "gles1.stencil.rows.b",
-                                             "stencil.rows.desktop"}));
+    EXPECT_EQ(ids,
+              (std::vector<std::string>{"stencil.rows.a", "gles1.stencil.rows.a", "stencil.rows.b",
+                                        "gles1.stencil.rows.b", "stencil.rows.desktop"}));
     const Case* es = r.find("gles1.stencil.rows.a");
     ASSERT_NE(es, nullptr);
     EXPECT_EQ(es->info.api, ClientApi::Gles1);

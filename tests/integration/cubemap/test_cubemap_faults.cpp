@@ -175,9 +175,10 @@ TEST(CubemapFaultsOnGles1, AffineCoordinatesAreAnAllowedReadingOnEs) {
               "linear in window coordinates (equation 3.5)");
     nlohmann::json clean;
     run("gles1-affine-clean", {"gles1.cubemap.explicit.perspective_16"}, {}, &clean, kEsArgs);
-    EXPECT_EQ(findCase(clean, "gles1.cubemap.explicit.perspective_16")["info"]
-                  ["choice.texcoord_interpolation"],
-              "perspective-correct (equation 3.4)");
+    EXPECT_EQ(
+        findCase(clean,
+                 "gles1.cubemap.explicit.perspective_16")["info"]["choice.texcoord_interpolation"],
+        "perspective-correct (equation 3.4)");
 }
 
 // All cubemap faults at once leave every other feature's results as they are without them: a
