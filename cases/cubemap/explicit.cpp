@@ -98,7 +98,7 @@ void drawPerspective(const gl::Api& gl, const rc::PerspectiveScene& scene) {
 }
 
 // The same triangles with every clip w 1: the expectation of (s t r) interpolated linearly in
-// window coordinates, equation 3.5 of es_full_spec_1.1 3.5.1.
+// window coordinates, the approximation of equation 3.6 that es_full_spec_1.1 3.5.1 allows.
 std::vector<rc::CubeTriangle> screenLinear(std::vector<rc::CubeTriangle> triangles) {
     for (rc::CubeTriangle& t : triangles)
         for (auto& v : t.v) v.w = 1;
@@ -107,9 +107,9 @@ std::vector<rc::CubeTriangle> screenLinear(std::vector<rc::CubeTriangle> triangl
 
 // The face tiles on a plane receding under glFrustum: clip w varies per vertex, and every pixel
 // must sample the face and texel of the perspective-correct (s t r) of glspec21 3.5.1, eq. 3.8.
-// ES 1.1 (es_full_spec_1.1 3.5.1) lets an implementation approximate that (its equation 3.4)
-// by interpolation linear in window coordinates (3.5): there either reading passes, and the
-// one the driver took is reported as a choice.
+// ES 1.1 (es_full_spec_1.1 3.5.1) lets an implementation approximate that (its equation 3.6)
+// by interpolation linear in window coordinates: there either reading passes, and the one the
+// driver took is reported as a choice.
 Verdict perspectiveCoordinates(CaseContext& ctx, int size) {
     const auto& gl = ctx.gl;
     const int w = ctx.width(), h = ctx.height();
@@ -143,31 +143,32 @@ Verdict perspectiveCoordinates(CaseContext& ctx, int size) {
                                             size, ctx.es() ? "glFrustumf" : "glFrustum", reading));
     };
     Verdict v = judge(scene.triangles, ctx.es() ? "perspective-correctly (es_full_spec_1.1 "
-                                                  "3.5.1, equation 3.4)"
+                                                  "3.5.1, equation 3.6)"
                                                 : "perspective-correctly (glspec21 3.5.1, "
                                                   "equation 3.8)");
     if (ctx.es()) {
         bool linear = false;
         if (v.status == Status::Fail) {
             Verdict screen = judge(screenLinear(scene.triangles),
-                                   "linearly in window coordinates (es_full_spec_1.1 3.5.1, "
-                                   "equation 3.5, which ES 1.1 allows)");
+                                   "linearly in window coordinates (the approximation of "
+                                   "equation 3.6 that es_full_spec_1.1 3.5.1 allows)");
             linear = screen.status != Status::Fail;
             if (linear) v = std::move(screen);
         }
         v.info["choice.texcoord_interpolation"] =
             v.status == Status::Fail ? "neither"
-            : linear                 ? "linear in window coordinates (equation 3.5)"
-                                     : "perspective-correct (equation 3.4)";
+            : linear                 ? "linear in window coordinates (3.5.1's approximation)"
+                                     : "perspective-correct (equation 3.6)";
     }
     if (v.status == Status::Fail)
         v.message +=
-            ctx.es() ? "\nexpected (s,t,r) interpolated perspective-correctly (es_full_spec_1.1 "
-                       "3.5.1, equation 3.4) or linearly in window coordinates (equation 3.5), "
-                       "with clip w from 2.2 to 8.8 across the drawing: neither explains it"
-                     : "\nexpected (s,t,r) interpolated perspective-correctly, (a fa/wa + b "
-                       "fb/wb + c fc/wc) / (a/wa + b/wb + c/wc) with clip w from 2.2 to 8.8 "
-                       "across the drawing; glspec21 3.5.1, equation 3.8";
+            ctx.es()
+                ? "\nexpected (s,t,r) interpolated perspective-correctly (es_full_spec_1.1 "
+                  "3.5.1, equation 3.6) or linearly in window coordinates (its approximation), "
+                  "with clip w from 2.2 to 8.8 across the drawing: neither explains it"
+                : "\nexpected (s,t,r) interpolated perspective-correctly, (a fa/wa + b "
+                  "fb/wb + c fc/wc) / (a/wa + b/wb + c/wc) with clip w from 2.2 to 8.8 "
+                  "across the drawing; glspec21 3.5.1, equation 3.8";
     v.metrics["face_size"] = size;
     return v;
 }

@@ -240,7 +240,7 @@ Verdict perspectiveInterpolation(CaseContext& ctx) {
     if (linearAllowed) {
         auto reading = [](bool lin) {
             return lin ? "linear in window coordinates (allowed before GL 2.1 and on ES 1.1)"
-                       : "perspective-correct (equation 3.8)";
+                       : "perspective-correct (equation 3.8; ES 1.1: 3.6)";
         };
         v.info["choice.color_interpolation"] = reading(useLinear[0]);
         if (ctx.es()) v.info["choice.texcoord_interpolation"] = reading(useLinear[1]);

@@ -172,13 +172,13 @@ TEST(CubemapFaultsOnGles1, AffineCoordinatesAreAnAllowedReadingOnEs) {
     ASSERT_FALSE(es.is_null());
     EXPECT_EQ(es["status"], "pass") << es["message"];
     EXPECT_EQ(es["info"]["choice.texcoord_interpolation"],
-              "linear in window coordinates (equation 3.5)");
+              "linear in window coordinates (3.5.1's approximation)");
     nlohmann::json clean;
     run("gles1-affine-clean", {"gles1.cubemap.explicit.perspective_16"}, {}, &clean, kEsArgs);
     EXPECT_EQ(
         findCase(clean,
                  "gles1.cubemap.explicit.perspective_16")["info"]["choice.texcoord_interpolation"],
-        "perspective-correct (equation 3.4)");
+        "perspective-correct (equation 3.6)");
 }
 
 // All cubemap faults at once leave every other feature's results as they are without them: a
