@@ -4,6 +4,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "analysis/cubemap/cube_samples.hpp"
 #include "cases/cubemap/coded_cube.hpp"
 #include "cases/cubemap/draw_sphere_mesh.hpp"
 #include "harness/gl/objects.hpp"
@@ -94,6 +95,43 @@ Verdict judge(CaseContext& ctx, const rc::PixelExpectations& expected, rc::CubeT
     return v;
 }
 
+// On ES 1.1 one TexGen call on TEXTURE_GEN_STR_OES sets the mode of s, t and r together
+// (OES_texture_cube_map 2.11.4). A driver that stores it for some of them leaves the others at
+// the initial REFLECTION_MAP_OES: where the drawing fails, this names the coordinates whose
+// mixed modes explain every pixel, or says none do.
+std::string esModeDiagnosis(CaseContext& ctx, const rc::SphereMesh& mesh,
+                            const rc::SphereView& view, rc::CubeTexgen mode,
+                            const rc::SamplePrecision& precision) {
+    if (mode != rc::CubeTexgen::NormalMap) return {};
+    const int w = ctx.width(), h = ctx.height();
+    const rc::TexgenSphere asked = rc::texgenSphereTriangles(mesh, view, mode, w, h);
+    const rc::TexgenSphere initial =
+        rc::texgenSphereTriangles(mesh, view, rc::CubeTexgen::ReflectionMap, w, h);
+    const core::Image8 actual = ctx.readColor();
+    auto t = ctx.phase(Phase::Analysis);
+    constexpr const char* kNames[3] = {"s", "t", "r"};
+    for (int subset = 1; subset < 7; ++subset) {  // the coordinates that got NORMAL_MAP_OES
+        std::vector<rc::CubeTriangle> mixed = initial.triangles;
+        for (std::size_t k = 0; k < mixed.size(); ++k)
+            for (int v = 0; v < 3; ++v)
+                for (int c = 0; c < 3; ++c)
+                    if (subset & (1 << c))
+                        mixed[k].v[v].coord[c] = asked.triangles[k].v[v].coord[c];
+        const auto check = analysis::cubemap::checkCubeSamples(
+            actual, rc::expectPixels(w, h, mixed, kFaceSize, precision), "");
+        if (!check.problems.empty()) continue;
+        std::string got;
+        for (int c = 0; c < 3; ++c)
+            if (subset & (1 << c)) got += std::string(got.empty() ? "" : ", ") + kNames[c];
+        return fmt::format(
+            "\nevery pixel is what NORMAL_MAP_OES for {} and the initial REFLECTION_MAP_OES for "
+            "the others give: glTexGeniOES(TEXTURE_GEN_STR_OES, TEXTURE_GEN_MODE, NORMAL_MAP_OES) "
+            "set the mode of {} alone; OES_texture_cube_map 2.11.4 sets s, t and r together",
+            got, got);
+    }
+    return "\nno split of the mode between s, t and r explains the pixels either";
+}
+
 }  // namespace
 
 Verdict texgenSphere(CaseContext& ctx, rc::CubeTexgen mode, const SphereSetup& setup) {
@@ -127,7 +165,10 @@ Verdict texgenSphere(CaseContext& ctx, rc::CubeTexgen mode, const SphereSetup& s
         auto t = ctx.phase(Phase::Reference);
         expected = rc::expectPixels(w, h, sphere.triangles, kFaceSize, precision);
     }
-    return judge(ctx, expected, mode, setup.normalize, sphere.drawn.size());
+    Verdict v = judge(ctx, expected, mode, setup.normalize, sphere.drawn.size());
+    if (v.status == Status::Fail && ctx.es())
+        v.message += esModeDiagnosis(ctx, mesh, view, mode, precision);
+    return v;
 }
 
 }  // namespace glassay::cases::cubemap
