@@ -19,6 +19,11 @@ target_compile_definitions(glassay_integration_tests PRIVATE
 gtest_discover_tests(glassay_integration_tests TEST_PREFIX "integration."
   PROPERTIES TIMEOUT 300)
 
+# The backends in-process: no glassay binary, one context at a time.
+add_executable(glassay_backend_tests test_es_context.cpp)
+target_link_libraries(glassay_backend_tests PRIVATE glassay_cli GTest::gtest_main)
+gtest_discover_tests(glassay_backend_tests TEST_PREFIX "integration." PROPERTIES TIMEOUT 60)
+
 # A real run with markup as GL_RENDERER, then its index.html in headless Chromium.
 set(markup_report ${CMAKE_CURRENT_BINARY_DIR}/markup-report)
 add_test(NAME integration.markup_report_run
