@@ -24,13 +24,23 @@ void appendProperty(std::string& out, std::string_view name, std::string_view va
                    escapeXmlAttribute(name), escapeXmlAttribute(value));
 }
 
-// Every text field of the environment, under its results.json name.
+// Every text field of the environment, under its results.json name, then the other APIs'
+// contexts as "gles1.gl_version" and the like ("gles1.reason" where there was none).
 void appendProperties(std::string& out, const Environment& e) {
     out += "    <properties>\n";
     forEachField(e, [&](const EnvironmentField& f, const auto& value) {
         if constexpr (std::is_same_v<std::decay_t<decltype(value)>, std::string>)
             appendProperty(out, f.key, value);
     });
+    for (const nlohmann::json& a : e.apis) {
+        const auto api = a.is_object() ? a.find("api") : a.end();
+        if (api == a.end() || !api->is_string() || *api == e.api) continue;
+        for (const char* key : {"gl_vendor", "gl_renderer", "gl_version", "reason"}) {
+            const auto v = a.find(key);
+            if (v != a.end() && v->is_string())
+                appendProperty(out, api->get<std::string>() + "." + key, v->get<std::string>());
+        }
+    }
     out += "    </properties>\n";
 }
 

@@ -49,6 +49,11 @@ TEST(Apis, JunitNamesTheApiInTheClassnameExceptForDesktop) {
     EXPECT_NE(xml.find("classname=\"glassay.gles1.cubemap\" name=\"gles1.cubemap.faces\""),
               std::string::npos)
         << xml;
+    EXPECT_NE(xml.find("<property name=\"api\" value=\"gl\"/>"), std::string::npos);
+    EXPECT_NE(xml.find("<property name=\"gles1.gl_version\" value=\"OpenGL ES-CM 1.1 Mesa "
+                       "22.3.6\"/>"),
+              std::string::npos)
+        << xml;
 }
 
 TEST(Apis, TheMatrixHasOneTablePerApiAndADesktopRunJustOne) {
