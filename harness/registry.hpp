@@ -54,6 +54,12 @@ concept MultiApiRow = CaseRow<Row> && requires(const Row& row, ClientApi a) {
     { row.requirements(a) } -> std::convertible_to<Requirements>;
 };
 
+// The apis() of a row that runs on desktop GL and, where `onEs`, on OpenGL ES 1.1 too.
+inline std::vector<ClientApi> apisOf(bool onEs) {
+    if (onEs) return {ClientApi::Gl, ClientApi::Gles1};
+    return {ClientApi::Gl};
+}
+
 template <typename Table, typename Run>
 requires CaseRow<std::ranges::range_value_t<Table>>
 void addRows(Registry& r, const Table& table, Run run) {

@@ -97,15 +97,7 @@ void appendListChanges(EnvironmentDiff& diff, const std::vector<std::string>& a,
 // "gles1: GL_OES_..." among the added and removed ones.
 void appendApiChanges(EnvironmentDiff& diff, std::vector<FieldChange>& entries, const json& a,
                       const json& b, const std::string& primary) {
-    auto byApi = [](const json& list) {
-        std::map<std::string, json> out;
-        if (list.is_array())
-            for (const json& e : list)
-                if (e.is_object() && e.contains("api") && e["api"].is_string())
-                    out[e["api"].get<std::string>()] = e;
-        return out;
-    };
-    const auto before = byApi(a), after = byApi(b);
+    const auto before = contextsByApi(a), after = contextsByApi(b);
     std::set<std::string> apis;
     for (const auto* m : {&before, &after})
         for (const auto& [api, e] : *m) apis.insert(api);

@@ -57,6 +57,15 @@ bool isTimeMetric(std::string_view name) {
     return name.ends_with("_s") || name.ends_with("_ms");
 }
 
+std::map<std::string, json> contextsByApi(const json& apis) {
+    std::map<std::string, json> out;
+    if (!apis.is_array()) return out;
+    for (const json& e : apis)
+        if (e.is_object() && e.contains("api") && e["api"].is_string())
+            out.emplace(e["api"].get<std::string>(), e);
+    return out;
+}
+
 std::map<Status, int> RunResults::summary() const {
     std::map<Status, int> counts;
     for (const Status status : kAllStatuses) counts[status] = 0;

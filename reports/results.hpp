@@ -166,6 +166,10 @@ void forEachField(EnvA& a, EnvB& b, Visit&& visit) {
     detail::visitEnvironments(visit, a, b);
 }
 
+// Environment::apis by API name: "gles1" -> its entry. Entries without a string "api" (a
+// hand-edited file) are left out; where a name repeats, the first entry counts.
+std::map<std::string, nlohmann::json> contextsByApi(const nlohmann::json& apis);
+
 struct RunResults {
     Environment environment;
     std::vector<CaseResult> cases;

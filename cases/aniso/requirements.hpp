@@ -32,10 +32,4 @@ inline const Requirements kGl12 = glVersion(1, 2);
 inline const Requirements kEsAniso = extension("GL_EXT_texture_filter_anisotropic");
 inline const Requirements kEsCore = {};
 
-// The APIs of a row that runs on both, or on desktop alone.
-inline std::vector<ClientApi> apisOf(bool onEs) {
-    if (onEs) return {ClientApi::Gl, ClientApi::Gles1};
-    return {ClientApi::Gl};
-}
-
 }  // namespace glassay::cases::aniso

@@ -53,6 +53,16 @@ inline void enableTexGen(const gl::Api& gl, bool on) {
     for (GLenum cap : {GL_TEXTURE_GEN_S, GL_TEXTURE_GEN_T, GL_TEXTURE_GEN_R}) set(cap);
 }
 
+// Draws `count` vertices of `size` floats each as `mode` from a client array, the way ES 1.1
+// draws (it has no Begin/End, es_full_spec_1.1 2.8), and leaves the vertex array disabled.
+inline void drawVertexArray(const gl::Api& gl, GLenum mode, GLint size, const GLfloat* vertices,
+                            GLsizei count) {
+    gl.EnableClientState(GL_VERTEX_ARRAY);
+    gl.VertexPointer(size, GL_FLOAT, 0, vertices);
+    gl.DrawArrays(mode, 0, count);
+    gl.DisableClientState(GL_VERTEX_ARRAY);
+}
+
 // 16.16 fixed point, the GLfixed of ES 1.1's x-suffixed commands (es_full_spec_1.1 2.1.2).
 constexpr GLfixed toFixed(double v) {
     return static_cast<GLfixed>(v * 65536.0 + (v < 0 ? -0.5 : 0.5));

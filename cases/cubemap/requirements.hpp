@@ -63,10 +63,4 @@ inline Requirements esMirroredRepeatCubeMaps() {
     return allOf(esCubeMaps(), extension("GL_OES_texture_mirrored_repeat"));
 }
 
-// The APIs of a row: desktop GL, and OpenGL ES 1.1 where ES can express the case.
-inline std::vector<ClientApi> apisOf(bool onEs) {
-    if (onEs) return {ClientApi::Gl, ClientApi::Gles1};
-    return {ClientApi::Gl};
-}
-
 }  // namespace glassay::cases::cubemap

@@ -37,10 +37,7 @@ struct Rects {
         for (GLfloat v : {l, b, z, r, b, z, l, t, z, l, t, z, r, b, z, r, t, z}) xyz.push_back(v);
     }
     void draw(const gl::Api& gl) const {
-        gl.EnableClientState(GL_VERTEX_ARRAY);
-        gl.VertexPointer(3, GL_FLOAT, 0, xyz.data());
-        gl.DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(xyz.size() / 3));
-        gl.DisableClientState(GL_VERTEX_ARRAY);
+        drawVertexArray(gl, GL_TRIANGLES, 3, xyz.data(), static_cast<GLsizei>(xyz.size() / 3));
     }
 };
 
@@ -163,10 +160,7 @@ void drawTile(const gl::Api& gl, const core::Rect& tile, bool clockwise) {
         // A vertex array: ES 1.1 has no Begin/End (es_full_spec_1.1 2.6, 2.8).
         static constexpr GLfloat kCcw[] = {-1, -1, 0, 3, -1, 0, -1, 3, 0};
         static constexpr GLfloat kCw[] = {-1, -1, 0, -1, 3, 0, 3, -1, 0};
-        gl.EnableClientState(GL_VERTEX_ARRAY);
-        gl.VertexPointer(3, GL_FLOAT, 0, clockwise ? kCw : kCcw);
-        gl.DrawArrays(GL_TRIANGLES, 0, 3);
-        gl.DisableClientState(GL_VERTEX_ARRAY);
+        drawVertexArray(gl, GL_TRIANGLES, 3, clockwise ? kCw : kCcw, 3);
         gl.Disable(GL_SCISSOR_TEST);
         return;
     }

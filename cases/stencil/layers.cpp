@@ -31,7 +31,7 @@ struct LayersCase {
                            effect);
     }
     Requirements requirements() const { return needs(); }
-    std::vector<ClientApi> apis() const { return apisWith(esNeeds); }
+    std::vector<ClientApi> apis() const { return apisOf(esNeeds != nullptr); }
     Requirements requirements(ClientApi api) const { return needsOn(api, needs, esNeeds); }
     // `source` is held for the message; on ES 1.1 its sections are the ES ones (citations.hpp).
     ShadowCase shadow(const std::string& source) const {

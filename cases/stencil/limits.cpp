@@ -192,7 +192,7 @@ struct LimitCase {
     std::string id() const { return std::string("stencil.limits.") + name; }
     std::string description() const { return text; }
     Requirements requirements() const { return needs(); }
-    std::vector<ClientApi> apis() const { return apisWith(esNeeds); }
+    std::vector<ClientApi> apis() const { return apisOf(esNeeds != nullptr); }
     Requirements requirements(ClientApi api) const { return needsOn(api, needs, esNeeds); }
 };
 

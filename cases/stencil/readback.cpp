@@ -118,7 +118,7 @@ struct ReadbackCase {
     std::string id() const { return std::string("stencil.readback.") + name; }
     std::string description() const { return text; }
     Requirements requirements() const { return none(); }
-    std::vector<ClientApi> apis() const { return apisWith(none); }
+    std::vector<ClientApi> apis() const { return apisOf(true); }
     Requirements requirements(ClientApi api) const { return needsOn(api, none, none); }
 };
 

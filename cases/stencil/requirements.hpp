@@ -79,12 +79,6 @@ inline Requirements esWrapOps() {
     return extension("GL_OES_stencil_wrap");
 }
 
-// The APIs a row runs on: desktop always, ES 1.1 where it can express the row.
-inline std::vector<ClientApi> apisWith(EsNeeds es) {
-    if (es) return {ClientApi::Gl, ClientApi::Gles1};
-    return {ClientApi::Gl};
-}
-
 // What a row needs on `api`: `desktop` on desktop GL, `es` on ES 1.1.
 inline Requirements needsOn(ClientApi api, Requirements (*desktop)(), EsNeeds es) {
     return api == ClientApi::Gl ? desktop() : es();

@@ -264,7 +264,7 @@ struct SemanticsCase {
     std::string id() const { return std::string("stencil.semantics.") + name; }
     std::string description() const { return text; }
     Requirements requirements() const { return needs(); }
-    std::vector<ClientApi> apis() const { return apisWith(esNeeds); }
+    std::vector<ClientApi> apis() const { return apisOf(esNeeds != nullptr); }
     Requirements requirements(ClientApi api) const { return needsOn(api, needs, esNeeds); }
     LatticeCase latticeOn(ClientApi api) const {
         LatticeCase c = draws();

@@ -10,6 +10,7 @@
 #include "analysis/stencil/blend_compare.hpp"
 #include "analysis/stencil/multipass_compare.hpp"
 #include "analysis/stencil/stencil_compare.hpp"
+#include "cases/common/portable.hpp"
 #include "cases/stencil/requirements.hpp"
 #include "cases/stencil/volume_draw.hpp"
 #include "harness/registry.hpp"
@@ -52,10 +53,7 @@ void fullScreenTriangle(const gl::Api& gl) {
         return;
     }
     static constexpr GLfloat kTriangle[] = {-1, -1, 3, -1, -1, 3};
-    gl.EnableClientState(GL_VERTEX_ARRAY);
-    gl.VertexPointer(2, GL_FLOAT, 0, kTriangle);
-    gl.DrawArrays(GL_TRIANGLES, 0, 3);
-    gl.DisableClientState(GL_VERTEX_ARRAY);
+    drawVertexArray(gl, GL_TRIANGLES, 2, kTriangle, 3);
 }
 
 void shade(const gl::Api& gl, Method m, const ClipTriangles& volumes, std::uint8_t alpha) {
@@ -304,7 +302,7 @@ struct ShadeCase {
     std::string description() const { return text; }
     Requirements requirements() const { return none(); }
     // Every method is one-sided stencil and blending: core ES 1.1 (es_full_spec_1.1 4.1.5, 4.1.7).
-    std::vector<ClientApi> apis() const { return apisWith(none); }
+    std::vector<ClientApi> apis() const { return apisOf(true); }
     Requirements requirements(ClientApi api) const { return needsOn(api, none, none); }
 };
 

@@ -26,7 +26,7 @@ struct VolumeCase {
     std::string id() const { return std::string("stencil.volume.") + name; }
     std::string description() const { return text; }
     Requirements requirements() const { return needs(); }
-    std::vector<ClientApi> apis() const { return apisWith(esNeeds); }
+    std::vector<ClientApi> apis() const { return apisOf(esNeeds != nullptr); }
     Requirements requirements(ClientApi api) const { return needsOn(api, needs, esNeeds); }
     ShadowCase shadowOn(ClientApi api) const {
         ShadowCase s = shadow;

@@ -7,8 +7,8 @@
 #include <fmt/format.h>
 
 #include "harness/gate/judge.hpp"
-#include "harness/gl/client_api.hpp"
 #include "harness/gate/lists.hpp"
+#include "harness/gl/client_api.hpp"
 #include "reports/writers.hpp"
 
 namespace glassay::gate {
@@ -27,13 +27,11 @@ Shard readShard(const fs::path& input) {
     return {file.parent_path(), reports::readResultsJson(file)};
 }
 
-// Each API's context in a run: its entry in `apis`, or the environment itself in a run written
-// before there were several APIs.
-std::map<std::string, nlohmann::json> contextsByApi(const reports::Environment& e) {
-    std::map<std::string, nlohmann::json> out;
-    for (const nlohmann::json& a : e.apis)
-        if (a.is_object() && a.value("available", true) && a.contains("api"))
-            out[a.value("api", "")] = a;
+// Each API's context in a run that has one: its entry in `apis`, or the environment itself in a
+// run written before there were several APIs.
+std::map<std::string, nlohmann::json> availableContexts(const reports::Environment& e) {
+    std::map<std::string, nlohmann::json> out = reports::contextsByApi(e.apis);
+    std::erase_if(out, [](const auto& entry) { return !entry.second.value("available", true); });
     if (out.empty()) out[e.api] = {{"gl_renderer", e.gl_renderer}, {"gl_version", e.gl_version}};
     return out;
 }
@@ -47,7 +45,7 @@ void checkSameEnvironment(const Shard& a, const Shard& b) {
         {"backend", {x.backend, y.backend}},
         {"glassay version", {x.glassay_version, y.glassay_version}},
     };
-    const auto before = contextsByApi(x), after = contextsByApi(y);
+    const auto before = availableContexts(x), after = availableContexts(y);
     for (const auto& [api, context] : before) {
         const auto other = after.find(api);
         if (other == after.end()) continue;
@@ -76,11 +74,10 @@ reports::Environment mergedEnvironment(const std::vector<Shard>& shards) {
             break;
         }
     reports::Environment e = primary->run.environment;
-    std::map<std::string, nlohmann::json> apis;
-    for (const nlohmann::json& a : primary->run.environment.apis) apis[a.value("api", "")] = a;
+    std::map<std::string, nlohmann::json> apis = reports::contextsByApi(e.apis);
     for (const Shard& s : shards)
-        for (const nlohmann::json& a : s.run.environment.apis) {
-            auto [it, inserted] = apis.insert({a.value("api", ""), a});
+        for (const auto& [api, a] : reports::contextsByApi(s.run.environment.apis)) {
+            auto [it, inserted] = apis.insert({api, a});
             if (!inserted && !it->second.value("available", true) && a.value("available", true))
                 it->second = a;  // a shard that had a context says more than one that had none
         }

@@ -50,15 +50,17 @@ std::string joined(const std::vector<std::string>& words) {
     return out;
 }
 
+UsageError noCaseMatches(const RunOptions& o, const std::vector<ClientApi>& apis) {
+    std::vector<std::string> names;
+    for (ClientApi a : apis) names.emplace_back(toString(a));
+    return UsageError("no case matches --filter " + joined(o.filters) + " on --api " +
+                      joined(names));
+}
+
 std::vector<const Case*> selectCases(const RunOptions& o, const Registry& registry,
                                      const std::vector<ClientApi>& apis) {
     std::vector<const Case*> cases = registry.select(o.filters, apis);
-    if (cases.empty()) {
-        std::vector<std::string> names;
-        for (ClientApi a : apis) names.emplace_back(toString(a));
-        throw UsageError("no case matches --filter " + joined(o.filters) + " on --api " +
-                         joined(names));
-    }
+    if (cases.empty()) throw noCaseMatches(o, apis);
     return cases;
 }
 
@@ -129,7 +131,7 @@ int runSuite(const RunOptions& o, const Registry& registry) {
     std::erase_if(cases, [&](const Case* c) {
         return std::find(apis.begin(), apis.end(), c->info.api) == apis.end();
     });
-    if (cases.empty()) selectCases(o, registry, apis);  // throws: nothing left to run
+    if (cases.empty()) throw noCaseMatches(o, apis);
     SuiteRun suite(o, std::move(cases), launcher);
     std::map<ClientApi, std::string> skipped;
     for (ClientApi api : apis)
