@@ -2,12 +2,14 @@
 add_library(glassay_harness_core STATIC
   case.cpp
   stencil_through_color.cpp
+  stencil_through_color_glsl.cpp
   reference_memo.cpp
   registry.cpp
   gl/api.cpp
   gl/info.cpp
   gl/enum_names.cpp
   gl/objects.cpp
+  gl/program.cpp
   backend/backend.cpp
   backend/osmesa_backend.cpp
   backend/egl_backend.cpp)

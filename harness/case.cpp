@@ -86,8 +86,18 @@ core::Image8 CaseContext::readColor() {
     return img;
 }
 
+bool CaseContext::readsStencilPixels() const {
+    if (api() == ClientApi::Gles1) return false;
+    // NV_read_stencil adds STENCIL_INDEX (as STENCIL_INDEX_OES, the same value) to ES's ReadPixels.
+    return api() != ClientApi::Gles3 || glInfo.has("GL_NV_read_stencil");
+}
+
 core::Image8 CaseContext::readStencil() {
-    if (es()) return readStencilThroughColor();
+    if (!readsStencilPixels()) return readStencilThroughColor();
+    return readStencilPixels();
+}
+
+core::Image8 CaseContext::readStencilPixels() {
     auto t = phase(Phase::Readback);
     core::Image8 img(width_, height_, 1);
     gl.PixelStorei(GL_PACK_ALIGNMENT, 1);

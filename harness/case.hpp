@@ -107,14 +107,21 @@ class CaseContext {
     ReferenceMemo& memo() { return memo_ ? *memo_ : ownMemo_; }
 
     // Read the bound framebuffer: RGBA8 color, or the stencil index as one 8-bit channel.
-    // OpenGL ES 1.1 cannot read stencil (es_full_spec_1.1 section 4.3.1 allows only RGBA and
-    // the implementation's colour format): there readStencil is readStencilThroughColor.
+    // OpenGL ES cannot read stencil (es_full_spec_1.1 section 4.3.1 and es_spec_3.2 16.1.2 allow
+    // colour formats only) unless NV_read_stencil adds it: without, readStencil is
+    // readStencilThroughColor.
     core::Image8 readColor();
     core::Image8 readStencil();
+    // Whether ReadPixels(STENCIL_INDEX) exists here (desktop, or ES 3 with NV_read_stencil), and
+    // that read itself.
+    bool readsStencilPixels() const;
+    core::Image8 readStencilPixels();
     // The stencil index rebuilt from eight colour passes, one per bit: a quad where
     // StencilFunc(EQUAL, bit, bit) passes writes one channel. It draws over the colour buffer
     // (read colour first) and leaves stencil, depth, matrices and the state it changes as they
-    // were. Both APIs have it, so desktop cases can prove it against ReadPixels(STENCIL_INDEX).
+    // were. Every API has it, so desktop cases can prove it against ReadPixels(STENCIL_INDEX); on
+    // ES 3 and the core profile the quads are drawn by a GLSL program (the current program and
+    // vertex array are put back too).
     core::Image8 readStencilThroughColor();
 
     // Artifacts land in the report as cases/<id>/<name>.png or .exr, now or (ImagePolicy::Failing)
@@ -131,6 +138,7 @@ class CaseContext {
     friend class PhaseScope;
     void addTime(Phase p, double seconds);
 
+    core::Image8 readStencilThroughColorGlsl();
     void writePng(const std::string& name, const core::Image8& img);
     void writeExr(const std::string& name, const core::ImageF& img);
 

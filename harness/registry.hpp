@@ -60,6 +60,12 @@ inline std::vector<ClientApi> apisOf(bool onEs) {
     return {ClientApi::Gl};
 }
 
+// The shader-only APIs: OpenGL ES 3 and the desktop core profile. A row written in GLSL runs on
+// both, with the version line and precision its API asks for (cases/common/glsl.hpp).
+inline std::vector<ClientApi> shaderApis() {
+    return {ClientApi::Gles3, ClientApi::GlCore};
+}
+
 template <typename Table, typename Run>
 requires CaseRow<std::ranges::range_value_t<Table>>
 void addRows(Registry& r, const Table& table, Run run) {

@@ -140,6 +140,7 @@ class SavedState {
 }  // namespace
 
 core::Image8 CaseContext::readStencilThroughColor() {
+    if (gl.shaderOnly()) return readStencilThroughColorGlsl();
     auto t = phase(Phase::Readback);
     core::Image8 stencil(width_, height_, 1);
     SavedState saved(gl, glInfo);

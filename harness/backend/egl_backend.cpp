@@ -120,6 +120,22 @@ ApiAttributes attributesFor(ClientApi api) {
                     EGL_OPENGL_ES_BIT,
                     {EGL_CONTEXT_MAJOR_VERSION, 1, EGL_NONE},
                     "OpenGL ES 1.1"};
+        case ClientApi::Gles3:
+            // Major version 3 gives ES 3.0 or any later version backward compatible with it
+            // (EGL 1.5 section 3.7.1.1): Mesa hands out its highest, 3.1 or 3.2.
+            return {EGL_OPENGL_ES_API,
+                    EGL_OPENGL_ES3_BIT,
+                    {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_NONE},
+                    "OpenGL ES 3"};
+        case ClientApi::GlCore:
+            // 3.3 core at least; an implementation may return a later core version (EGL 1.5
+            // section 3.7.1.1), which Mesa does.
+            return {
+                EGL_OPENGL_API,
+                EGL_OPENGL_BIT,
+                {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
+                 EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE},
+                "desktop OpenGL 3.3 (core profile)"};
     }
     return {};
 }

@@ -18,15 +18,17 @@ void* resolveDesktop(ProcLoader loader, void* user, const char* name) {
 
 void Api::load(ProcLoader loader, void* user, ClientApi api) {
     client = api;
-    const bool es = api == ClientApi::Gles1;
+    const bool es = isEs(api);
+    const bool es1 = api == ClientApi::Gles1;
 #define GLASSAY_GL_FUNCTION(name)                                         \
     name = reinterpret_cast<decltype(name)>(es ? loader("gl" #name, user) \
                                                : resolveDesktop(loader, user, "gl" #name));
-#define GLASSAY_GL_FUNCTION_ES(name, esName)                           \
-    name = reinterpret_cast<decltype(name)>(es ? loader(#esName, user) \
-                                               : resolveDesktop(loader, user, "gl" #name));
+#define GLASSAY_GL_FUNCTION_ES(name, esName)                                \
+    name = reinterpret_cast<decltype(name)>(es1  ? loader(#esName, user)    \
+                                            : es ? loader("gl" #name, user) \
+                                                 : resolveDesktop(loader, user, "gl" #name));
 #define GLASSAY_GLES_FUNCTION(name, prototype) \
-    name = es ? reinterpret_cast<decltype(name)>(loader("gl" #name, user)) : nullptr;
+    name = es1 ? reinterpret_cast<decltype(name)>(loader("gl" #name, user)) : nullptr;
 #include "harness/gl/functions.inc"
 #undef GLASSAY_GL_FUNCTION
 #undef GLASSAY_GL_FUNCTION_ES
@@ -39,7 +41,7 @@ std::vector<std::string> Api::missing() const {
     if (!name) names.push_back("gl" #name);
 #define GLASSAY_GL_FUNCTION_ES(name, esName) GLASSAY_GL_FUNCTION(name)
 #define GLASSAY_GLES_FUNCTION(name, prototype) \
-    if (es() && !name) names.push_back("gl" #name);
+    if (client == ClientApi::Gles1 && !name) names.push_back("gl" #name);
 #include "harness/gl/functions.inc"
 #undef GLASSAY_GL_FUNCTION
 #undef GLASSAY_GL_FUNCTION_ES

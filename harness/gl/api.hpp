@@ -18,10 +18,13 @@ namespace glassay::gl {
 using ProcLoader = void* (*)(const char* name, void* user);
 
 // functions.inc lists them in three forms:
-//   GLASSAY_GL_FUNCTION(Name): glName on both APIs (desktop also tries the ARB and EXT names);
-//   GLASSAY_GL_FUNCTION_ES(Name, glNameOES): ES 1.1 has it only under the extension's name;
+//   GLASSAY_GL_FUNCTION(Name): glName on every API (desktop also tries the ARB and EXT names);
+//   GLASSAY_GL_FUNCTION_ES(Name, glNameOES): ES 1.1 has it only under the extension's name (ES 3
+//     and desktop under glName);
 //   GLASSAY_GLES_FUNCTION(Name, Prototype): ES 1.1 only, with the type of desktop's glPrototype
 //     (desktop headers know the fixed-point calls only as OES_fixed_point's glTexEnvxOES...).
+// On ES 3 and the core profile the fixed-function fields are loaded too where the implementation
+// hands them out; cases on those APIs never call them (es_spec_3.2 and glspec46.core lack them).
 // Names are tried exactly as listed: Mesa's GetProcAddress hands out a stub for any gl* name, so
 // a guessed suffix would resolve to a function that does nothing.
 struct Api {
@@ -35,7 +38,10 @@ struct Api {
 
     ClientApi client = ClientApi::Gl;  // the API of the context they were resolved in
     bool es() const {
-        return client != ClientApi::Gl;
+        return isEs(client);
+    }
+    bool shaderOnly() const {
+        return glassay::shaderOnly(client);
     }
 
     // Resolves every entry point of `client`; those the implementation lacks, and the other

@@ -11,11 +11,14 @@
 namespace glassay {
 
 enum class ClientApi {
-    Gl,     // desktop OpenGL, compatibility profile: fixed function and the ARB extensions
-    Gles1,  // OpenGL ES 1.1 (ES-CM): fixed function with the OES extensions, fixed-point calls
+    Gl,      // desktop OpenGL, compatibility profile: fixed function and the ARB extensions
+    Gles1,   // OpenGL ES 1.1 (ES-CM): fixed function with the OES extensions, fixed-point calls
+    Gles3,   // OpenGL ES 3.0 or later: GLSL ES shaders only, no fixed function
+    GlCore,  // desktop OpenGL, core profile 3.3 or later: GLSL shaders only, no fixed function
 };
 
-inline constexpr std::array kClientApis = {ClientApi::Gl, ClientApi::Gles1};
+inline constexpr std::array kClientApis = {ClientApi::Gl, ClientApi::Gles1, ClientApi::Gles3,
+                                           ClientApi::GlCore};
 
 // Its name on the command line, in results.json and as an id prefix: "gl", "gles1".
 constexpr std::string_view toString(ClientApi a) {
@@ -24,13 +27,28 @@ constexpr std::string_view toString(ClientApi a) {
             return "gl";
         case ClientApi::Gles1:
             return "gles1";
+        case ClientApi::Gles3:
+            return "gles3";
+        case ClientApi::GlCore:
+            return "glcore";
     }
     return "?";
 }
 
+// OpenGL ES of any version.
+constexpr bool isEs(ClientApi a) {
+    return a == ClientApi::Gles1 || a == ClientApi::Gles3;
+}
+
+// Draws only through shaders: no fixed function, no client arrays, no immediate mode
+// (es_spec_3.2 and glspec46.core have neither texgen nor texture environments).
+constexpr bool shaderOnly(ClientApi a) {
+    return a == ClientApi::Gles3 || a == ClientApi::GlCore;
+}
+
 // How a message names it: "OpenGL", "OpenGL ES" (a version follows: "OpenGL ES 1.1").
 constexpr std::string_view specName(ClientApi a) {
-    return a == ClientApi::Gles1 ? "OpenGL ES" : "OpenGL";
+    return isEs(a) ? "OpenGL ES" : "OpenGL";
 }
 
 inline std::optional<ClientApi> clientApiFromString(std::string_view s) {

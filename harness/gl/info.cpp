@@ -36,51 +36,105 @@ struct LimitQuery {
     bool isFloat;
     Version since;          // desktop core version that guarantees the query
     const char* extension;  // or this desktop extension; null when only the version counts
-    // On OpenGL ES 1.1: "" where the query is core there, an extension that adds it, or null.
+    // On OpenGL ES 1.1 and on ES 3: "" where the query is core there, an extension that adds
+    // it, or null.
     const char* es1;
+    const char* es3;
+    bool core;  // in the core profile (glspec46.core table 23.x) from `since` on
 };
 
 // The limits glassay's four effects depend on, each with where the spec introduces it (ES 1.1:
 // es_full_spec_1.1 table 6.21 and the extension pack).
 constexpr LimitQuery kLimits[] = {
-    {"MAX_TEXTURE_SIZE", GL_MAX_TEXTURE_SIZE, 1, false, {1, 0}, nullptr, ""},
-    {"MAX_VIEWPORT_DIMS", GL_MAX_VIEWPORT_DIMS, 2, false, {1, 0}, nullptr, ""},
-    {"SUBPIXEL_BITS", GL_SUBPIXEL_BITS, 1, false, {1, 0}, nullptr, ""},
+    {"MAX_TEXTURE_SIZE", GL_MAX_TEXTURE_SIZE, 1, false, {1, 0}, nullptr, "", "", true},
+    {"MAX_VIEWPORT_DIMS", GL_MAX_VIEWPORT_DIMS, 2, false, {1, 0}, nullptr, "", "", true},
+    {"SUBPIXEL_BITS", GL_SUBPIXEL_BITS, 1, false, {1, 0}, nullptr, "", "", true},
     {"MAX_CUBE_MAP_TEXTURE_SIZE",
      GL_MAX_CUBE_MAP_TEXTURE_SIZE,
      1,
      false,
      {1, 3},
      "GL_ARB_texture_cube_map",
-     "GL_OES_texture_cube_map"},
-    {"MAX_TEXTURE_UNITS", GL_MAX_TEXTURE_UNITS, 1, false, {1, 3}, "GL_ARB_multitexture", ""},
-    {"MAX_TEXTURE_IMAGE_UNITS", GL_MAX_TEXTURE_IMAGE_UNITS, 1, false, {2, 0}, nullptr, nullptr},
+     "GL_OES_texture_cube_map",
+     "",
+     true},
+    {"MAX_TEXTURE_UNITS",
+     GL_MAX_TEXTURE_UNITS,
+     1,
+     false,
+     {1, 3},
+     "GL_ARB_multitexture",
+     "",
+     nullptr,
+     false},
+    {"MAX_TEXTURE_IMAGE_UNITS",
+     GL_MAX_TEXTURE_IMAGE_UNITS,
+     1,
+     false,
+     {2, 0},
+     nullptr,
+     nullptr,
+     "",
+     true},
     {"MAX_TEXTURE_LOD_BIAS",
      GL_MAX_TEXTURE_LOD_BIAS,
      1,
      true,
      {1, 4},
      "GL_EXT_texture_lod_bias",
-     "GL_EXT_texture_lod_bias"},
+     "GL_EXT_texture_lod_bias",
+     nullptr,
+     true},
     {"MAX_TEXTURE_MAX_ANISOTROPY",
      GL_MAX_TEXTURE_MAX_ANISOTROPY,
      1,
      true,
      {4, 6},
      "GL_EXT_texture_filter_anisotropic",
-     "GL_EXT_texture_filter_anisotropic"},
+     "GL_EXT_texture_filter_anisotropic",
+     "GL_EXT_texture_filter_anisotropic",
+     true},
     {"MAX_RENDERBUFFER_SIZE",
      GL_MAX_RENDERBUFFER_SIZE,
      1,
      false,
      {3, 0},
      "GL_ARB_framebuffer_object",
-     "GL_OES_framebuffer_object"},
+     "GL_OES_framebuffer_object",
+     "",
+     true},
 };
 
 bool exposes(const Info& info, const LimitQuery& q) {
-    if (info.api == ClientApi::Gles1) return q.es1 && (!*q.es1 || info.has(q.es1));
+    auto es = [&](const char* ext) { return ext && (!*ext || info.has(ext)); };
+    if (info.api == ClientApi::Gles1) return es(q.es1);
+    if (info.api == ClientApi::Gles3) return es(q.es3);
+    if (info.api == ClientApi::GlCore && !q.core) return false;
     return info.version >= q.since || (q.extension && info.has(q.extension));
+}
+
+// GetShaderPrecisionFormat: ES 3.0 (es_spec_3.2 7.14) and desktop 4.1 or ARB_ES2_compatibility.
+void queryPrecisions(const Api& gl, Info& info) {
+    const bool exposed =
+        info.api == ClientApi::Gles3 || info.atLeast(4, 1) || info.has("GL_ARB_ES2_compatibility");
+    if (!exposed || !gl.GetShaderPrecisionFormat) return;
+    constexpr std::pair<GLenum, const char*> kStages[] = {{GL_VERTEX_SHADER, "vertex"},
+                                                          {GL_FRAGMENT_SHADER, "fragment"}};
+    constexpr std::pair<GLenum, const char*> kTypes[] = {
+        {GL_LOW_FLOAT, "lowp_float"},   {GL_MEDIUM_FLOAT, "mediump_float"},
+        {GL_HIGH_FLOAT, "highp_float"}, {GL_LOW_INT, "lowp_int"},
+        {GL_MEDIUM_INT, "mediump_int"}, {GL_HIGH_INT, "highp_int"}};
+    nlohmann::json all = nlohmann::json::object();
+    for (const auto& [stage, stageName] : kStages)
+        for (const auto& [type, typeName] : kTypes) {
+            GLint range[2] = {0, 0};
+            GLint precision = 0;
+            gl.GetShaderPrecisionFormat(stage, type, range, &precision);
+            const std::string key = std::string(stageName) + "." + typeName;
+            info.precisions[key] = {range[0], range[1], precision};
+            all[key] = {range[0], range[1], precision};
+        }
+    info.limits["SHADER_PRECISION_FORMAT"] = all;
 }
 
 }  // namespace
@@ -99,11 +153,11 @@ Info queryInfo(const Api& gl) {
     info.renderer = str(gl, GL_RENDERER);
     info.versionString = str(gl, GL_VERSION);
     info.version = parseVersion(info.versionString);
-    if (info.api == ClientApi::Gl && info.version >= Version{2, 0})
+    if (info.api != ClientApi::Gles1 && info.version >= Version{2, 0})
         info.glslVersion = str(gl, GL_SHADING_LANGUAGE_VERSION);
     info.extensions = extensionsOf(gl, info.version);
     info.compatibilityProfile = info.api == ClientApi::Gl;
-    if (info.api == ClientApi::Gl && info.version >= Version{3, 2}) {
+    if (!info.es() && info.version >= Version{3, 2}) {
         GLint mask = 0;
         gl.GetIntegerv(GL_CONTEXT_PROFILE_MASK, &mask);
         info.compatibilityProfile = (mask & GL_CONTEXT_CORE_PROFILE_BIT) == 0;
@@ -128,6 +182,7 @@ Info queryInfo(const Api& gl) {
             info.limits[q.name] = arr;
         }
     }
+    queryPrecisions(gl, info);
     // Bounded: a lost context may report an error on every call.
     for (int k = 0; k < 16 && gl.GetError() != GL_NO_ERROR; ++k) {
     }

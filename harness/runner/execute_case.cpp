@@ -16,11 +16,25 @@ namespace {
 // only, just "GL_OES_texture_cube_map".
 std::string describe(const Requirement& r, ClientApi api) {
     std::string s;
-    if (api == ClientApi::Gl || r.version > gl::Version{1, 1})
-        s = fmt::format("{} {}.{}", api == ClientApi::Gl ? "GL" : specName(api), r.version.major,
+    if (!isEs(api) || r.version > gl::Version{1, 1})
+        s = fmt::format("{} {}.{}", isEs(api) ? specName(api) : "GL", r.version.major,
                         r.version.minor);
     for (const std::string& e : r.extensions) s += (s.empty() ? "" : " with ") + e;
     return s;
+}
+
+// Where the spec makes the harness framebuffer's formats renderable, for the message when not.
+const char* frameBufferRule(ClientApi api) {
+    switch (api) {
+        case ClientApi::Gles1:
+            return "OES_framebuffer_object with OES_rgb8_rgba8, OES_depth24 and "
+                   "OES_packed_depth_stencil (or OES_stencil8) makes them renderable";
+        case ClientApi::Gles3:
+            return "es_spec_3.2 section 9.4 and table 8.13 require these formats to be "
+                   "renderable";
+        default:
+            return "GL 3.0 section 4.4.4 requires these formats to be renderable";
+    }
 }
 
 // Successive intervals: each lap() is the time since the previous one.
@@ -112,7 +126,8 @@ reports::CaseResult executeCase(const Case& c, backend::Backend& backend, const 
     std::optional<gl::CaseFramebuffer> fbo;
     {
         auto setup = ctx.phase(Phase::Setup);
-        const bool separate = l.api.es() && !l.info.has("GL_OES_packed_depth_stencil");
+        const bool separate =
+            l.api.client == ClientApi::Gles1 && !l.info.has("GL_OES_packed_depth_stencil");
         fbo.emplace(l.api, s.width, s.height,
                     separate ? gl::CaseFramebuffer::DepthStencil::Separate
                              : gl::CaseFramebuffer::DepthStencil::Packed);
@@ -123,9 +138,7 @@ reports::CaseResult executeCase(const Case& c, backend::Backend& backend, const 
                 "{}",
                 separate ? "DEPTH_COMPONENT24 and STENCIL_INDEX8" : "DEPTH24_STENCIL8", s.width,
                 s.height, fbo->status(),
-                l.api.es() ? "OES_framebuffer_object with OES_rgb8_rgba8, OES_depth24 and "
-                             "OES_packed_depth_stencil (or OES_stencil8) makes them renderable"
-                           : "GL 3.0 section 4.4.4 requires these formats to be renderable");
+                frameBufferRule(l.api.client));
             return finish();
         }
         fbo->bind();

@@ -20,7 +20,7 @@ gtest_discover_tests(glassay_integration_tests TEST_PREFIX "integration."
   PROPERTIES TIMEOUT 300)
 
 # The backends in-process: no glassay binary, one context at a time.
-add_executable(glassay_backend_tests test_es_context.cpp)
+add_executable(glassay_backend_tests test_es_context.cpp test_shader_contexts.cpp)
 target_link_libraries(glassay_backend_tests PRIVATE glassay_cli GTest::gtest_main)
 gtest_discover_tests(glassay_backend_tests TEST_PREFIX "integration." PROPERTIES TIMEOUT 60)
 

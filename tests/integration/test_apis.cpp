@@ -19,7 +19,8 @@ TEST(Apis, AnUnknownApiNameExits2WithTheKnownNames) {
     for (const char* command : {"run", "list", "info", "bench"}) {
         const Finished f = runGlassay({command, "--api", "gl,gles9"});
         EXPECT_EQ(f.exitCode, 2) << command;
-        EXPECT_EQ(f.err, "glassay: --api gles9: unknown API (known: gl, gles1)\n") << command;
+        EXPECT_EQ(f.err, "glassay: --api gles9: unknown API (known: gl, gles1, gles3, glcore)\n")
+            << command;
     }
 }
 
@@ -59,7 +60,7 @@ TEST(Apis, EglRunsEveryApiAndRunsSplitByApiMergeIntoOne) {
         return more;
     };
     const auto both = runForResults("apis-egl-both", filter);
-    EXPECT_EQ(both["environment"]["apis"].size(), 2u);
+    EXPECT_EQ(both["environment"]["apis"].size(), 4u);
     EXPECT_TRUE(std::any_of(both["cases"].begin(), both["cases"].end(),
                             [](const auto& c) { return c["api"] == "gles1"; }));
     const auto gl = freshDir("apis-egl-gl"), es = freshDir("apis-egl-gles1"),
@@ -71,7 +72,7 @@ TEST(Apis, EglRunsEveryApiAndRunsSplitByApiMergeIntoOne) {
     const auto j = readJson(merged / "results.json");
     EXPECT_EQ(j["cases"].size(), both["cases"].size());
     EXPECT_EQ(j["environment"]["api"], "gl");
-    EXPECT_EQ(j["environment"]["apis"].size(), 2u);
+    EXPECT_EQ(j["environment"]["apis"].size(), 4u);
 }
 
 }  // namespace
