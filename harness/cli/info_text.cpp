@@ -20,14 +20,22 @@ std::string oneContext(const nlohmann::json& d) {
     line("vendor", d.value("gl_vendor", ""));
     line("renderer", d.value("gl_renderer", ""));
     line("version", d.value("gl_version", ""));
-    if (d.value("api", "gl") == "gl") {
-        line("glsl", d.value("glsl_version", ""));
+    const std::string api = d.value("api", "gl");
+    if (api != "gles1") line("glsl", d.value("glsl_version", ""));
+    if (api == "gl" || api == "glcore")
         line("profile", d.value("compatibility_profile", false) ? "compatibility" : "core");
-    }
     s += "limits\n";
     const auto limits = d.value("limits", nlohmann::json::object());
-    for (const auto& [name, value] : limits.items())
-        s += fmt::format("  {:<30}{}\n", name, value.dump());
+    for (const auto& [name, value] : limits.items()) {
+        if (!value.is_object()) {
+            s += fmt::format("  {:<30}{}\n", name, value.dump());
+            continue;
+        }
+        // SHADER_PRECISION_FORMAT: one line per stage and type, [range min, range max, bits].
+        s += "  " + name + "\n";
+        for (const auto& [key, v] : value.items())
+            s += fmt::format("    {:<28}{}\n", key, v.dump());
+    }
     const auto ext = d.value("extensions", nlohmann::json::array());
     s += fmt::format("extensions ({})\n", ext.size());
     for (const auto& e : ext) s += "  " + e.get<std::string>() + "\n";

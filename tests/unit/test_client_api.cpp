@@ -16,13 +16,30 @@ TEST(ClientApi, DesktopIdsHaveNoPrefixAndEsIdsTheirApisName) {
     EXPECT_EQ(clientApiOfId("gles1.cubemap.explicit.faces_16"), ClientApi::Gles1);
     EXPECT_EQ(idWithoutApi("gles1.cubemap.explicit.faces_16"), "cubemap.explicit.faces_16");
     EXPECT_EQ(idWithoutApi("cubemap.explicit.faces_16"), "cubemap.explicit.faces_16");
+    EXPECT_EQ(idPrefix(ClientApi::Gles3), "gles3.");
+    EXPECT_EQ(idPrefix(ClientApi::GlCore), "glcore.");
+    EXPECT_EQ(clientApiOfId("glcore.stencil.zpass.basic"), ClientApi::GlCore);
+    EXPECT_EQ(idWithoutApi("gles3.cubemap.sampler.faces"), "cubemap.sampler.faces");
+}
+
+TEST(ClientApi, EsAndShaderOnlyAreTwoDifferentQuestions) {
+    EXPECT_FALSE(isEs(ClientApi::Gl));
+    EXPECT_TRUE(isEs(ClientApi::Gles1));
+    EXPECT_TRUE(isEs(ClientApi::Gles3));
+    EXPECT_FALSE(isEs(ClientApi::GlCore));
+    EXPECT_FALSE(shaderOnly(ClientApi::Gl));
+    EXPECT_FALSE(shaderOnly(ClientApi::Gles1));
+    EXPECT_TRUE(shaderOnly(ClientApi::Gles3));
+    EXPECT_TRUE(shaderOnly(ClientApi::GlCore));
+    EXPECT_EQ(specName(ClientApi::Gles3), "OpenGL ES");
+    EXPECT_EQ(specName(ClientApi::GlCore), "OpenGL");
 }
 
 TEST(ClientApi, NamesRoundTripAndUnknownOnesAreNone) {
     for (ClientApi a : kClientApis) EXPECT_EQ(clientApiFromString(toString(a)), a);
     EXPECT_FALSE(clientApiFromString("gles2"));
     EXPECT_FALSE(clientApiFromString(""));
-    EXPECT_EQ(knownClientApis(), "gl, gles1");
+    EXPECT_EQ(knownClientApis(), "gl, gles1, gles3, glcore");
 }
 
 struct TwoApiRow {
