@@ -24,6 +24,7 @@ add_library(glassay_reports STATIC
   html_figures.cpp
   html_gate.cpp
   html_images.cpp
+  html_matrix.cpp
   html_page.cpp
   images.cpp
   junit.cpp

@@ -7,7 +7,6 @@
 
 #include <fmt/format.h>
 
-#include "core/features.hpp"
 #include "reports/escape.hpp"
 #include "reports/gate_text.hpp"
 #include "reports/html_parts.hpp"
@@ -85,79 +84,6 @@ void appendSummary(std::string& out, const RunResults& r,
     if (!failing.empty())
         fmt::format_to(std::back_inserter(out),
                        "<p class=\"failing\"><strong>Failing:</strong> {}</p>\n", failing);
-    out += "</section>\n";
-}
-
-// Features in the order of the conformance matrix; features not listed follow alphabetically.
-std::vector<std::string> matrixFeatures(const RunResults& r) {
-    std::vector<std::string> features(std::begin(core::kFeatures), std::end(core::kFeatures));
-    std::vector<std::string> others;
-    for (const CaseResult& c : r.cases) {
-        if (std::find(features.begin(), features.end(), c.feature) == features.end() &&
-            std::find(others.begin(), others.end(), c.feature) == others.end())
-            others.push_back(c.feature);
-    }
-    std::sort(others.begin(), others.end());
-    features.insert(features.end(), others.begin(), others.end());
-    return features;
-}
-
-// The APIs of the run's cases: desktop "gl" first, the others in the order they first appear.
-std::vector<std::string> matrixApis(const RunResults& r) {
-    std::vector<std::string> apis;
-    for (const CaseResult& c : r.cases)
-        if (std::find(apis.begin(), apis.end(), c.api) == apis.end()) apis.push_back(c.api);
-    std::stable_partition(apis.begin(), apis.end(), [](const std::string& a) { return a == "gl"; });
-    if (apis.empty()) apis.push_back("gl");
-    return apis;
-}
-
-// How the matrix heads an API's table: "gl" is desktop OpenGL, "gles1" OpenGL ES 1.1.
-std::string apiTitle(const std::string& api) {
-    if (api == "gl") return "gl: desktop OpenGL, compatibility profile";
-    if (api == "gles1") return "gles1: OpenGL ES 1.1";
-    return api;
-}
-
-void appendMatrixTable(std::string& out, const RunResults& r, const std::vector<Status>& statuses,
-                       const std::string& api) {
-    out += "<table class=\"matrix\"><thead><tr><th>Feature</th>";
-    for (const Status s : statuses)
-        fmt::format_to(std::back_inserter(out), "<th>{}</th>", toString(s));
-    out += "<th>total</th></tr></thead>\n<tbody>\n";
-    for (const std::string& feature : matrixFeatures(r)) {
-        std::map<Status, int> counts;
-        int total = 0;
-        for (const CaseResult& c : r.cases) {
-            if (c.feature != feature || c.api != api) continue;
-            ++counts[c.status];
-            ++total;
-        }
-        fmt::format_to(std::back_inserter(out), "<tr><th>{}</th>", orDash(feature));
-        for (const Status s : statuses) {
-            const int n = counts[s];
-            if (n == 0)
-                out += "<td class=\"zero\">0</td>";
-            else
-                fmt::format_to(std::back_inserter(out), "<td class=\"count status-{}\">{}</td>",
-                               toString(s), n);
-        }
-        fmt::format_to(std::back_inserter(out), "<td class=\"total{}\">{}</td></tr>\n",
-                       total == 0 ? " zero" : "", total == 0 ? "not run" : std::to_string(total));
-    }
-    out += "</tbody></table>\n";
-}
-
-// One table per API (a desktop-only run has just the one, without a heading of its own).
-void appendMatrix(std::string& out, const RunResults& r, const std::vector<Status>& statuses) {
-    out += "<section class=\"panel\" id=\"matrix\">\n<h2>Conformance matrix</h2>\n";
-    const std::vector<std::string> apis = matrixApis(r);
-    for (const std::string& api : apis) {
-        if (apis.size() > 1 || api != "gl")
-            fmt::format_to(std::back_inserter(out), "<h3 class=\"sub\" id=\"matrix-{}\">{}</h3>\n",
-                           escapeHtml(api), escapeHtml(apiTitle(api)));
-        appendMatrixTable(out, r, statuses, api);
-    }
     out += "</section>\n";
 }
 
@@ -286,7 +212,7 @@ std::string renderHtml(const RunResults& r, const std::filesystem::path& dir) {
     out += "<main>\n";
     html::appendGate(out, r, ordered);
     appendSummary(out, r, ordered, statuses);
-    appendMatrix(out, r, statuses);
+    html::appendMatrix(out, r, statuses);
     html::appendChoices(out, r);
     appendEnvironment(out, r.environment);
     html::appendCases(out, ordered, dir, statuses);

@@ -199,6 +199,14 @@ footer { text-align: center; color: var(--muted); padding: 0 0 30px; }
 .case.status-flake, .case.status-known_flake { border-left-style: dashed; }
 .tile, .case { border-left-color: var(--status, var(--border)); }
 .matrix td.count { background: var(--status-bg); color: var(--status); font-weight: 600; }
+/* The table by API: each cell a summary in its status's colours, linking to the API's table. */
+.matrix thead th.api { text-transform: none; }
+.matrix thead th.api abbr { text-decoration: none; }
+.matrix td.cell { background: var(--status-bg); font-weight: 600; white-space: nowrap; }
+.matrix td.cell a { color: var(--status); text-decoration: none; }
+.matrix td.zero a { color: inherit; text-decoration: none; }
+.matrix td a:hover { text-decoration: underline; }
+.matrix tr.all th, .matrix tr.all td { border-top: 2px solid var(--border); }
 )css";
 }
 

@@ -56,6 +56,10 @@ void appendGateDetails(std::string& out, const CaseResult& c);
 void appendGate(std::string& out, const RunResults& r,
                 const std::vector<const CaseResult*>& ordered);
 
+// <section id="matrix">: for a run of several APIs, features by API, each cell linking to that
+// API's table (id "matrix-<api>"); then each API's features by status (html_matrix.cpp).
+void appendMatrix(std::string& out, const RunResults& r, const std::vector<Status>& statuses);
+
 // <section id="cases">: toolbar and one <details class="case"> per case, images embedded from
 // `dir` (the report directory the artifact paths are relative to).
 void appendCases(std::string& out, const std::vector<const CaseResult*>& ordered,

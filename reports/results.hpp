@@ -62,7 +62,8 @@ struct Attempt {
 struct CaseResult {
     std::string id;
     // The API of its context: "gl" (desktop, compatibility profile; results.json files from
-    // before there were others lack the field) or "gles1". Also the id's prefix, except for gl.
+    // before there were others lack the field), "gles1", "gles3", "glcore" or any other name
+    // (reports/ treats them all alike). Also the id's prefix, except for gl.
     std::string api = "gl";
     std::string feature;
     std::string description;
