@@ -10,6 +10,7 @@
 #include "harness/cli/bench_measure.hpp"
 #include "harness/cli/bench_summary.hpp"
 #include "harness/cli/bench_text.hpp"
+#include "harness/gl/client_api.hpp"
 #include "harness/runner/runner.hpp"
 #include "reports/writers.hpp"
 
@@ -87,8 +88,9 @@ CLI::App* addBenchCommand(CLI::App& app, BenchOptions& o) {
     b->add_option("--device", o.device, "EGL device index (eglQueryDevicesEXT order)")
         ->check(CLI::NonNegativeNumber);
     b->add_option("--filter", o.filters, "Shell-style glob over the id (repeatable)");
-    b->add_option("--api", o.apis,
-                  "APIs to run (gl, gles1; default: every API the backend can create)")
+    b->add_option(
+         "--api", o.apis,
+         "APIs to run (" + knownClientApis() + "; default: every API the backend can create)")
         ->delimiter(',');
     b->add_option("--jobs", o.jobs, "Worker processes in parallel")
         ->check(CLI::Range(1, 256))

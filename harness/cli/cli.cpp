@@ -54,11 +54,11 @@ struct BackendFlags {
     }
 };
 
-// --api gl,gles1: the APIs a command applies to; none named means every API.
+// --api gl,gles3: the APIs a command applies to; none named means every API.
 struct ApiFlag {
     std::vector<std::string> names;
 
-    void addTo(CLI::App* app, const char* what) {
+    void addTo(CLI::App* app, const std::string& what) {
         app->add_option("--api", names, what)->delimiter(',');
     }
     std::vector<ClientApi> apis() const {
@@ -120,7 +120,8 @@ struct Commands {
 void Commands::addTo(CLI::App& app) {
     list = app.add_subcommand("list", "Print the id of every case, one per line");
     list->add_option("--filter", filters, "Shell-style glob over the id (repeatable, OR'ed)");
-    apiFlag.addTo(list, "Only the cases of these APIs (gl, gles1; comma-separated)");
+    apiFlag.addTo(list,
+                  "Only the cases of these APIs (" + knownClientApis() + "; comma-separated)");
 
     info = app.add_subcommand("info", "Describe the GL context a backend creates");
     backendFlags.addTo(info);
@@ -137,7 +138,8 @@ void Commands::addRun(CLI::App& app) {
     runOpt.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     run = app.add_subcommand("run", "Run cases and write a report");
     backendFlags.addTo(run);
-    apiFlag.addTo(run, "APIs to run (gl, gles1; default: every API the backend can create)");
+    apiFlag.addTo(
+        run, "APIs to run (" + knownClientApis() + "; default: every API the backend can create)");
     run->add_option("--filter", runOpt.filters, "Shell-style glob over the id (repeatable)");
     run->add_option("--out", outDir, "Report directory")->capture_default_str();
     run->add_option("--jobs", runOpt.jobs, "Worker processes in parallel")
