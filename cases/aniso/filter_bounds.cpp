@@ -13,9 +13,14 @@ int upperBound(float hi, int stages) {
     return std::clamp(static_cast<int>(std::ceil(hi - 0.49f)) + 1 + stages, 0, 255);
 }
 
+ref::LambdaRange allowedLambda(const ref::AffineMap& m, double lambdaSlack, RhoBounds rho) {
+    return rho == RhoBounds::Gl46 ? ref::lambdaRangeGl46(m, lambdaSlack)
+                                  : ref::lambdaRange(m, lambdaSlack);
+}
+
 FilterExpectation filterExpectation(const ref::MipChain& tex, const ref::Sampling& sampling,
                                     const std::vector<Band>& bands, int width, int height,
-                                    double lambdaSlack) {
+                                    double lambdaSlack, RhoBounds rho) {
     FilterExpectation e;
     e.bounds.lo = core::Image8(width, height, 4, 0);
     e.bounds.hi = core::Image8(width, height, 4, 255);
@@ -29,9 +34,9 @@ FilterExpectation filterExpectation(const ref::MipChain& tex, const ref::Samplin
     for (int y = 0; y < height; ++y) {
         const Band* b = judgedBand(bands, y);
         if (!b) continue;
-        const ref::LambdaRange lambda = ref::lambdaRange(b->map, lambdaSlack);
-        const double rho = std::max(glm::length(b->map.dx), glm::length(b->map.dy));
-        const double lambdaExact = std::log2(rho);
+        const ref::LambdaRange lambda = allowedLambda(b->map, lambdaSlack, rho);
+        const double rhoExact = std::max(glm::length(b->map.dx), glm::length(b->map.dy));
+        const double lambdaExact = std::log2(rhoExact);
         for (int x = 0; x < width; ++x) {
             const glm::dvec2 uv = b->map.at(x + 0.5, y + 0.5);
             const double s = uv.x / baseWidth, t = uv.y / baseHeight;

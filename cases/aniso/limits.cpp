@@ -83,8 +83,9 @@ Verdict belowOneIsInvalid(CaseContext& ctx) {
     return rules.verdict("TEXTURE_MAX_ANISOTROPY 0.5 is rejected with INVALID_VALUE");
 }
 
-// One limit or query, checked by `check` where `needs` holds (on ES 1.1 where `esNeeds` does; a
-// row without it is desktop-only: ARB_texture_filter_anisotropic is no ES extension).
+// One limit or query, checked by `check` where `needs` holds (on OpenGL ES where `esNeeds` does;
+// a row without it runs on desktop GL only, compatibility and core profile:
+// ARB_texture_filter_anisotropic is no ES extension). The queries are the same on every API.
 struct LimitsCase {
     const char* variant;
     const char* summary;
@@ -95,10 +96,13 @@ struct LimitsCase {
     std::string id() const { return fmt::format("aniso.limits.{}", variant); }
     std::string description() const { return summary; }
     Requirements requirements() const { return *needs; }
-    std::vector<ClientApi> apis() const { return apisOf(esNeeds != nullptr); }
-    Requirements requirements(ClientApi a) const {
-        return a == ClientApi::Gles1 ? *esNeeds : *needs;
+    std::vector<ClientApi> apis() const {
+        std::vector<ClientApi> a = apisOf(esNeeds != nullptr);
+        if (esNeeds) a.push_back(ClientApi::Gles3);
+        a.push_back(ClientApi::GlCore);
+        return a;
     }
+    Requirements requirements(ClientApi a) const { return isEs(a) ? *esNeeds : *needs; }
 };
 
 const LimitsCase kLimits[] = {

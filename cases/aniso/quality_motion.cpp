@@ -12,6 +12,7 @@
 // are quality bars, so the case warns and never fails.
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -29,7 +30,7 @@ namespace {
 
 namespace aq = analysis::aniso;
 
-constexpr int kTextureSize = 256;
+constexpr int kTextureSize = kMotionTextureSize;
 constexpr int kPeriod = 32;  // grating period in texels: 4 pixels at the top, where Px is 8
 constexpr int kGratingAmplitude = 64, kRowAmplitude = 40;
 constexpr double kTopRatio = 16, kTopMinor = 8;
@@ -133,7 +134,8 @@ struct RunFrames {
     double fastestMs = 1e300;
 };
 
-RunFrames renderRun(CaseContext& ctx, const ref::RecedingPlane& plane, const FilterRun& run) {
+RunFrames renderRun(CaseContext& ctx, const FilterRun& run,
+                    const std::function<void(double)>& draw) {
     const auto& gl = ctx.gl;
     RunFrames r;
     for (double s : kSlides) {
@@ -143,8 +145,7 @@ RunFrames renderRun(CaseContext& ctx, const ref::RecedingPlane& plane, const Fil
                              static_cast<GLint>(run.minFilter));
             gl.TexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY, run.level);
             gl.Clear(GL_COLOR_BUFFER_BIT);
-            const double ms =
-                renderMs(ctx, [&] { drawPlane(gl, plane, ctx.width(), ctx.height(), s); });
+            const double ms = renderMs(ctx, [&] { draw(s); });
             r.fastestMs = std::min(r.fastestMs, ms);
         }
         r.frames.push_back(ctx.readColor());
@@ -296,10 +297,20 @@ Verdict motionVerdict(const MotionMetrics& m) {
 
 }  // namespace
 
+ref::RecedingPlane motionPlane(int width, int height) {
+    return ref::RecedingPlane::forFramebuffer(width, height, kTopRatio, kTopMinor);
+}
+
 Verdict filterComparison(CaseContext& ctx) {
+    const auto plane = motionPlane(ctx.width(), ctx.height());
+    return filterComparison(
+        ctx, [&](double slide) { drawPlane(ctx.gl, plane, ctx.width(), ctx.height(), slide); });
+}
+
+Verdict filterComparison(CaseContext& ctx, const std::function<void(double)>& draw) {
     const int w = ctx.width(), h = ctx.height();
     const auto tex = ref::gratingAndRows(kTextureSize, kPeriod, kGratingAmplitude, kRowAmplitude);
-    const auto plane = ref::RecedingPlane::forFramebuffer(w, h, kTopRatio, kTopMinor);
+    const auto plane = motionPlane(w, h);
     const Banding banding = bandsOf(plane, w, h);
     std::vector<core::ImageF> ideals;
     {
@@ -312,7 +323,7 @@ Verdict filterComparison(CaseContext& ctx) {
     ctx.gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     for (std::size_t r = 0; r < m.runs.size(); ++r) {
         const FilterRun& run = m.runs[r];
-        const RunFrames rendered = renderRun(ctx, plane, run);
+        const RunFrames rendered = renderRun(ctx, run, draw);
         m.renderMs.push_back(rendered.fastestMs);
         {
             auto t = ctx.phase(Phase::Analysis);

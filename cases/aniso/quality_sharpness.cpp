@@ -10,6 +10,7 @@
 // 2, lambda 1), so that a face-on difference is not an artefact of the boundary.
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -28,7 +29,7 @@ namespace {
 
 namespace aq = analysis::aniso;
 
-constexpr int kTextureSize = 256;
+constexpr int kTextureSize = kSharpnessTextureSize;
 constexpr int kCycles = 32;  // an 8-texel period
 struct Plane {
     double minor, ratio;  // Px, Py / Px
@@ -114,8 +115,8 @@ struct Renderings {
     std::vector<double> renderMs;
 };
 
-Renderings renderLevels(CaseContext& ctx, const ref::MipChain& chain,
-                        const std::vector<Band>& bands, const std::vector<float>& all) {
+Renderings renderLevels(CaseContext& ctx, const ref::MipChain& chain, const std::vector<float>& all,
+                        const std::function<void()>& draw) {
     const auto& gl = ctx.gl;
     gl::Texture tex = uploadMipChain(gl, chain);
     gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
@@ -126,9 +127,7 @@ Renderings renderLevels(CaseContext& ctx, const ref::MipChain& chain,
             auto t = ctx.phase(Phase::Render);
             gl.TexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY, level);
             gl.Clear(GL_COLOR_BUFFER_BIT);
-            r.renderMs.push_back(renderMs(ctx, [&] {
-                drawBands(gl, bands, ctx.width(), ctx.height(), kTextureSize, kTextureSize);
-            }));
+            r.renderMs.push_back(renderMs(ctx, draw));
         }
         r.images.push_back(ctx.readColor());
         ctx.savePng(fmt::format("aniso_{}", level), r.images.back());
@@ -380,14 +379,26 @@ Verdict sharpnessVerdict(const SharpnessMetrics& m) {
 
 }  // namespace
 
-Verdict sharpnessVsIdeal(CaseContext& ctx) {
-    const ref::MipChain chain = ref::sineMipChain(kTextureSize, kCycles);
+std::vector<Band> sharpnessBands(int width, int height) {
     std::vector<Footprint> footprints;
     for (const Plane& p : kPlanes) footprints.push_back({p.minor, p.minor * p.ratio, 0});
-    const std::vector<Band> bands = layoutBands(footprints, ctx.width(), ctx.height());
+    return layoutBands(footprints, width, height);
+}
+
+Verdict sharpnessVsIdeal(CaseContext& ctx) {
+    const std::vector<Band> bands = sharpnessBands(ctx.width(), ctx.height());
+    return sharpnessVsIdeal(ctx, [&] {
+        drawBands(ctx.gl, bands, ctx.width(), ctx.height(), kSharpnessTextureSize,
+                  kSharpnessTextureSize);
+    });
+}
+
+Verdict sharpnessVsIdeal(CaseContext& ctx, const std::function<void()>& draw) {
+    const ref::MipChain chain = ref::sineMipChain(kTextureSize, kCycles);
+    const std::vector<Band> bands = sharpnessBands(ctx.width(), ctx.height());
     const std::shared_ptr<const core::ImageF> ideal = idealOf(ctx, chain.levels[0], bands);
     const Levels levels = levelsToRender(ctx.gl);
-    const Renderings rendered = renderLevels(ctx, chain, bands, levels.all());
+    const Renderings rendered = renderLevels(ctx, chain, levels.all(), draw);
     ctx.savePng("ideal", toImage8(*ideal));
     ctx.saveExr("ideal", *ideal);
     SharpnessMetrics m;

@@ -191,11 +191,14 @@ struct StateCase {
     }
     Requirements requirements() const { return onSampler() ? kAnisoWithSamplers : kAnyAniso; }
     // ES 1.1 has no sampler objects; the eight texture calls all exist there (es_full_spec_1.1
-    // 3.7.5, 6.1.3).
-    std::vector<ClientApi> apis() const { return apisOf(!onSampler()); }
-    Requirements requirements(ClientApi a) const {
-        return a == ClientApi::Gles1 ? kEsAniso : requirements();
+    // 3.7.5, 6.1.3). ES 3.0 and the core profile have both objects and every call, with the
+    // names of the extension (ES) or of GL 4.6 / the extensions (core).
+    std::vector<ClientApi> apis() const {
+        std::vector<ClientApi> a = apisOf(!onSampler());
+        for (ClientApi s : shaderApis()) a.push_back(s);
+        return a;
     }
+    Requirements requirements(ClientApi a) const { return isEs(a) ? kEsAniso : requirements(); }
 };
 
 using Check = StateCase::Check;

@@ -17,6 +17,14 @@ LambdaRange lambdaRange(const AffineMap& m, double slack) {
     return {std::log2(std::max(mu, mv)) - slack, std::log2(mu + mv) + slack};
 }
 
+LambdaRange lambdaRangeGl46(const AffineMap& m, double slack) {
+    const double lo =
+        std::max({std::abs(m.dx.x), std::abs(m.dy.x), std::abs(m.dx.y), std::abs(m.dy.y)});
+    const double hi = std::sqrt(2.0) * std::max(std::abs(m.dx.x) + std::abs(m.dx.y),
+                                                std::abs(m.dy.x) + std::abs(m.dy.y));
+    return {std::log2(lo) - slack, std::log2(hi) + slack};
+}
+
 double anisoRatio(const AffineMap& m) {
     const double px = glm::length(m.dx), py = glm::length(m.dy);
     return std::max(px, py) / std::min(px, py);

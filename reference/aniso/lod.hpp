@@ -26,6 +26,11 @@ struct LambdaRange {
 // on both sides for the precision of the implementation's log2.
 LambdaRange lambdaRange(const AffineMap& m, double slack);
 
+// The same freedom as glspec46.core 8.14.1 and es_spec_3.2 8.14.1 give it (condition 2 on f):
+// max(|du/dx|, |du/dy|, |dv/dx|, |dv/dy|) <= f <= sqrt(2) max(|du/dx| + |dv/dx|, |du/dy| +
+// |dv/dy|), widened by `slack`. The lower bound is glspec21's; the upper one can be wider.
+LambdaRange lambdaRangeGl46(const AffineMap& m, double slack);
+
 // Anisotropic: lambda' = log2(Pmax / N) with N = min(ceil(Pmax / Pmin), maxAniso).
 double anisoRatio(const AffineMap& m);
 

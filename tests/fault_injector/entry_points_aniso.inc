@@ -9,3 +9,9 @@ GLASSAY_ENTRY_POINT(glTexParameterx, void, (GLenum target, GLenum pname, GLfixed
 GLASSAY_ENTRY_POINT(glTexParameterxv, void, (GLenum target, GLenum pname, const GLfixed* params),
                     (target, pname, params))
 GLASSAY_ENTRY_POINT(glGetFixedv, void, (GLenum pname, GLfixed* params), (pname, params))
+// Sampler objects (GL 3.3, OpenGL ES 3.0): their creation and queries
+GLASSAY_ENTRY_POINT(glGenSamplers, void, (GLsizei count, GLuint* samplers), (count, samplers))
+GLASSAY_ENTRY_POINT(glGetSamplerParameterfv, void,
+                    (GLuint sampler, GLenum pname, GLfloat* params), (sampler, pname, params))
+GLASSAY_ENTRY_POINT(glGetSamplerParameteriv, void, (GLuint sampler, GLenum pname, GLint* params),
+                    (sampler, pname, params))

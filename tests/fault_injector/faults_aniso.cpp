@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <map>
+#include <type_traits>
 
 #include "fault_effects.hpp"
 #include "fault_registry.hpp"
@@ -48,6 +50,37 @@ void truncate_vector(Next<E> next, Object object, GLenum pname, const GLfloat* v
 template <class E, class Value>
 void sampler_drops(Next<E> next, GLuint sampler, GLenum pname, Value v) {
     if (pname != kAniso) next(sampler, pname, v);
+}
+
+// Sampler objects store TEXTURE_MAX_ANISOTROPY and read it back, but their draws filter at the
+// texture's own degree: the state query is right, only an image shows the bug (the driver's
+// translation of sampler state to hardware forgets the field). Imitated by keeping the value in
+// the injector, where the queries find it, and not passing it on. Each new sampler starts over.
+std::map<GLuint, GLfloat>& storedDegrees() {
+    static std::map<GLuint, GLfloat> degrees;
+    return degrees;
+}
+template <class E, class Value>
+void sampler_keeps_scalar(Next<E> next, GLuint sampler, GLenum pname, Value v) {
+    if (pname != kAniso || v < Value(1)) return next(sampler, pname, v);
+    storedDegrees()[sampler] = static_cast<GLfloat>(v);
+}
+template <class E, class Value>
+void sampler_keeps_vector(Next<E> next, GLuint sampler, GLenum pname, const Value* v) {
+    if (pname != kAniso || !v || *v < Value(1)) return next(sampler, pname, v);
+    storedDegrees()[sampler] = static_cast<GLfloat>(*v);
+}
+void sampler_gen_fresh(Next<ep::glGenSamplers> next, GLsizei count, GLuint* samplers) {
+    next(count, samplers);
+    for (GLsizei i = 0; samplers && i < count; ++i) storedDegrees().erase(samplers[i]);
+}
+template <class E, class Value>
+void sampler_reads_kept(Next<E> next, GLuint sampler, GLenum pname, Value* v) {
+    next(sampler, pname, v);
+    const auto kept = storedDegrees().find(sampler);
+    if (pname != kAniso || !v || kept == storedDegrees().end()) return;
+    *v = std::is_integral_v<Value> ? static_cast<Value>(std::lround(kept->second))
+                                   : static_cast<Value>(kept->second);
 }
 
 // Values below 1.0 silently clamped to 1.0 instead of INVALID_VALUE.
@@ -245,6 +278,16 @@ std::span<const Fault> aniso_faults() {
         hook<ep::glSamplerParameterfv>(&sampler_drops<ep::glSamplerParameterfv, const GLfloat*>),
         hook<ep::glSamplerParameteriv>(&sampler_drops<ep::glSamplerParameteriv, const GLint*>),
     };
+    static const Hook not_applied_hooks[] = {
+        hook<ep::glSamplerParameterf>(&sampler_keeps_scalar<ep::glSamplerParameterf, GLfloat>),
+        hook<ep::glSamplerParameteri>(&sampler_keeps_scalar<ep::glSamplerParameteri, GLint>),
+        hook<ep::glSamplerParameterfv>(&sampler_keeps_vector<ep::glSamplerParameterfv, GLfloat>),
+        hook<ep::glSamplerParameteriv>(&sampler_keeps_vector<ep::glSamplerParameteriv, GLint>),
+        hook<ep::glGenSamplers>(&sampler_gen_fresh),
+        hook<ep::glGetSamplerParameterfv>(
+            &sampler_reads_kept<ep::glGetSamplerParameterfv, GLfloat>),
+        hook<ep::glGetSamplerParameteriv>(&sampler_reads_kept<ep::glGetSamplerParameteriv, GLint>),
+    };
     static const Hook below_one_hooks[] = {
         hook<ep::glTexParameterf>(&accept_below_one_scalar<ep::glTexParameterf, GLenum, GLfloat>),
         hook<ep::glTexParameteri>(&accept_below_one_scalar<ep::glTexParameteri, GLenum, GLint>),
@@ -300,6 +343,11 @@ std::span<const Fault> aniso_faults() {
         {"aniso-sampler-ignores-degree",
          "glSamplerParameter*(TEXTURE_MAX_ANISOTROPY) is accepted without error and dropped",
          sampler_hooks},
+        {"aniso-sampler-degree-not-applied",
+         "glSamplerParameter*(TEXTURE_MAX_ANISOTROPY) is stored and read back by "
+         "glGetSamplerParameter*, but draws with the sampler bound filter at the texture's own "
+         "degree (only an image shows it)",
+         not_applied_hooks},
         {"aniso-below-one-accepted",
          "TEXTURE_MAX_ANISOTROPY below 1.0 is clamped to 1.0 silently instead of INVALID_VALUE",
          below_one_hooks},

@@ -70,6 +70,7 @@ const std::vector<FaultTarget> kEsTargets = {
 // What a run of each API is started with.
 const std::vector<std::string> kDesktopArgs = {};
 const std::vector<std::string> kEsArgs = {"--backend", "egl", "--api", "gles1"};
+const std::vector<std::string> kShaderArgs = {"--backend", "egl", "--api", "gles3,glcore"};
 
 // Faults aimed at a quality bar: the case warns and its message holds `bar` under the fault,
 // and lacks it without, on `driver` (softpipe where llvmpipe itself renders every level alike).
@@ -92,6 +93,47 @@ const std::vector<QualityTarget> kEsQualityTargets = {
      "of a row pattern the ideal averages flat"},
     {"aniso-degree-clamped-to-two", "softpipe", "gles1.aniso.quality.sharpness_vs_ideal",
      "anisotropy 2 and 4 rendered alike"},
+};
+
+// OpenGL ES 3 and the core profile, through EGL, in one run: the same faults on the state and
+// limit rows both APIs share, and on the GLSL cases. aniso-sampler-degree-not-applied is the
+// shader-only one: its sampler reads back right, so only the image case sees it.
+std::vector<std::string> onShaderApis(std::initializer_list<const char*> ids) {
+    std::vector<std::string> out;
+    for (const char* api : {"gles3.", "glcore."})
+        for (const char* id : ids) out.push_back(std::string(api) + id);
+    return out;
+}
+const std::vector<FaultTarget> kShaderTargets = {
+    {"aniso-max-reported-as-one",
+     onShaderApis({"aniso.limits.max_anisotropy_ext", "aniso.tokens.core_or_extension"})},
+    {"aniso-degree-truncated", onShaderApis({"aniso.state.texture_round_trip"})},
+    {"aniso-sampler-ignores-degree",
+     onShaderApis({"aniso.state.sampler_round_trip", "aniso.sampler.overrides_texture",
+                   "aniso.tokens.core_or_extension"})},
+    {"aniso-sampler-degree-not-applied", onShaderApis({"aniso.sampler.overrides_texture"})},
+    {"aniso-below-one-accepted",
+     onShaderApis({"aniso.limits.below_one_is_invalid", "aniso.state.texture_below_one",
+                   "aniso.state.sampler_below_one"})},
+    {"aniso-one-enables-anisotropic", onShaderApis({"aniso.texture_grad.isotropic_trilinear"})},
+    {"aniso-trilinear-as-nearest-level", onShaderApis({"aniso.texture_grad.isotropic_trilinear"})},
+};
+
+// The receding plane through texture(): the same bars as aniso.quality.filter_comparison. On
+// softpipe a degree clamped to 2 wins back too little of the grating at ratio 8-16. (The
+// textureGrad planes, aniso.glsl_quality.planes_texture_grad, have no quality fault here: both
+// drivers already render every degree above 1 alike through textureGrad, the bar such a fault
+// would trip.)
+const std::vector<QualityTarget> kShaderQualityTargets = {
+    {"aniso-samples-base-level-only", "llvmpipe", "gles3.aniso.glsl_quality.receding_plane_texture",
+     "of a row pattern the ideal averages flat"},
+    {"aniso-samples-base-level-only", "llvmpipe",
+     "glcore.aniso.glsl_quality.receding_plane_texture",
+     "of a row pattern the ideal averages flat"},
+    {"aniso-degree-clamped-to-two", "softpipe", "gles3.aniso.glsl_quality.receding_plane_texture",
+     "wins back less than"},
+    {"aniso-degree-clamped-to-two", "softpipe", "glcore.aniso.glsl_quality.receding_plane_texture",
+     "wins back less than"},
 };
 
 // The faults that must change no verdict.
@@ -182,8 +224,9 @@ void expectEachQualityFaultMissesItsBar(const std::string& prefix,
                                         const std::vector<QualityTarget>& targets,
                                         const std::vector<std::string>& apiArgs) {
     std::vector<std::unique_ptr<GlassayRun>> clean, faulty;
-    for (const auto& t : targets) {
-        const std::string dir = prefix + "quality-" + t.fault;
+    for (std::size_t i = 0; i < targets.size(); ++i) {
+        const auto& t = targets[i];
+        const std::string dir = prefix + "quality-" + std::to_string(i) + "-" + t.fault;
         clean.push_back(std::make_unique<GlassayRun>(dir + "-clean", std::vector{t.caseId},
                                                      onDriver({}, t.driver), apiArgs));
         faulty.push_back(std::make_unique<GlassayRun>(
@@ -266,6 +309,77 @@ TEST(AnisoFaultsEs, TheHarmlessFaultsChangeNoAnisoVerdict) {
         harmless.push_back(std::make_unique<GlassayRun>("aniso-es-all-" + fault,
                                                         std::vector<std::string>{"gles1.aniso.*"},
                                                         withFaults(fault), kEsArgs));
+    const auto clean = cleanRun.statuses();
+    ASSERT_FALSE(clean.empty());
+    for (std::size_t i = 0; i < kHarmless.size(); ++i) {
+        const auto statuses = harmless[i]->statuses();
+        for (const auto& [id, status] : clean)
+            EXPECT_EQ(statuses.at(id), status) << kHarmless[i] << " on " << id;
+    }
+}
+
+TEST(AnisoFaultsShader, EachFaultFailsTheCasesAimedAtItsBugWhichPassWithoutIt) {
+    expectEachFaultFailsItsCases("aniso-shader-", kShaderTargets, kShaderArgs);
+}
+
+TEST(AnisoFaultsShader, EachQualityFaultMissesTheBarAimedAtIt) {
+    expectEachQualityFaultMissesItsBar("aniso-shader-", kShaderQualityTargets, kShaderArgs);
+}
+
+// The sampler that reads back right but does not filter with its degree: the queries pass, the
+// image case fails naming the rule (the sampler's state replaces the texture's).
+TEST(AnisoFaultsShader, ASamplerDegreeNotAppliedShowsOnlyInTheImage) {
+    const std::vector<std::string> queries =
+        onShaderApis({"aniso.state.sampler_round_trip", "aniso.tokens.core_or_extension"});
+    const std::vector<std::string> image = onShaderApis({"aniso.sampler.overrides_texture"});
+    std::vector<std::string> both = queries;
+    both.insert(both.end(), image.begin(), image.end());
+    GlassayRun run("aniso-shader-not-applied-message", both,
+                   withFaults("aniso-sampler-degree-not-applied"), kShaderArgs);
+    const auto cases = run.cases();
+    for (const auto& id : queries) EXPECT_EQ(cases.at(id)["status"], "pass") << id;
+    for (const auto& id : image) {
+        const std::string message = cases.at(id)["message"];
+        EXPECT_EQ(cases.at(id)["status"], "fail") << id;
+        EXPECT_NE(message.find("a sampler of TEXTURE_MAX_ANISOTROPY 16 bound over a texture "
+                               "whose own is 1"),
+                  std::string::npos)
+            << id << ": " << message;
+        EXPECT_NE(
+            message.find(id.starts_with("gles3.") ? "es_spec_3.2 8.2" : "glspec46.core 2.6.7, 8.2"),
+            std::string::npos)
+            << id << ": " << message;
+        EXPECT_NE(message.find("EXT_texture_filter_anisotropic issue 1"), std::string::npos)
+            << id << ": " << message;
+    }
+}
+
+// Together the faults leave the other features' shader cases as they were (where this build has
+// any).
+TEST(AnisoFaultsShader, TogetherTheyChangeNoVerdictOfAnotherFeature) {
+    const Finished listed = runGlassay({"list", "--api", "gles3,glcore"});
+    std::vector<std::string> others;
+    for (const char* api : {"gles3.", "glcore."})
+        for (const char* feature : {"cubemap.", "dot3.", "stencil."})
+            if (listed.out.find(std::string(api) + feature) != std::string::npos)
+                others.push_back(std::string(api) + feature + "*");
+    if (others.empty()) GTEST_SKIP() << "no other feature has shader cases in this build";
+    GlassayRun cleanRun("aniso-shader-others-clean", others, {}, kShaderArgs);
+    GlassayRun faultyRun("aniso-shader-others-faulty", others,
+                         withFaults(allFaults(kShaderTargets)), kShaderArgs);
+    const auto clean = cleanRun.statuses(), faulty = faultyRun.statuses();
+    ASSERT_FALSE(clean.empty());
+    for (const auto& [id, status] : clean) EXPECT_EQ(faulty.at(id), status) << id;
+}
+
+// Each harmless fault changes no aniso verdict on either shader API.
+TEST(AnisoFaultsShader, TheHarmlessFaultsChangeNoAnisoVerdict) {
+    const std::vector<std::string> all = {"gles3.aniso.*", "glcore.aniso.*"};
+    GlassayRun cleanRun("aniso-shader-all-clean", all, {}, kShaderArgs);
+    std::vector<std::unique_ptr<GlassayRun>> harmless;
+    for (const auto& fault : kHarmless)
+        harmless.push_back(std::make_unique<GlassayRun>("aniso-shader-all-" + fault, all,
+                                                        withFaults(fault), kShaderArgs));
     const auto clean = cleanRun.statuses();
     ASSERT_FALSE(clean.empty());
     for (std::size_t i = 0; i < kHarmless.size(); ++i) {
