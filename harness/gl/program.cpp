@@ -110,6 +110,7 @@ VertexData::~VertexData() {
 }
 
 void VertexData::draw(GLenum mode) const {
+    gl_.BindVertexArray(vao_.id());  // another VertexData may have been made since
     gl_.DrawArrays(mode, 0, vertices_);
 }
 

@@ -63,7 +63,8 @@ struct Attribute {
 };
 
 // Float vertices in a buffer, laid out as `layout` interleaved, in a vertex array object (the
-// core profile draws only from one, glspec46.core 10.3.1). Binds the VAO while it lives.
+// core profile draws only from one, glspec46.core 10.3.1). Binds the VAO when made and at each
+// draw; destroying it binds the vertex array and buffer that were bound when it was made.
 class VertexData {
   public:
     VertexData(const Api& gl, std::span<const GLfloat> data,
