@@ -107,7 +107,7 @@ struct LatticeTally {
                                   : "low 8 bits of ref";
     }
 
-    Verdict verdict(std::size_t n, const char* source) {
+    Verdict verdict(std::size_t n, const std::string& source) {
         Verdict v;
         writeChoice(v);
         v.metrics["draws"] = static_cast<double>(n);
@@ -149,16 +149,16 @@ Round roundOf(const LatticeCase& c, const rs::Lattice& lattice, std::size_t begi
     return round;
 }
 
-void renderRound(CaseContext& ctx, const LatticeCase& c, const rs::Lattice& lattice,
-                 const Round& round) {
+void renderRound(CaseContext& ctx, const Painter& p, const LatticeCase& c,
+                 const rs::Lattice& lattice, const Round& round) {
     const auto& gl = ctx.gl;
     auto t = ctx.phase(Phase::Render);
     c.reset(gl);
-    prepareLattice(gl, lattice);
+    prepareLattice(p, lattice);
     for (std::size_t i = round.begin; i < round.end; ++i) {
         c.reset(gl);
         c.draws[i].set(gl);
-        drawTile(gl, lattice.tile(static_cast<int>(i - round.begin)), c.draws[i].clockwise);
+        drawTile(p, lattice.tile(static_cast<int>(i - round.begin)), c.draws[i].clockwise);
     }
     c.reset(gl);
     gl.Disable(GL_STENCIL_TEST);
@@ -181,9 +181,9 @@ void saveFirstRound(CaseContext& ctx, const rs::Lattice& lattice, const core::Im
 
 // Draws, reads back and judges one round; a draw with the choice of ReplaceRef passes with the
 // answer it matches.
-void runRound(CaseContext& ctx, const LatticeCase& c, const rs::Lattice& lattice,
+void runRound(CaseContext& ctx, const Painter& p, const LatticeCase& c, const rs::Lattice& lattice,
               const Round& round, LatticeTally& tally) {
-    renderRound(ctx, c, lattice, round);
+    renderRound(ctx, p, c, lattice, round);
     // Colour first: on ES 1.1 reading the stencil draws over the colour buffer.
     const core::Image8 color = ctx.readColor();
     const core::Image8 stencil = ctx.readStencil();
@@ -226,11 +226,14 @@ Verdict runLatticeCase(CaseContext& ctx, const LatticeCase& c) {
     if (perRound == 0)
         return Verdict::skip(fmt::format("the framebuffer is smaller than one {}x{} tile",
                                          rs::kTileWidth, rs::kTileHeight));
+    const Painter painter(ctx);
+    if (auto failed = painter.failure(ctx)) return *failed;
     const std::size_t n = c.draws.size();
     LatticeTally tally;
     tally.choice.assign(n, -1);
     for (std::size_t begin = 0; begin < n; begin += perRound)
-        runRound(ctx, c, lattice, roundOf(c, lattice, begin, std::min(n, begin + perRound)), tally);
+        runRound(ctx, painter, c, lattice,
+                 roundOf(c, lattice, begin, std::min(n, begin + perRound)), tally);
     return tally.verdict(n, c.source);
 }
 

@@ -26,7 +26,7 @@ std::string describe(const reference::stencil::FaceState& s);
 
 struct LatticeCase {
     std::vector<TileDraw> draws;
-    const char* source;  // the spec sections the draws rest on
+    std::string source;  // the spec sections the draws rest on
     // Puts the stencil state back as a fresh context has it before each draw's `set`.
     std::function<void(const gl::Api&)> reset;
 };

@@ -36,8 +36,8 @@ struct Rects {
                       t = cy(std::min(y1, height));
         for (GLfloat v : {l, b, z, r, b, z, l, t, z, l, t, z, r, b, z, r, t, z}) xyz.push_back(v);
     }
-    void draw(const gl::Api& gl) const {
-        drawVertexArray(gl, GL_TRIANGLES, 3, xyz.data(), static_cast<GLsizei>(xyz.size() / 3));
+    void draw(const Painter& p) const {
+        p.vertices(GL_TRIANGLES, 3, xyz.data(), static_cast<GLsizei>(xyz.size() / 3));
     }
 };
 
@@ -54,14 +54,15 @@ Rects bitStripes(const rs::Lattice& l, int bit) {
 // OpenGL ES 1.1 has no DrawPixels (es_full_spec_1.1 3.6 keeps only PixelStorei): the start
 // values are written by writeStartValues; the depths by clearing to 1 and drawing the
 // depth-failing halves at window depth 0 (clip z -1) with DepthFunc(ALWAYS).
-void prepareLatticeEs(const gl::Api& gl, const rs::Lattice& l) {
+void prepareLatticeEs(const Painter& p, const rs::Lattice& l) {
+    const gl::Api& gl = p.gl;
     gl.Disable(GL_SCISSOR_TEST);
     gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     gl.DepthMask(GL_TRUE);
     gl.ClearColor(0, 0, 0, 0);
     clearDepth(gl, 1.0f);
     gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    writeStartValues(gl, l);
+    writeStartValues(p, l);
     gl.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
     gl.Disable(GL_STENCIL_TEST);
     gl.Enable(GL_DEPTH_TEST);
@@ -69,7 +70,7 @@ void prepareLatticeEs(const gl::Api& gl, const rs::Lattice& l) {
     gl.DepthMask(GL_TRUE);
     Rects failing{l.width, l.height, -1.0f, {}};
     for (int x = 0; x < l.width; x += rs::kTileWidth) failing.add(x, 0, x + 16, l.height);
-    failing.draw(gl);
+    failing.draw(p);
     gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     gl.DepthFunc(GL_LESS);
     gl.DepthMask(GL_FALSE);
@@ -78,15 +79,18 @@ void prepareLatticeEs(const gl::Api& gl, const rs::Lattice& l) {
 
 }  // namespace
 
-void writeStartValues(const gl::Api& gl, const rs::Lattice& l) {
+void writeStartValues(const Painter& p, const rs::Lattice& l) {
+    const gl::Api& gl = p.gl;
     gl.Disable(GL_SCISSOR_TEST);
     gl.StencilMask(0xFF);
     gl.ClearStencil(0);
     gl.Clear(GL_STENCIL_BUFFER_BIT);
-    gl.MatrixMode(GL_PROJECTION);
-    gl.LoadIdentity();
-    gl.MatrixMode(GL_MODELVIEW);
-    gl.LoadIdentity();
+    if (!p.shaders()) {
+        gl.MatrixMode(GL_PROJECTION);
+        gl.LoadIdentity();
+        gl.MatrixMode(GL_MODELVIEW);
+        gl.LoadIdentity();
+    }
     gl.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
     gl.Disable(GL_CULL_FACE);
     gl.Disable(GL_BLEND);
@@ -97,7 +101,7 @@ void writeStartValues(const gl::Api& gl, const rs::Lattice& l) {
     gl.StencilOp(GL_REPLACE, GL_REPLACE, GL_REPLACE);
     for (int bit = 0; bit < 8; ++bit) {
         gl.StencilMask(1u << bit);
-        bitStripes(l, bit).draw(gl);
+        bitStripes(l, bit).draw(p);
     }
     gl.StencilMask(0xFF);
     gl.StencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
@@ -106,15 +110,18 @@ void writeStartValues(const gl::Api& gl, const rs::Lattice& l) {
     gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
 }
 
-void drawWindowRect(const gl::Api& gl, int width, int height, const core::Rect& r) {
+void drawWindowRect(const Painter& p, int width, int height, const core::Rect& r) {
     Rects rects{width, height, 0.0f, {}};
     rects.add(r.x, r.y, r.x + r.width, r.y + r.height);
-    rects.draw(gl);
+    rects.draw(p);
 }
 
-void prepareLattice(const gl::Api& gl, const rs::Lattice& l) {
-    if (gl.es()) {
-        prepareLatticeEs(gl, l);
+void prepareLattice(const Painter& p, const rs::Lattice& l) {
+    const gl::Api& gl = p.gl;
+    // ES 3 and the core profile have no DrawPixels either (es_spec_3.2, glspec46.core chapter 18
+    // keep only ReadPixels and the copies).
+    if (gl.es() || p.shaders()) {
+        prepareLatticeEs(p, l);
         return;
     }
     const core::Image8 start = l.startImage();
@@ -151,16 +158,18 @@ void prepareLattice(const gl::Api& gl, const rs::Lattice& l) {
     gl.Disable(GL_BLEND);
 }
 
-void drawTile(const gl::Api& gl, const core::Rect& tile, bool clockwise) {
+void drawTile(const Painter& p, const core::Rect& tile, bool clockwise) {
+    const gl::Api& gl = p.gl;
     gl.Enable(GL_SCISSOR_TEST);
     gl.Scissor(tile.x, tile.y, tile.width, tile.height);
-    gl.Color4ub(255, 255, 255, 255);
+    p.color(255, 255, 255, 255);
     // One triangle, no shared edges: every pixel of the tile gets exactly one fragment.
-    if (gl.es()) {
-        // A vertex array: ES 1.1 has no Begin/End (es_full_spec_1.1 2.6, 2.8).
+    if (gl.es() || p.shaders()) {
+        // A vertex array: ES 1.1 has no Begin/End (es_full_spec_1.1 2.6, 2.8); on the shader APIs
+        // the winding is that of gl_Position in window space (es_spec_3.2 13.7.1).
         static constexpr GLfloat kCcw[] = {-1, -1, 0, 3, -1, 0, -1, 3, 0};
         static constexpr GLfloat kCw[] = {-1, -1, 0, -1, 3, 0, 3, -1, 0};
-        drawVertexArray(gl, GL_TRIANGLES, 3, clockwise ? kCw : kCcw, 3);
+        p.vertices(GL_TRIANGLES, 3, clockwise ? kCw : kCcw, 3);
         gl.Disable(GL_SCISSOR_TEST);
         return;
     }

@@ -24,6 +24,8 @@ struct LayersCase {
     const char* source;
     Requirements (*needs)();
     EsNeeds esNeeds;  // on OpenGL ES 1.1
+    // On OpenGL ES 3 and the core profile (through the GLSL program): both ops are core there.
+    ShaderNeeds shaderNeeds = shaderCore;
 
     std::string id() const { return fmt::format("stencil.layers.{}_{}", counts, layers); }
     std::string description() const {
@@ -31,9 +33,13 @@ struct LayersCase {
                            effect);
     }
     Requirements requirements() const { return needs(); }
-    std::vector<ClientApi> apis() const { return apisOf(esNeeds != nullptr); }
-    Requirements requirements(ClientApi api) const { return needsOn(api, needs, esNeeds); }
-    // `source` is held for the message; on ES 1.1 its sections are the ES ones (citations.hpp).
+    std::vector<ClientApi> apis() const {
+        return apisOf(esNeeds != nullptr, shaderNeeds != nullptr);
+    }
+    Requirements requirements(ClientApi api) const {
+        return needsOn(api, needs, esNeeds, shaderNeeds);
+    }
+    // `source` is held for the message; on the other APIs its sections are theirs (citations.hpp).
     ShadowCase shadow(const std::string& source) const {
         return {.technique = technique,
                 .source = source.c_str(),

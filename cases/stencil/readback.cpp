@@ -8,6 +8,7 @@
 
 #include "analysis/compare.hpp"
 #include "analysis/stencil/stencil_compare.hpp"
+#include "cases/stencil/citations.hpp"
 #include "cases/stencil/lattice_draw.hpp"
 #include "cases/stencil/requirements.hpp"
 #include "harness/registry.hpp"
@@ -22,8 +23,8 @@ namespace rs = reference::stencil;
 
 // Every value 0..255, each in 2 x 2 pixels of every 16 x 16 block: the lattice's start values,
 // written one bit plane at a time.
-void allValues(const gl::Api& gl, int w, int h) {
-    writeStartValues(gl, rs::Lattice{w, h});
+void allValues(const Painter& p, int w, int h) {
+    writeStartValues(p, rs::Lattice{w, h});
 }
 core::Image8 allValuesExpected(int w, int h) {
     return rs::Lattice{w, h}.startImage();
@@ -41,7 +42,8 @@ std::vector<MaskedClear> clearsFor(int w, int h) {
             {{3 * w / 5, h / 8, w / 4, 3 * h / 4}, 0x00, 0x81},
             {{7, 5, 1, 1}, 0x80, 0xFF}};
 }
-void scissoredClears(const gl::Api& gl, int w, int h) {
+void scissoredClears(const Painter& p, int w, int h) {
+    const gl::Api& gl = p.gl;
     gl.Enable(GL_SCISSOR_TEST);
     for (const MaskedClear& c : clearsFor(w, h)) {
         gl.Scissor(c.scissor.x, c.scissor.y, c.scissor.width, c.scissor.height);
@@ -75,8 +77,9 @@ core::Rect band(int i, int w, int h) {
     const int n = static_cast<int>(std::size(kBands));
     return {i * w / n, 0, (i + 1) * w / n - i * w / n, h};
 }
-void maskedWrites(const gl::Api& gl, int w, int h) {
-    writeStartValues(gl, rs::Lattice{w, h});
+void maskedWrites(const Painter& p, int w, int h) {
+    const gl::Api& gl = p.gl;
+    writeStartValues(p, rs::Lattice{w, h});
     gl.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
     gl.Enable(GL_STENCIL_TEST);
     for (int i = 0; i < static_cast<int>(std::size(kBands)); ++i) {
@@ -84,7 +87,7 @@ void maskedWrites(const gl::Api& gl, int w, int h) {
         gl.StencilFunc(GL_ALWAYS, d.ref, 0xFF);
         gl.StencilOp(d.op, d.op, d.op);
         gl.StencilMask(d.mask);
-        drawWindowRect(gl, w, h, band(i, w, h));
+        drawWindowRect(p, w, h, band(i, w, h));
     }
     gl.StencilMask(0xFF);
     gl.StencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
@@ -110,32 +113,38 @@ core::Image8 maskedWritesExpected(int w, int h) {
 struct ReadbackCase {
     const char* name;
     const char* text;
-    void (*fill)(const gl::Api&, int w, int h);
+    void (*fill)(const Painter&, int w, int h);
     core::Image8 (*expected)(int w, int h);
-    const char* source;    // the rules the pattern's values rest on, desktop GL
-    const char* esSource;  // and OpenGL ES 1.1
+    const char* source;        // the rules the pattern's values rest on, desktop GL
+    const char* esSource;      // and OpenGL ES 1.1
+    const char* shaderSource;  // and ES 3 and the core profile, sections in braces
 
     std::string id() const { return std::string("stencil.readback.") + name; }
     std::string description() const { return text; }
     Requirements requirements() const { return none(); }
-    std::vector<ClientApi> apis() const { return apisOf(true); }
-    Requirements requirements(ClientApi api) const { return needsOn(api, none, none); }
+    // On ES 3 and the core profile too: NV_read_stencil decides on ES 3 whether the ReadPixels
+    // half runs, not whether the case does.
+    std::vector<ClientApi> apis() const { return apisOf(true, true); }
+    Requirements requirements(ClientApi api) const { return needsOn(api, none, none, shaderCore); }
 };
 
 constexpr ReadbackCase kReadbackCases[] = {
     {"all_values", "Every stencil value 0..255, written a bit plane at a time, reads back exactly",
      allValues, allValuesExpected, "glspec21 4.1.5 (REPLACE), 4.2.2 (StencilMask)",
-     "es_full_spec_1.1 4.1.5 (REPLACE), 4.2.2 (StencilMask)"},
+     "es_full_spec_1.1 4.1.5 (REPLACE), 4.2.2 (StencilMask)",
+     "{stencil} (REPLACE), {masks} (StencilMask)"},
     {"scissored_clears", "Overlapping scissored stencil clears under write masks read back exactly",
      scissoredClears, scissoredClearsExpected,
      "glspec21 4.2.2 (StencilMask), 4.2.3 (Clear honours scissor and mask)",
-     "es_full_spec_1.1 4.2.2 (StencilMask), 4.2.3 (Clear honours scissor and mask)"},
+     "es_full_spec_1.1 4.2.2 (StencilMask), 4.2.3 (Clear honours scissor and mask)",
+     "{masks} (StencilMask), {clear} (Clear honours scissor and mask)"},
     {"masked_writes",
      "INVERT and REPLACE under eight write masks over every value read back exactly", maskedWrites,
      maskedWritesExpected,
      "glspec21 4.1.5 (INVERT, REPLACE), 4.2.2 (only the bits set in StencilMask are written)",
      "es_full_spec_1.1 4.1.5 (INVERT, REPLACE), 4.2.2 (only the bits set in StencilMask are "
-     "written)"},
+     "written)",
+     "{stencil} (INVERT, REPLACE), {masks} (only the bits set in StencilMask are written)"},
 };
 
 constexpr const char* kMethod =
@@ -151,12 +160,86 @@ struct Check {
     analysis::ExactDiff diff;
 };
 
-Verdict runReadback(CaseContext& ctx, const ReadbackCase& c) {
-    const auto& gl = ctx.gl;
+// The result of the checks: the first that breaks, as the verdict's message, or a pass.
+Verdict judgeChecks(const std::vector<Check>& checks, const std::string& failSuffix,
+                    const std::string& passMessage) {
+    std::size_t mismatches = 0;
+    const Check* first = nullptr;
+    for (const Check& k : checks) {
+        mismatches += k.diff.mismatches;
+        if (k.diff.mismatches && !first) first = &k;
+    }
+    Verdict v = first ? Verdict::fail(fmt::format("{} at {}; {}", first->what,
+                                                  analysis::describe(first->diff), failSuffix))
+                      : Verdict::pass(passMessage);
+    v.metrics["mismatched_pixels"] = static_cast<double>(mismatches);
+    return v;
+}
+
+// ES 3 and the core profile: the GLSL colour passes against ReadPixels(STENCIL_INDEX) (core:
+// glspec46.core 18.2; ES 3: only with NV_read_stencil, es_spec_3.2 16.1 reads colour, depth and
+// stencil only where an extension adds them) and against the values written.
+Verdict runShaderReadback(CaseContext& ctx, const Painter& painter, const ReadbackCase& c) {
     const int w = ctx.width(), h = ctx.height();
     {
         auto t = ctx.phase(Phase::Render);
-        c.fill(gl, w, h);
+        c.fill(painter, w, h);
+    }
+    core::Image8 expected;
+    {
+        auto t = ctx.phase(Phase::Reference);
+        expected = c.expected(w, h);
+    }
+    const bool pixels = ctx.readsStencilPixels();
+    const core::Image8 through = ctx.readStencilThroughColor();
+    const core::Image8 again = pixels ? ctx.readStencilPixels() : ctx.readStencilThroughColor();
+    std::vector<Check> checks;
+    {
+        auto t = ctx.phase(Phase::Analysis);
+        if (pixels)
+            checks.push_back({"ReadPixels(STENCIL_INDEX) differs from the values written",
+                              analysis::compareExact(again, expected)});
+        checks.push_back(
+            {"the stencil read through the colour buffer differs from the values "
+             "written",
+             analysis::compareExact(through, expected)});
+        checks.push_back({pixels ? "the colour-pass readback differs from "
+                                   "ReadPixels(STENCIL_INDEX)"
+                                 : "a second colour-pass readback differs from the first (the "
+                                   "readback changed the stencil)",
+                          analysis::compareExact(through, again)});
+    }
+    ctx.savePng("expected", analysis::stencil::falseColor(expected));
+    ctx.savePng("through_color", analysis::stencil::falseColor(through));
+    ctx.savePng(pixels ? "read_pixels" : "through_color_again",
+                analysis::stencil::falseColor(again));
+    const std::string method = citedForShaders(
+        ctx.api(),
+        "the GLSL colour-pass readback: StencilFunc(EQUAL, 2^i, 2^i) passes where bit "
+        "i is set, {stencil}; ReadPixels(STENCIL_INDEX), {read}");
+    const std::string skipped =
+        pixels ? std::string()
+               : "; the ReadPixels(STENCIL_INDEX) half is skipped: the context has no "
+                 "GL_NV_read_stencil, without which ES 3 reads no stencil (es_spec_3.2 16.1)";
+    Verdict v = judgeChecks(
+        checks, citedForShaders(ctx.api(), c.shaderSource) + "; " + method,
+        fmt::format("{}: the colour-pass readback matches {} at all {} pixels{}", c.name,
+                    pixels ? "ReadPixels(STENCIL_INDEX) and the values written"
+                           : "the values written and itself read again",
+                    expected.pixelCount(), skipped));
+    v.info["readback.read_pixels"] = pixels ? "ReadPixels(STENCIL_INDEX) compared pixel for pixel"
+                                            : "skipped: no NV_read_stencil";
+    return v;
+}
+
+Verdict runReadback(CaseContext& ctx, const ReadbackCase& c) {
+    const int w = ctx.width(), h = ctx.height();
+    const Painter painter(ctx);
+    if (auto failed = painter.failure(ctx)) return *failed;
+    if (shaderOnly(ctx.api())) return runShaderReadback(ctx, painter, c);
+    {
+        auto t = ctx.phase(Phase::Render);
+        c.fill(painter, w, h);
     }
     core::Image8 expected;
     {

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "harness/gl/client_api.hpp"
+#include "harness/registry.hpp"
 #include "harness/requirements.hpp"
 
 namespace glassay::cases::stencil {
@@ -82,6 +83,39 @@ inline Requirements esWrapOps() {
 // What a row needs on `api`: `desktop` on desktop GL, `es` on ES 1.1.
 inline Requirements needsOn(ClientApi api, Requirements (*desktop)(), EsNeeds es) {
     return api == ClientApi::Gl ? desktop() : es();
+}
+
+// OpenGL ES 3 and the core profile have two-sided stencil (StencilOpSeparate, StencilFuncSeparate,
+// StencilMaskSeparate) and the wrapping ops as core (es_spec_3.2 15.1.2, glspec46.core 17.3.3),
+// and no EXT_stencil_two_side or ATI_separate_stencil. DEPTH_CLAMP is core from GL 3.2 (every
+// core context glassay makes is 3.3 or later); ES 3 has it only with EXT_depth_clamp. A row names
+// what it needs there, or nothing (ShaderNeeds nullptr) when it rests on fixed function or on
+// the desktop extensions.
+using ShaderNeeds = Requirements (*)(ClientApi);
+
+inline Requirements shaderCore(ClientApi) {
+    return {};
+}
+
+inline Requirements shaderDepthClamp(ClientApi api) {
+    if (api == ClientApi::Gles3) return extension("GL_EXT_depth_clamp");
+    return {};
+}
+
+// The APIs of a row: desktop GL, ES 1.1 where `onEs`, ES 3 and the core profile where `onShaders`.
+using glassay::apisOf;
+inline std::vector<ClientApi> apisOf(bool onEs, bool onShaders) {
+    std::vector<ClientApi> apis = glassay::apisOf(onEs);
+    if (onShaders)
+        for (ClientApi a : shaderApis()) apis.push_back(a);
+    return apis;
+}
+
+// What a row needs on `api`, the shader APIs included.
+inline Requirements needsOn(ClientApi api, Requirements (*desktop)(), EsNeeds es,
+                            ShaderNeeds shaders) {
+    if (shaderOnly(api)) return shaders(api);
+    return needsOn(api, desktop, es);
 }
 
 }  // namespace glassay::cases::stencil

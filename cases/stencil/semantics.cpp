@@ -4,6 +4,7 @@
 // ATI_separate_stencil).
 #include <fmt/format.h>
 
+#include "cases/stencil/citations.hpp"
 #include "cases/stencil/lattice_case.hpp"
 #include "cases/stencil/lattice_draw.hpp"
 #include "cases/stencil/requirements.hpp"
@@ -260,15 +261,24 @@ struct SemanticsCase {
     // the face rows, whose separate and two-sided state ES 1.1 lacks (es_full_spec_1.1 4.1.5).
     EsNeeds esNeeds = nullptr;
     const char* esSource = nullptr;
+    // On OpenGL ES 3 and the core profile (tiles drawn through the GLSL program): what the row
+    // needs and its sources, sections in braces (citations.hpp); nullptr for the EXT and ATI rows.
+    ShaderNeeds shaderNeeds = nullptr;
+    const char* shaderSource = nullptr;
 
     std::string id() const { return std::string("stencil.semantics.") + name; }
     std::string description() const { return text; }
     Requirements requirements() const { return needs(); }
-    std::vector<ClientApi> apis() const { return apisOf(esNeeds != nullptr); }
-    Requirements requirements(ClientApi api) const { return needsOn(api, needs, esNeeds); }
+    std::vector<ClientApi> apis() const {
+        return apisOf(esNeeds != nullptr, shaderNeeds != nullptr);
+    }
+    Requirements requirements(ClientApi api) const {
+        return needsOn(api, needs, esNeeds, shaderNeeds);
+    }
     LatticeCase latticeOn(ClientApi api) const {
         LatticeCase c = draws();
         if (api == ClientApi::Gles1) c.source = esSource;
+        if (shaderOnly(api)) c.source = citedForShaders(api, shaderSource);
         return c;
     }
 };
@@ -277,22 +287,35 @@ constexpr SemanticsCase kSemanticsCases[] = {
     {"ops", "Each stencil op on each of sfail, dpfail and dppass, over all 256 start values",
      wrapOps, opsCase, esWrapOps,
      "es_full_spec_1.1 4.1.5 (sfail, dpfail and dppass ops; INCR and DECR saturate), 4.1.6, "
-     "OES_stencil_wrap (INCR_WRAP, DECR_WRAP wrap modulo 2^s)"},
+     "OES_stencil_wrap (INCR_WRAP, DECR_WRAP wrap modulo 2^s)",
+     shaderCore,
+     "{stencil} (sfail, dpfail and dppass ops; INCR and DECR saturate; INCR_WRAP, DECR_WRAP wrap "
+     "modulo 2^s), {depth}"},
     {"write_masks",
      "Each op on dpfail and dppass under write masks 0x5A, 0x81 (bits above s set) and 0", wrapOps,
      writeMaskCase, esWrapOps,
-     "es_full_spec_1.1 4.2.2 (StencilMask: only the bits set in the mask are written), 4.1.5"},
+     "es_full_spec_1.1 4.2.2 (StencilMask: only the bits set in the mask are written), 4.1.5",
+     shaderCore, "{masks} (StencilMask: only the bits set in the mask are written), {stencil}"},
     {"funcs", "Each compare function with value masks and references in and out of range", none,
      funcsCase, none,
      "es_full_spec_1.1 4.1.5 (the s low bits of mask AND both ref and the stored value; ref "
-     "clamped to [0, 2^s - 1]; LESS passes when ref < stored)"},
+     "clamped to [0, 2^s - 1]; LESS passes when ref < stored)",
+     shaderCore,
+     "{stencil} (the s low bits of mask AND both ref and the stored value; ref clamped to "
+     "[0, 2^s - 1]; LESS passes when ref < stored)"},
     {"replace_ref", "REPLACE writes the reference, clamped, unmasked by the value mask", none,
      replaceRefCase, none,
      "es_full_spec_1.1 4.1.5 (REPLACE writes the reference value, clamped to [0, 2^s - 1]; the "
-     "value mask does not apply to it)"},
+     "value mask does not apply to it)",
+     shaderCore,
+     "{stencil} (REPLACE writes the reference value, clamped to [0, 2^s - 1]; the value mask "
+     "does not apply to it)"},
     {"faces_gl20",
      "StencilFunc/Op/MaskSeparate keep front and back state apart; facing follows FrontFace",
-     separateStencil, facesGl20Case},
+     separateStencil, facesGl20Case, nullptr, nullptr, shaderCore,
+     "{stencil} (back-facing polygons use the back set; StencilFuncSeparate, StencilOpSeparate), "
+     "{facing} (facing follows FrontFace and the window-space winding of gl_Position), {masks} "
+     "(StencilMaskSeparate)"},
     {"faces_ext",
      "EXT_stencil_two_side keeps front and back state apart, and uses front when disabled",
      twoSideExtWithWrap, facesExtCase},

@@ -11,6 +11,7 @@
 #include "analysis/stencil/multipass_compare.hpp"
 #include "analysis/stencil/stencil_compare.hpp"
 #include "cases/common/portable.hpp"
+#include "cases/stencil/citations.hpp"
 #include "cases/stencil/requirements.hpp"
 #include "cases/stencil/volume_draw.hpp"
 #include "harness/registry.hpp"
@@ -30,21 +31,23 @@ enum class Method {
     VolumeAgain,  // the volume drawn again into colour, blended once per pixel where it is set
 };
 
-void stencilInvertMask(const gl::Api& gl, const ClipTriangles& volumes) {
+void stencilInvertMask(const Painter& p, const ClipTriangles& volumes) {
+    const gl::Api& gl = p.gl;
     beginVolumes(gl);
     gl.Enable(GL_CULL_FACE);
     gl.StencilOp(GL_KEEP, GL_KEEP, GL_INVERT);
     gl.CullFace(GL_FRONT);
-    drawTriangles(gl, volumes, false);
+    drawTriangles(p, volumes, false);
     gl.CullFace(GL_BACK);
-    drawTriangles(gl, volumes, false);
+    drawTriangles(p, volumes, false);
     endVolumes(gl);
 }
 
 // One triangle over the viewport: immediate mode on desktop, a vertex array on ES 1.1, which has
-// no Begin/End (es_full_spec_1.1 2.6).
-void fullScreenTriangle(const gl::Api& gl) {
-    if (!gl.es()) {
+// no Begin/End (es_full_spec_1.1 2.6), the GLSL program on the shader APIs.
+void fullScreenTriangle(const Painter& p) {
+    const gl::Api& gl = p.gl;
+    if (!gl.es() && !p.shaders()) {
         gl.Begin(GL_TRIANGLES);
         gl.Vertex2f(-1, -1);
         gl.Vertex2f(3, -1);
@@ -53,23 +56,26 @@ void fullScreenTriangle(const gl::Api& gl) {
         return;
     }
     static constexpr GLfloat kTriangle[] = {-1, -1, 3, -1, -1, 3};
-    drawVertexArray(gl, GL_TRIANGLES, 2, kTriangle, 3);
+    p.vertices(GL_TRIANGLES, 2, kTriangle, 3);
 }
 
-void shade(const gl::Api& gl, Method m, const ClipTriangles& volumes, std::uint8_t alpha) {
+void shade(const Painter& p, Method m, const ClipTriangles& volumes, std::uint8_t alpha) {
+    const gl::Api& gl = p.gl;
     gl.Enable(GL_STENCIL_TEST);
     gl.StencilFunc(GL_NOTEQUAL, 0, 0xFF);
     gl.Enable(GL_BLEND);
     gl.BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-    gl.Color4ub(0, 0, 0, alpha);
+    p.color(0, 0, 0, alpha);
     if (m == Method::Overlay) {
         gl.StencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
         gl.Disable(GL_DEPTH_TEST);
-        gl.MatrixMode(GL_PROJECTION);
-        gl.LoadIdentity();
-        gl.MatrixMode(GL_MODELVIEW);
-        gl.LoadIdentity();
-        fullScreenTriangle(gl);
+        if (!p.shaders()) {
+            gl.MatrixMode(GL_PROJECTION);
+            gl.LoadIdentity();
+            gl.MatrixMode(GL_MODELVIEW);
+            gl.LoadIdentity();
+        }
+        fullScreenTriangle(p);
         gl.Enable(GL_DEPTH_TEST);
     } else {
         // The first volume fragment in front of the scene blends and clears the stencil, so
@@ -77,7 +83,7 @@ void shade(const gl::Api& gl, Method m, const ClipTriangles& volumes, std::uint8
         gl.DepthMask(GL_FALSE);
         gl.StencilOp(GL_KEEP, GL_KEEP, GL_ZERO);
         gl.Disable(GL_CULL_FACE);
-        drawTriangles(gl, volumes, false);
+        drawTriangles(p, volumes, false);
         gl.DepthMask(GL_TRUE);
     }
     gl.Disable(GL_BLEND);
@@ -144,20 +150,20 @@ struct ShadeMetrics {
 };
 
 // The shadow shaded at one opacity: the diff against the composite, the images saved.
-analysis::stencil::BlendDiff shadeOnce(CaseContext& ctx, Method m, const MaskedScene& s,
-                                       std::uint8_t alpha, bool first) {
+analysis::stencil::BlendDiff shadeOnce(CaseContext& ctx, const Painter& p, Method m,
+                                       const MaskedScene& s, std::uint8_t alpha, bool first) {
     const auto& gl = ctx.gl;
     const std::array<std::uint8_t, 4> color{0, 0, 0, alpha};
     {
         auto t = ctx.phase(Phase::Render);
         gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
-        drawScene(gl, s.geometry.scene);
-        stencilInvertMask(gl, s.geometry.volumes);
+        drawScene(p, s.geometry.scene);
+        stencilInvertMask(p, s.geometry.volumes);
     }
     const core::Image8 base = ctx.readColor();
     {
         auto t = ctx.phase(Phase::Render);
-        shade(gl, m, s.geometry.volumes, alpha);
+        shade(p, m, s.geometry.volumes, alpha);
     }
     const core::Image8 actual = ctx.readColor();
     analysis::stencil::BlendDiff diff;
@@ -178,20 +184,28 @@ analysis::stencil::BlendDiff shadeOnce(CaseContext& ctx, Method m, const MaskedS
     return diff;
 }
 
+// The sections a shading message cites on the case's API.
+std::string shadeSource(const CaseContext& ctx, const char* func, const char* blend) {
+    if (shaderOnly(ctx.api()))
+        return citedForShaders(ctx.api(),
+                               fmt::format("{{stencil}} ({}), {{blend}} ({})", func, blend));
+    return ctx.es() ? fmt::format("es_full_spec_1.1 4.1.5 ({}), 4.1.7 ({})", func, blend)
+                    : fmt::format("glspec21 4.1.5 ({}), 4.1.8 ({})", func, blend);
+}
+
 Verdict runShade(CaseContext& ctx, Method m, std::span<const std::uint8_t> alphas) {
+    const Painter painter(ctx);
+    if (auto failed = painter.failure(ctx)) return *failed;
     const MaskedScene scene = lowLightScene(ctx);
     ShadeMetrics metrics;
     for (std::size_t i = 0; i < alphas.size(); ++i)
-        metrics.add(alphas[i], shadeOnce(ctx, m, scene, alphas[i], i == 0));
+        metrics.add(alphas[i], shadeOnce(ctx, painter, m, scene, alphas[i], i == 0));
     Verdict v =
         metrics.mismatches
-            ? Verdict::fail(
-                  fmt::format("shadowed image differs from base*(1-a) + shadow*a where the INVERT "
-                              "mask is set (unchanged elsewhere): {}; {}",
-                              metrics.firstFailure,
-                              ctx.es() ? "es_full_spec_1.1 4.1.5 (StencilFunc NOTEQUAL), 4.1.7 "
-                                         "(blending)"
-                                       : "glspec21 4.1.5 (StencilFunc NOTEQUAL), 4.1.8 (blending)"))
+            ? Verdict::fail(fmt::format(
+                  "shadowed image differs from base*(1-a) + shadow*a where the INVERT "
+                  "mask is set (unchanged elsewhere): {}; {}",
+                  metrics.firstFailure, shadeSource(ctx, "StencilFunc NOTEQUAL", "blending")))
             : Verdict::pass(fmt::format("{} opacities: {}", alphas.size(), metrics.firstPass));
     metrics.writeTo(v);
     return v;
@@ -214,7 +228,8 @@ void splitLight(const ClipTriangles& scene, ClipTriangles& ambient, ClipTriangle
 
 // The direct light added (BlendFunc(ONE, ONE)) onto the ambient pass with DepthFunc(EQUAL), only
 // where the stencil is clear.
-void addDirectWhereClear(const gl::Api& gl, const ClipTriangles& direct) {
+void addDirectWhereClear(const Painter& p, const ClipTriangles& direct) {
+    const gl::Api& gl = p.gl;
     gl.Enable(GL_STENCIL_TEST);
     gl.StencilFunc(GL_EQUAL, 0, 0xFF);
     gl.StencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
@@ -227,9 +242,9 @@ void addDirectWhereClear(const gl::Api& gl, const ClipTriangles& direct) {
     gl.DepthMask(GL_FALSE);
     gl.Enable(GL_CULL_FACE);
     gl.CullFace(GL_BACK);
-    gl.ShadeModel(GL_FLAT);
-    drawTriangles(gl, direct, true);
-    gl.ShadeModel(GL_SMOOTH);
+    p.flat(true);
+    drawTriangles(p, direct, true);
+    p.flat(false);
     gl.DepthFunc(GL_LESS);
     gl.DepthMask(GL_TRUE);
     gl.Disable(GL_BLEND);
@@ -240,6 +255,8 @@ void addDirectWhereClear(const gl::Api& gl, const ClipTriangles& direct) {
 // Ambient everywhere, then the direct light where the stencil is clear.
 Verdict runMultipass(CaseContext& ctx) {
     const auto& gl = ctx.gl;
+    const Painter painter(ctx);
+    if (auto failed = painter.failure(ctx)) return *failed;
     const auto [geometry, mask] = lowLightScene(ctx);
     ClipTriangles ambient, direct;
     {
@@ -249,19 +266,19 @@ Verdict runMultipass(CaseContext& ctx) {
     {
         auto t = ctx.phase(Phase::Render);
         gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
-        drawScene(gl, direct);
+        drawScene(painter, direct);
     }
     const core::Image8 directImage = ctx.readColor();
     {
         auto t = ctx.phase(Phase::Render);
         gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
-        drawScene(gl, ambient);
-        stencilInvertMask(gl, geometry.volumes);
+        drawScene(painter, ambient);
+        stencilInvertMask(painter, geometry.volumes);
     }
     const core::Image8 ambientImage = ctx.readColor();
     {
         auto t = ctx.phase(Phase::Render);
-        addDirectWhereClear(gl, direct);
+        addDirectWhereClear(painter, direct);
     }
     const core::Image8 actual = ctx.readColor();
     analysis::stencil::BlendDiff diff;
@@ -283,10 +300,7 @@ Verdict runMultipass(CaseContext& ctx) {
                           "multi-pass image differs from ambient + direct where the INVERT mask "
                           "is clear (ambient alone where it is set): {}; {}",
                           analysis::stencil::describe(diff),
-                          ctx.es() ? "es_full_spec_1.1 4.1.5 (StencilFunc EQUAL 0), 4.1.7 "
-                                     "(BlendFunc ONE, ONE; clamped)"
-                                   : "glspec21 4.1.5 (StencilFunc EQUAL 0), 4.1.8 (BlendFunc ONE, "
-                                     "ONE; clamped)"));
+                          shadeSource(ctx, "StencilFunc EQUAL 0", "BlendFunc ONE, ONE; clamped")));
     v.metrics["mismatched_pixels"] = static_cast<double>(diff.mismatches);
     v.metrics["max_error"] = diff.maxError;
     return v;
@@ -301,9 +315,10 @@ struct ShadeCase {
     std::string id() const { return std::string("stencil.shade.") + name; }
     std::string description() const { return text; }
     Requirements requirements() const { return none(); }
-    // Every method is one-sided stencil and blending: core ES 1.1 (es_full_spec_1.1 4.1.5, 4.1.7).
-    std::vector<ClientApi> apis() const { return apisOf(true); }
-    Requirements requirements(ClientApi api) const { return needsOn(api, none, none); }
+    // Every method is one-sided stencil and blending: core ES 1.1 (es_full_spec_1.1 4.1.5, 4.1.7),
+    // ES 3 and the core profile (drawn through the GLSL program there).
+    std::vector<ClientApi> apis() const { return apisOf(true, true); }
+    Requirements requirements(ClientApi api) const { return needsOn(api, none, none, shaderCore); }
 };
 
 constexpr std::uint8_t kHalf[] = {128};

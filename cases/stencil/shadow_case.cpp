@@ -50,20 +50,21 @@ LightGeometry buildLight(CaseContext& ctx, const ShadowCase& c, const rs::SceneS
     return l;
 }
 
-void renderLight(CaseContext& ctx, const ShadowCase& c, const LightGeometry& l) {
+void renderLight(CaseContext& ctx, const Painter& p, const ShadowCase& c, const LightGeometry& l) {
     const auto& gl = ctx.gl;
     auto t = ctx.phase(Phase::Render);
     gl.ClearStencil(0);
     gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
     if (c.depthClamp) gl.Enable(GL_DEPTH_CLAMP);
-    drawScene(gl, l.geometry.scene);
+    drawScene(p, l.geometry.scene);
     beginVolumes(gl);
     if (c.volumesClockwise) gl.FrontFace(GL_CW);
     if (c.writeMask != 0xFF) gl.StencilMask(c.writeMask);
-    drawPasses(gl, c.passes, l.drawn, c.layers);
+    drawPasses(p, c.passes, l.drawn, c.layers);
     endVolumes(gl);
-    // ES 1.1 has no DEPTH_CLAMP (naming it is INVALID_ENUM); no ES row enables it.
-    if (!ctx.es()) gl.Disable(GL_DEPTH_CLAMP);
+    // ES 1.1 has no DEPTH_CLAMP (naming it is INVALID_ENUM); no ES 1.1 row enables it. ES 3 has
+    // it only with EXT_depth_clamp, which the rows that enable it require.
+    if (!ctx.es() || c.depthClamp) gl.Disable(GL_DEPTH_CLAMP);
 }
 
 struct LightResult {
@@ -126,13 +127,15 @@ struct ShadowMetrics {
 }  // namespace
 
 Verdict runShadowCase(CaseContext& ctx, const ShadowCase& c) {
+    const Painter painter(ctx);
+    if (auto failed = painter.failure(ctx)) return *failed;
     const Raster raster = rasterFor(ctx, c);
     const std::vector<rs::SceneSpec> scenes = scenesOf(c);
     ShadowMetrics m;
     m.edgeMargin = raster.scene.edgeMargin;
     for (std::size_t li = 0; li < scenes.size(); ++li) {
         const LightGeometry l = buildLight(ctx, c, scenes[li]);
-        renderLight(ctx, c, l);
+        renderLight(ctx, painter, c, l);
         const std::string suffix = li == 0 ? "" : fmt::format("_light{}", li);
         m.add(judgeLight(ctx, c, raster, l, suffix), li, scenes[li]);
     }
@@ -143,9 +146,10 @@ Verdict runShadowCase(CaseContext& ctx, const ShadowCase& c) {
                   "positions; {} excluded at edges (margin {:.4f} px, SUBPIXEL_BITS {}), "
                   "{} at depth ties",
                   m.compared, scenes.size(), m.edge, m.edgeMargin, raster.subpixelBits, m.depth))
-            : Verdict::fail(fmt::format("{} stencil values wrong; {}: {}; {}", m.mismatches,
-                                        m.firstFailure,
-                                        citedOn(ctx.api(), rs::ruleText(c.technique)), c.source));
+            : Verdict::fail(fmt::format(
+                  "{} stencil values wrong; {}: {}; {}", m.mismatches, m.firstFailure,
+                  citedOn(ctx.api(), rs::ruleText(c.technique)),
+                  shaderOnly(ctx.api()) ? citedOn(ctx.api(), c.source) : std::string(c.source)));
     m.writeTo(v);
     return v;
 }

@@ -22,15 +22,25 @@ struct VolumeCase {
     // two-sided and DEPTH_CLAMP rows, which ES 1.1 cannot express (es_full_spec_1.1 4.1.5, 2.11).
     EsNeeds esNeeds = nullptr;
     const char* esSource = nullptr;
+    // On OpenGL ES 3 and the core profile, drawn through the GLSL program (painter.hpp): what the
+    // row needs there and its sources with the sections in braces (citations.hpp); nullptr for
+    // the EXT_stencil_two_side and ATI_separate_stencil rows, which neither API has.
+    ShaderNeeds shaderNeeds = nullptr;
+    const char* shaderSource = nullptr;
 
     std::string id() const { return std::string("stencil.volume.") + name; }
     std::string description() const { return text; }
     Requirements requirements() const { return needs(); }
-    std::vector<ClientApi> apis() const { return apisOf(esNeeds != nullptr); }
-    Requirements requirements(ClientApi api) const { return needsOn(api, needs, esNeeds); }
+    std::vector<ClientApi> apis() const {
+        return apisOf(esNeeds != nullptr, shaderNeeds != nullptr);
+    }
+    Requirements requirements(ClientApi api) const {
+        return needsOn(api, needs, esNeeds, shaderNeeds);
+    }
     ShadowCase shadowOn(ClientApi api) const {
         ShadowCase s = shadow;
         if (api == ClientApi::Gles1) s.source = esSource;
+        if (shaderOnly(api)) s.source = shaderSource;
         return s;
     }
 };
@@ -72,13 +82,17 @@ constexpr VolumeCase kVolumeCases[] = {
      {Technique::InvertDepthPass, kInvertSource,
       CulledPasses{kInvertOnDepthPass, true, kInvertOnDepthPass}},
      none,
-     kEsInvertSource},
+     kEsInvertSource,
+     shaderCore,
+     "{stencil} (INVERT), {facing} (facing)"},
     {"invert_one_pass",
      "INVERT on depth pass over all volume faces in one pass, culling off",
      none,
      {Technique::InvertDepthPass, kInvertSource, OnePass{kInvertOnDepthPass}},
      none,
-     kEsInvertSource},
+     kEsInvertSource,
+     shaderCore,
+     "{stencil} (INVERT), {facing} (facing)"},
     {"invert_write_mask",
      "INVERT on depth pass with StencilMask(0x01) toggles only bit 0",
      none,
@@ -87,27 +101,37 @@ constexpr VolumeCase kVolumeCases[] = {
       .passes = OnePass{kInvertOnDepthPass},
       .writeMask = 0x01},
      none,
-     "es_full_spec_1.1 4.1.5 (INVERT), 4.2.2 (StencilMask selects the bits written)"},
+     "es_full_spec_1.1 4.1.5 (INVERT), 4.2.2 (StencilMask selects the bits written)",
+     shaderCore,
+     "{stencil} (INVERT), {masks} (StencilMask selects the bits written)"},
     {"zpass_incr_decr",
      "z-pass: INCR on depth pass for front faces, then DECR for back faces",
      none,
      {Technique::ZPassSaturating, "glspec21 4.1.5 (INCR, DECR saturate)",
       CulledPasses{kIncrOnDepthPass, false, kDecrOnDepthPass}},
      none,
-     "es_full_spec_1.1 4.1.5 (INCR, DECR saturate)"},
+     "es_full_spec_1.1 4.1.5 (INCR, DECR saturate)",
+     shaderCore,
+     "{stencil} (INCR, DECR saturate)"},
     {"zpass_wrap_back_first",
      "z-pass: DECR_WRAP on back faces first, then INCR_WRAP on front faces",
      wrapOps,
      {Technique::ZPassWrapping, "EXT_stencil_wrap; glspec21 4.1.5", kZPassWrapBackFirst},
      esWrapOps,
-     kEsWrapSource},
+     kEsWrapSource,
+     shaderCore,
+     "{stencil} (INCR_WRAP, DECR_WRAP wrap modulo 2^s)"},
     {"two_sided_gl20",
      "z-pass in one pass: StencilOpSeparate INCR_WRAP front, DECR_WRAP back",
      separateStencil,
      {.technique = Technique::ZPassWrapping,
       .source = kTwoSideSource,
       .passes = twoSidedZPass(TwoSidedApi::Gl20, false),
-      .order = Order::BackFacingFirst}},
+      .order = Order::BackFacingFirst},
+     nullptr,
+     nullptr,
+     shaderCore,
+     "{stencil} (StencilOpSeparate: front ops for front-facing polygons), {facing} (facing)"},
     {"two_sided_ext",
      "z-pass in one pass: EXT_stencil_two_side, INCR_WRAP front, DECR_WRAP back",
      zPassTwoSidedExt,
@@ -130,7 +154,12 @@ constexpr VolumeCase kVolumeCases[] = {
                 "4.1.5 (StencilOpSeparate)",
       .passes = twoSidedZPass(TwoSidedApi::Gl20, false),
       .volumesClockwise = true,
-      .order = Order::BackFacingFirst}},
+      .order = Order::BackFacingFirst},
+     nullptr,
+     nullptr,
+     shaderCore,
+     "{facing} (FrontFace(CW) decides which polygons are front facing, from the window-space "
+     "winding of gl_Position) and {stencil} (StencilOpSeparate)"},
     {"zfail_depth_clamp",
      "z-fail: INCR on depth fail for back faces, then DECR for front faces; capped volumes under "
      "DEPTH_CLAMP",
@@ -139,7 +168,11 @@ constexpr VolumeCase kVolumeCases[] = {
       .source = kZFailSource,
       .passes = kZFailBackFirst,
       .volumes = kCapped,
-      .depthClamp = true}},
+      .depthClamp = true},
+     nullptr,
+     nullptr,
+     shaderDepthClamp,
+     "{stencil} (dpfail op), {clamp} (no near/far clipping, depth clamped)"},
     {"zfail_infinite_far",
      "z-fail with volumes extruded to infinity (w = 0) under a far plane at infinity",
      none,
@@ -151,7 +184,10 @@ constexpr VolumeCase kVolumeCases[] = {
       .volumes = kToInfinity},
      none,
      "es_full_spec_1.1 4.1.5 (dpfail op), 2.10 (a projection with the far plane at infinity keeps "
-     "points at infinity inside the clip volume)"},
+     "points at infinity inside the clip volume)",
+     shaderCore,
+     "{stencil} (dpfail op), {clip} (a projection with the far plane at infinity keeps points at "
+     "infinity inside the clip volume)"},
     {"zfail_two_sided",
      "z-fail in one pass: StencilOpSeparate INCR_WRAP back, DECR_WRAP front on depth fail, "
      "DEPTH_CLAMP",
@@ -161,7 +197,11 @@ constexpr VolumeCase kVolumeCases[] = {
       .passes = twoSidedZFail(TwoSidedApi::Gl20),
       .volumes = kCapped,
       .depthClamp = true,
-      .order = Order::EyeFacingFirst}},
+      .order = Order::EyeFacingFirst},
+     nullptr,
+     nullptr,
+     shaderDepthClamp,
+     "{stencil} (StencilOpSeparate; dpfail op), {clamp} (no near/far clipping, depth clamped)"},
     {"zfail_two_sided_ext",
      "z-fail in one pass: EXT_stencil_two_side INCR_WRAP back, DECR_WRAP front on depth fail, "
      "DEPTH_CLAMP",
@@ -193,7 +233,11 @@ constexpr VolumeCase kVolumeCases[] = {
       .passes = kZFailBackFirst,
       .scenes = Scenes::EyeInside,
       .volumes = kCapped,
-      .depthClamp = true}},
+      .depthClamp = true},
+     nullptr,
+     nullptr,
+     shaderDepthClamp,
+     "{stencil} (dpfail op), {clamp} (no near/far clipping, depth clamped)"},
     {"zfail_eye_inside_infinite_far",
      "z-fail with the eye inside a volume, volumes to infinity, far plane at infinity",
      none,
@@ -204,7 +248,9 @@ constexpr VolumeCase kVolumeCases[] = {
       .farAtInfinity = true,
       .volumes = kToInfinity},
      none,
-     "es_full_spec_1.1 4.1.5, 2.10 (far plane at infinity), 2.11 (near clipping)"},
+     "es_full_spec_1.1 4.1.5, 2.10 (far plane at infinity), 2.11 (near clipping)",
+     shaderCore,
+     "{stencil}, {clip} (far plane at infinity; near clipping)"},
     {"zpass_eye_inside",
      "z-pass with the eye inside a volume leaves the off-by-one counts the reference predicts",
      wrapOps,
@@ -213,7 +259,9 @@ constexpr VolumeCase kVolumeCases[] = {
       .passes = kZPassWrapBackFirst,
       .scenes = Scenes::EyeInside},
      esWrapOps,
-     "OES_stencil_wrap; es_full_spec_1.1 2.11 (near clipping removes the faces behind the eye)"},
+     "OES_stencil_wrap; es_full_spec_1.1 2.11 (near clipping removes the faces behind the eye)",
+     shaderCore,
+     "{stencil} (INCR_WRAP, DECR_WRAP); {clip} (near clipping removes the faces behind the eye)"},
 };
 
 }  // namespace

@@ -2,34 +2,22 @@
 
 namespace glassay::cases::stencil {
 
-void drawTriangles(const gl::Api& gl, const reference::stencil::ClipTriangles& t, bool withColor,
+void drawTriangles(const Painter& p, const reference::stencil::ClipTriangles& t, bool withColor,
                    int layers) {
-    gl.MatrixMode(GL_PROJECTION);
-    gl.LoadIdentity();
-    gl.MatrixMode(GL_MODELVIEW);
-    gl.LoadIdentity();
-    gl.EnableClientState(GL_VERTEX_ARRAY);
-    gl.VertexPointer(4, GL_FLOAT, 0, t.vertices.data());
-    if (withColor) {
-        gl.EnableClientState(GL_COLOR_ARRAY);
-        gl.ColorPointer(4, GL_UNSIGNED_BYTE, 0, t.colors.data());
-    }
-    for (int i = 0; i < layers; ++i)
-        gl.DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(t.vertices.size()));
-    gl.DisableClientState(GL_COLOR_ARRAY);
-    gl.DisableClientState(GL_VERTEX_ARRAY);
+    p.triangles(t, withColor, layers);
 }
 
-void drawScene(const gl::Api& gl, const reference::stencil::ClipTriangles& scene) {
+void drawScene(const Painter& p, const reference::stencil::ClipTriangles& scene) {
+    const gl::Api& gl = p.gl;
     gl.Enable(GL_DEPTH_TEST);
     gl.DepthFunc(GL_LESS);
     gl.DepthMask(GL_TRUE);
     gl.Enable(GL_CULL_FACE);
     gl.CullFace(GL_BACK);
     // Flat: each triangle's colour is exact, whatever the interpolation.
-    gl.ShadeModel(GL_FLAT);
-    drawTriangles(gl, scene, true);
-    gl.ShadeModel(GL_SMOOTH);
+    p.flat(true);
+    drawTriangles(p, scene, true);
+    p.flat(false);
 }
 
 void beginVolumes(const gl::Api& gl) {

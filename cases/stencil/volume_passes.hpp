@@ -4,6 +4,7 @@
 // two-sided stencil). A table row names its passes; drawPasses issues them.
 #include <variant>
 
+#include "cases/stencil/painter.hpp"
 #include "harness/case.hpp"
 #include "reference/stencil/shadow_scene.hpp"
 
@@ -57,7 +58,7 @@ struct TwoSidedPass {
 using VolumePasses = std::variant<CulledPasses, OnePass, TwoSidedPass>;
 
 // Issues `passes` over `volumes`, `layers` copies each, in the state beginVolumes set.
-void drawPasses(const gl::Api& gl, const VolumePasses& passes,
+void drawPasses(const Painter& p, const VolumePasses& passes,
                 const reference::stencil::ClipTriangles& volumes, int layers);
 
 }  // namespace glassay::cases::stencil

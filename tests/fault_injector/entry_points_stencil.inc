@@ -19,3 +19,4 @@ GLASSAY_ENTRY_POINT(glStencilFuncSeparateATI, void,
                     (frontfunc, backfunc, ref, mask))
 GLASSAY_ENTRY_POINT(glStencilMaskSeparate, void, (GLenum face, GLuint mask), (face, mask))
 GLASSAY_ENTRY_POINT(glDisable, void, (GLenum cap), (cap))
+GLASSAY_ENTRY_POINT(glUseProgram, void, (GLuint program), (program))

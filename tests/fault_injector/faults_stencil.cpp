@@ -193,6 +193,41 @@ void back_mask_to_both(Next<ep::glStencilMaskSeparate> next, GLenum face, GLuint
     next(back_to_both(face), mask);
 }
 
+// The shader pipeline inverts the window-space winding (a y-flip of gl_Position for rendering into
+// framebuffer objects without the matching flip of the facing rule): while a program is in use,
+// the FrontFace the application set is programmed reversed. Fixed-function draws, which bind no
+// program, are unaffected, so only the shader APIs' cases can show it.
+struct ProgramWinding {
+    std::atomic<GLenum> mode{GL_CCW};
+    std::atomic<bool> program{false};
+};
+ProgramWinding& program_winding() {
+    static ProgramWinding w;
+    return w;
+}
+GLenum programmed_front_face() {
+    const GLenum mode = program_winding().mode.load();
+    if (!program_winding().program.load()) return mode;
+    return mode == GL_CW ? static_cast<GLenum>(GL_CCW) : static_cast<GLenum>(GL_CW);
+}
+void program_front_face(Next<ep::glFrontFace> next, GLenum mode) {
+    program_winding().mode.store(mode);
+    next(programmed_front_face());
+}
+void program_use(Next<ep::glUseProgram> next, GLuint program) {
+    next(program);
+    program_winding().program.store(program != 0);
+    if (auto frontFace = next.real<ep::glFrontFace>()) frontFace(programmed_front_face());
+}
+
+std::span<const Hook> program_winding_hooks() {
+    static const Hook hooks[] = {
+        hook<ep::glFrontFace>(&program_front_face),
+        hook<ep::glUseProgram>(&program_use),
+    };
+    return hooks;
+}
+
 // Disabling two-sided stencil is dropped: back-facing polygons keep using the back set.
 void two_side_disable_dropped(Next<ep::glDisable> next, GLenum cap) {
     if (cap != GL_STENCIL_TEST_TWO_SIDE_EXT) next(cap);
@@ -282,6 +317,10 @@ std::span<const Fault> stencil_faults() {
         {"stencil-two-side-disable-ignored",
          "glDisable(STENCIL_TEST_TWO_SIDE_EXT) is dropped: back faces keep the back state",
          two_side_hooks},
+        {"stencil-program-winding-reversed",
+         "while a GLSL program is in use, FrontFace is programmed reversed (facing from a "
+         "y-flipped gl_Position)",
+         program_winding_hooks()},
     };
     return faults;
 }

@@ -8,23 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "glassay_process.hpp"
+#include "stencil_proofs.hpp"
 
-namespace glassay::testing {
+namespace glassay::testing::stencil_proofs {
 namespace {
-
-struct FaultProof {
-    const char* fault;
-    std::vector<std::string> mustFail;       // stencil case ids
-    const char* messagePart;                 // what the first failing case's message must name
-    std::vector<std::string> mustPass = {};  // cases the fault must leave alone
-    bool namesAPixel = true;                 // false for state and error checks
-};
-
-// gtest prints the parameter in test names and failures: the fault's name says it all.
-void PrintTo(const FaultProof& p, std::ostream* os) {
-    *os << p.fault;
-}
 
 const FaultProof kProofs[] = {
     {"stencil-invert-as-incr",
@@ -135,53 +122,6 @@ constexpr const char* kDesktopOnlyFaults =
 
 const std::vector<std::string> kGles1 = {"--backend", "egl", "--api", "gles1"};
 
-std::vector<std::string> filters(const std::vector<std::string>& ids) {
-    std::vector<std::string> args;
-    for (const auto& id : ids) {
-        args.push_back("--filter");
-        args.push_back(id);
-    }
-    return args;
-}
-
-// `jobs`: one worker for a handful of cases (each worker pays for a context and shader compiles).
-nlohmann::json run(const std::string& name, std::vector<std::string> args, const Env& env,
-                   const char* jobs = "2") {
-    args.insert(args.begin(), {"--jobs", jobs});
-    return runForResults(name, args, env);
-}
-
-// Runs the proof's cases under its fault (with `api` first, if any) and checks the verdicts.
-void expectProof(const FaultProof& p, const std::vector<std::string>& api, const std::string& dir) {
-    std::vector<std::string> ids = p.mustFail;
-    ids.insert(ids.end(), p.mustPass.begin(), p.mustPass.end());
-    // A smaller framebuffer keeps the proof quick; the cases' checks do not depend on its size.
-    std::vector<std::string> args = api;
-    const std::vector<std::string> selected = filters(ids);
-    args.insert(args.end(), selected.begin(), selected.end());
-    args.insert(args.end(), {"--size", "128x96"});
-    const auto j = run(dir, args, withFaults(p.fault), "1");
-    for (const auto& id : p.mustFail) {
-        const auto c = findCase(j, id);
-        ASSERT_FALSE(c.is_null()) << id;
-        EXPECT_EQ(c["status"], "fail") << id << ": " << c["message"];
-        const std::string message = c["message"];
-        EXPECT_NE(message.find(p.messagePart), std::string::npos) << id << ": " << message;
-        // Where it broke: every pixel check's message names its first wrong pixel.
-        if (p.namesAPixel) {
-            EXPECT_NE(message.find("(first at"), std::string::npos) << message;
-        }
-    }
-    for (const auto& id : p.mustPass) EXPECT_EQ(findCase(j, id)["status"], "pass") << id;
-}
-
-std::string testName(const ::testing::TestParamInfo<FaultProof>& info) {
-    std::string n = info.param.fault;
-    for (char& ch : n)
-        if (ch == '-') ch = '_';
-    return n;
-}
-
 class StencilFault : public ::testing::TestWithParam<FaultProof> {};
 
 TEST_P(StencilFault, FailsTheCasesAimedAtItsRule) {
@@ -277,4 +217,4 @@ TEST(StencilFaultsGles1, AWrongMaskShowsInTheShadowedImage) {
 }
 
 }  // namespace
-}  // namespace glassay::testing
+}  // namespace glassay::testing::stencil_proofs
