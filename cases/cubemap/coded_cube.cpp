@@ -41,7 +41,8 @@ void uploadCodedCube(const gl::Api& gl, int size, int levels) {
     gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
     gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    if (gl.es()) return;
+    // ES 3 has both (es_spec_3.2 table 21.10): without MAX_LEVEL a partial chain is incomplete.
+    if (gl.es() && !gl.shaderOnly()) return;
     gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE);
     gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAX_LEVEL, levels - 1);
 }
@@ -64,6 +65,10 @@ void uploadCoded2D(const gl::Api& gl, int size, int label) {
 
 void setUpCodedDrawing(const gl::Api& gl, int width, int height) {
     gl.Disable(GL_DITHER);
+    if (gl.shaderOnly()) {  // no fixed function: the GLSL program draws in window pixels
+        gl.Viewport(0, 0, width, height);
+        return;
+    }
     gl.Color4ub(0, 0, 0, 0);
     gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
     gl.MatrixMode(GL_PROJECTION);

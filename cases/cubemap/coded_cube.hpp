@@ -30,7 +30,8 @@ void uploadCoded2D(const gl::Api& gl, int size, int label);
 // GL state in which a fragment's color is its NEAREST cube texel unchanged: REPLACE, no dither,
 // primary color (0,0,0,0) so an untextured fragment reads as background; window = eye
 // coordinates through an orthographic projection with pixel units, so w = 1 and (s t r)
-// interpolate linearly in window space.
+// interpolate linearly in window space. On the shader APIs only the dither and the viewport:
+// glsl_cube.hpp's program does the rest.
 void setUpCodedDrawing(const gl::Api& gl, int width, int height);
 
 // Draws with glTexCoord3f / glVertex2f at window positions; triangles of one level in one

@@ -42,6 +42,8 @@ struct EdgeDrawing {
     const rc::PixelExpectations& px;
     const core::Image8& actual;
     bool es = false;  // OpenGL ES 1.1: its sections are cited
+    Seamless how = seamless ? Seamless::Enable : Seamless::Off;
+    ClientApi api = ClientApi::Gl;
 
     // The colors a sample may filter to under `mode` without seamless filtering, or with it
     // (`acrossFaces`).
@@ -135,18 +137,46 @@ struct WrapMetrics {
     }
 };
 
+// How the rule reads on each API: the fixed-function wording unchanged, the shader APIs naming
+// how seamless filtering was asked for and their own sections.
+std::string ruleOf(const EdgeDrawing& d) {
+    if (!d.seamless) return fmt::format("LINEAR, TEXTURE_WRAP_S/T = {}", rc::wrapName(d.wrap));
+    switch (d.how) {
+        case Seamless::Always:
+            return fmt::format("LINEAR on OpenGL ES 3, seamless always (WRAP {}, to be ignored)",
+                               rc::wrapName(d.wrap));
+        case Seamless::PerTexture:
+            return fmt::format(
+                "LINEAR with the texture's TEXTURE_CUBE_MAP_SEAMLESS = TRUE (WRAP {}, to be "
+                "ignored)",
+                rc::wrapName(d.wrap));
+        default:
+            return fmt::format("LINEAR with TEXTURE_CUBE_MAP_SEAMLESS (WRAP {}, to be ignored)",
+                               rc::wrapName(d.wrap));
+    }
+}
+
+const char* sourceOf(const EdgeDrawing& d) {
+    if (d.api == ClientApi::Gles3)
+        return "es_spec_3.2 8.13.1 (seamless filtering, always on in ES 3)";
+    if (d.api == ClientApi::GlCore)
+        return d.how == Seamless::PerTexture ? "ARB_seamless_cubemap_per_texture; glspec46.core "
+                                               "8.13.1 (Seamless Cube Map Filtering)"
+               : d.seamless                  ? "glspec46.core 8.13.1 (Seamless Cube Map Filtering)"
+                            : "glspec46.core 8.13.1 (seamless disabled: the selected face's "
+                              "image), 8.14.2 (wrap modes and LINEAR)";
+    return d.seamless ? "ARB_seamless_cube_map, Seamless Cube Map Filtering"
+           : d.es     ? "OES_texture_cube_map 3.8.10 (the selected face's image); es_full_spec_1.1 "
+                        "3.7.6 (wrap modes), 3.7.7 (LINEAR)"
+                      : "glspec21 3.8.6 (the selected face's image), 3.8.7 (wrap modes), 3.8.8 "
+                        "(LINEAR)";
+}
+
 Verdict wrapVerdict(const EdgeDrawing& d, const ac::FilterCheck& check, std::size_t edgePixels) {
-    const std::string rule =
-        d.seamless ? "LINEAR with TEXTURE_CUBE_MAP_SEAMLESS (WRAP CLAMP_TO_BORDER, to be ignored)"
-                   : fmt::format("LINEAR, TEXTURE_WRAP_S/T = {}", rc::wrapName(d.wrap));
+    const std::string rule = ruleOf(d);
     const char* model = d.seamless ? "blended across the edge from the neighbouring face"
                                    : "filtered as its own 2D image";
-    const char* source =
-        d.seamless ? "ARB_seamless_cube_map, Seamless Cube Map Filtering"
-        : d.es     ? "OES_texture_cube_map 3.8.10 (the selected face's image); es_full_spec_1.1 "
-                     "3.7.6 (wrap modes), 3.7.7 (LINEAR)"
-                   : "glspec21 3.8.6 (the selected face's image), 3.8.7 (wrap modes), 3.8.8 "
-                     "(LINEAR)";
+    const char* source = sourceOf(d);
     Verdict v;
     if (check.errors == 0) {
         v = Verdict::pass(fmt::format(
@@ -169,15 +199,20 @@ Verdict wrapVerdict(const EdgeDrawing& d, const ac::FilterCheck& check, std::siz
     return v;
 }
 
+}  // namespace
+
 // Without seamless filtering under `wrap`; or, with `seamless`, exactly as seamless filtering
 // must blend across an edge (CLAMP_TO_BORDER set, to be ignored), corners left out.
-Verdict wrapAtFaceEdges(CaseContext& ctx, rc::CubeWrap wrap, bool seamless) {
+Verdict wrapAtFaceEdges(CaseContext& ctx, rc::CubeWrap wrap, Seamless how,
+                        const gl::Program* program) {
     const rc::CubeImages img = rc::rampCube(kFaceSize);
     gl::Texture tex(ctx.gl);
     rc::SamplePrecision precision;
-    const auto expected = drawEdgeScene(ctx, tex, img, wrap, seamless, precision);
+    const auto expected = drawEdgeScene(ctx, tex, img, wrap, how, program, precision);
     const core::Image8 actual = ctx.readColor();
-    const EdgeDrawing drawing{img, wrap, seamless, precision, *expected, actual, ctx.gl.es()};
+    const bool seamless = seamlessOn(how);
+    const EdgeDrawing drawing{img,    wrap,        seamless, precision, *expected,
+                              actual, ctx.gl.es(), how,      ctx.api()};
     const ac::FilterCheck check = checkIntervals(ctx, drawing);
     std::size_t edgePixels = 0;
     {
@@ -188,6 +223,8 @@ Verdict wrapAtFaceEdges(CaseContext& ctx, rc::CubeWrap wrap, bool seamless) {
     ctx.savePng("error", check.errorMap);
     return wrapVerdict(drawing, check, edgePixels);
 }
+
+namespace {
 
 // What the constant-zone case counts and reports.
 struct SeamlessMetrics {
@@ -219,13 +256,17 @@ Verdict seamlessFailure(const ac::FilterCheck& check, const rc::SeamlessExpect& 
         e.color[0], e.color[1], e.color[2], e.color[3], b[0], b[1], b[2], b[3]));
 }
 
-Verdict seamlessAtFaceEdges(CaseContext& ctx) {
+}  // namespace
+
+Verdict seamlessAtFaceEdges(CaseContext& ctx, Seamless how, const gl::Program* program) {
     const rc::CubeImages img = rc::zoneCube(kFaceSize);
     gl::Texture tex(ctx.gl);
     rc::SamplePrecision precision;
-    // CLAMP_TO_BORDER with a border color no zone has: seamless filtering ignores it.
-    const auto expected =
-        drawEdgeScene(ctx, tex, img, rc::CubeWrap::ClampToBorder, true, precision);
+    // CLAMP_TO_BORDER with a border color no zone has: seamless filtering ignores it. ES 3.0
+    // and 3.1 have no CLAMP_TO_BORDER (es_spec_3.2 adds it): CLAMP_TO_EDGE is ignored there.
+    const rc::CubeWrap wrap =
+        how == Seamless::Always ? rc::CubeWrap::ClampToEdge : rc::CubeWrap::ClampToBorder;
+    const auto expected = drawEdgeScene(ctx, tex, img, wrap, how, program, precision);
     const rc::PixelExpectations& px = *expected;
     const core::Image8 actual = ctx.readColor();
     SeamlessMetrics m;
@@ -255,9 +296,14 @@ Verdict seamlessAtFaceEdges(CaseContext& ctx) {
                             rc::linearSeamless(img, sample, precision.relative, kWeightSlack),
                             px.at(check.firstX, check.firstY), sample, actual);
     }
+    if (v.status == Status::Fail && ctx.gl.shaderOnly())
+        v.message += ctx.es() ? "\nthe rule on this API: es_spec_3.2 8.13.1 (always seamless)"
+                              : "\nthe rule on this API: glspec46.core 8.13.1";
     m.writeTo(v);
     return v;
 }
+
+namespace {
 
 // A wrap mode without seamless filtering, or one of the two seamless checks.
 enum class EdgeCheck { WrapMode, SeamlessBlend, SeamlessConstant };
@@ -321,7 +367,9 @@ constexpr EdgeFilterCase kEdgeFilter[] = {
 void addEdgeFilter(Registry& r) {
     addRows(r, kEdgeFilter, [](CaseContext& ctx, const EdgeFilterCase& row) {
         if (row.check == EdgeCheck::SeamlessConstant) return seamlessAtFaceEdges(ctx);
-        return wrapAtFaceEdges(ctx, row.wrap, row.check == EdgeCheck::SeamlessBlend);
+        return wrapAtFaceEdges(
+            ctx, row.wrap,
+            row.check == EdgeCheck::SeamlessBlend ? Seamless::Enable : Seamless::Off);
     });
 }
 

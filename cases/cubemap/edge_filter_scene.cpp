@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "cases/cubemap/coded_cube.hpp"
+#include "cases/cubemap/glsl_cube.hpp"
 #include "harness/reference_memo.hpp"
 #include "reference/cubemap/explicit_scene.hpp"
 #include "reference/cubemap/face_selection.hpp"
@@ -73,7 +74,8 @@ std::shared_ptr<const rc::PixelExpectations> expectScene(CaseContext& ctx,
 
 std::shared_ptr<const rc::PixelExpectations> drawEdgeScene(CaseContext& ctx, const gl::Texture& tex,
                                                            const rc::CubeImages& img,
-                                                           rc::CubeWrap wrap, bool seamless,
+                                                           rc::CubeWrap wrap, Seamless seamless,
+                                                           const gl::Program* program,
                                                            rc::SamplePrecision& precision) {
     const auto& gl = ctx.gl;
     {
@@ -81,14 +83,20 @@ std::shared_ptr<const rc::PixelExpectations> drawEdgeScene(CaseContext& ctx, con
         gl.BindTexture(GL_TEXTURE_CUBE_MAP, tex.id());
         uploadCube(gl, img, wrap, rc::kRampBorder);
         setUpCodedDrawing(gl, ctx.width(), ctx.height());
-        if (seamless) gl.Enable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
+        if (seamless == Seamless::Enable) gl.Enable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
+        // ARB_seamless_cubemap_per_texture: the same token as a texture parameter.
+        if (seamless == Seamless::PerTexture)
+            gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_CUBE_MAP_SEAMLESS, GL_TRUE);
     }
     rc::ExplicitScene scene;
     rc::addExplicitPanel(scene, 0, 0, ctx.width(), ctx.height(), 0);
     precision = queryPrecision(gl);
     {
         auto t = ctx.phase(Phase::Render);
-        drawExplicitTriangles(gl, scene.triangles);
+        if (program)
+            drawGlslCubeTriangles(ctx, *program, scene.triangles);
+        else
+            drawExplicitTriangles(gl, scene.triangles);
     }
     auto t = ctx.phase(Phase::Reference);
     return expectScene(ctx, scene, precision);

@@ -11,6 +11,7 @@
 #include "analysis/cubemap/filter_check.hpp"
 #include "harness/case.hpp"
 #include "harness/gl/objects.hpp"
+#include "harness/gl/program.hpp"
 #include "reference/cubemap/edge_filter.hpp"
 #include "reference/cubemap/pixel_expectations.hpp"
 
@@ -18,13 +19,32 @@ namespace glassay::cases::cubemap {
 
 inline constexpr int kEdgeFaceSize = 8;
 
+// How a drawing asks for seamless filtering: not at all; glEnable(TEXTURE_CUBE_MAP_SEAMLESS)
+// (ARB_seamless_cube_map, glspec46.core 8.13.1); the texture's own TEXTURE_CUBE_MAP_SEAMLESS
+// parameter (ARB_seamless_cubemap_per_texture); or not at all because it is always on (OpenGL
+// ES 3, es_spec_3.2 8.13.1).
+enum class Seamless { Off, Enable, PerTexture, Always };
+inline bool seamlessOn(Seamless s) {
+    return s != Seamless::Off;
+}
+
 // The explicit scene (six face tiles reaching past every edge and corner, and the tie strip),
 // drawn with `tex` holding `img` under LINEAR and `wrap` (border kRampBorder), seamless
-// filtering on or off; returns what each pixel interpolates and sets `precision`.
+// filtering as `seamless` asks; with `program` (glsl_cube.hpp's sampler, texture()) on the
+// shader APIs, fixed function where it is null. Returns what each pixel interpolates and sets
+// `precision`.
 std::shared_ptr<const reference::cubemap::PixelExpectations> drawEdgeScene(
     CaseContext& ctx, const gl::Texture& tex, const reference::cubemap::CubeImages& img,
-    reference::cubemap::CubeWrap wrap, bool seamless,
+    reference::cubemap::CubeWrap wrap, Seamless seamless, const gl::Program* program,
     reference::cubemap::SamplePrecision& precision);
+
+// The edge_filter checks (edge_filter.cpp), for the seamless group of the shader APIs too:
+// LINEAR without seamless filtering under `wrap`, or with it blended exactly across an edge
+// (`wrap` set, to be ignored); and constant zones kept across seams and corners.
+Verdict wrapAtFaceEdges(CaseContext& ctx, reference::cubemap::CubeWrap wrap, Seamless seamless,
+                        const gl::Program* program = nullptr);
+Verdict seamlessAtFaceEdges(CaseContext& ctx, Seamless seamless = Seamless::Enable,
+                            const gl::Program* program = nullptr);
 
 // "R,G,B,A" of a pixel, and "R lo..hi, G lo..hi, ..." of an interval, for messages.
 std::string rgbaAt(const core::Image8& img, int x, int y);

@@ -57,6 +57,28 @@ void addExplicitPanel(ExplicitScene& scene, int x0, int y0, int w, int h, int le
     }
 }
 
+FaceAxes faceAxes(int face) {
+    const FaceRow& fr = faceRow(face);
+    FaceAxes a;
+    a.sc[fr.scAxis] = fr.scSign;
+    a.tc[fr.tcAxis] = fr.tcSign;
+    return a;
+}
+
+void addCentralPanel(ExplicitScene& scene, int x0, int y0, int w, int h, int level) {
+    for (int face = 0; face < kFaceCount; ++face) {
+        const int col = face % 3, row = face / 3;
+        const int tx0 = x0 + w * col / 3, tx1 = x0 + w * (col + 1) / 3;
+        const int ty0 = y0 + h * row / 2, ty1 = y0 + h * (row + 1) / 2;
+        const FaceAxes axes = faceAxes(face);
+        glm::dvec3 center(0);
+        center[faceRow(face).axis] = faceRow(face).sign;
+        const glm::dvec3 ds = axes.sc * kCentralReach, dt = axes.tc * kCentralReach;
+        addQuad(scene, tx0, ty0, tx1, ty1, center - ds - dt, center + ds - dt, center - ds + dt,
+                center + ds + dt, level, face);
+    }
+}
+
 std::string formatDirection(const glm::dvec3& d) {
     char buf[64];
     std::snprintf(buf, sizeof buf, "(%+g,%+g,%+g)", d.x, d.y, d.z);

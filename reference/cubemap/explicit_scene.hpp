@@ -30,6 +30,20 @@ const std::vector<glm::dvec3>& tieDirections();
 // The tiles inside the pixel rectangle [x0, x0 + w) x [y0, y0 + h), at mip level `level`.
 void addExplicitPanel(ExplicitScene& scene, int x0, int y0, int w, int h, int level);
 
+// Six face tiles well inside their faces, no tie strip: the major coordinate fixed at +-1, the
+// minor ones over [-kCentralReach, kCentralReach], so every pixel samples the tile's face with
+// |ma| = 1. On such a tile a gradient along the face's sc and tc axes (faceAxes) has a known
+// footprint on the face: d(s)/d(x) = |dP/dx| / 2 exactly (3.8.6: s = (sc/|ma| + 1)/2), which
+// is what the textureGrad cases choose their level of detail with.
+inline constexpr double kCentralReach = 0.75;
+void addCentralPanel(ExplicitScene& scene, int x0, int y0, int w, int h, int level);
+
+// The unit vectors along which the face's sc and tc grow (table 3.19).
+struct FaceAxes {
+    glm::dvec3 sc{0}, tc{0};
+};
+FaceAxes faceAxes(int face);
+
 // "(+1,+1,+0.5)"
 std::string formatDirection(const glm::dvec3& d);
 
