@@ -38,7 +38,8 @@ const ShaderFault kShaderFaults[] = {
      "something else than (0,0,0,1)"},
     {"cube-seamless-ignored", "glcore.cubemap.seamless.enabled_blend",
      "blended across the edge from the neighbouring face"},
-    {"cube-seamless-as-repeat", "glcore.cubemap.seamless.enabled_zones", "constant"},
+    {"cube-seamless-as-repeat", "glcore.cubemap.seamless.enabled_blend",
+     "blended across the edge from the neighbouring face"},
     {"cube-wrap-forced-clamp-to-edge", "glcore.cubemap.seamless.disabled_repeat",
      "it is what WRAP CLAMP_TO_EDGE gives", "softpipe"},
     // Only the shader path has these.
