@@ -10,7 +10,8 @@ add_executable(glassay_dot3_unit_tests
   test_vector_quality.cpp
   test_expectation.cpp
   test_texel_lookup.cpp
-  test_chain_by_spec.cpp)
+  test_chain_by_spec.cpp
+  test_shader_precision.cpp)
 target_link_libraries(glassay_dot3_unit_tests PRIVATE glassay_reference glassay_analysis
                       GTest::gtest_main)
 gtest_discover_tests(glassay_dot3_unit_tests TEST_PREFIX "unit.dot3.")
