@@ -33,11 +33,8 @@ GLASSAY_ENTRY_POINT(glClientActiveTexture, void, (GLenum texture), (texture))
 GLASSAY_ENTRY_POINT(glPushMatrix, void, (void), ())
 GLASSAY_ENTRY_POINT(glPopMatrix, void, (void), ())
 GLASSAY_ENTRY_POINT(glLoadIdentity, void, (void), ())
-// The shader-only APIs (OpenGL ES 3, core profile): the dot3.shader fault rewrites sources.
-GLASSAY_ENTRY_POINT(glShaderSource, void,
-                    (GLuint shader, GLsizei count, const GLchar* const* string,
-                     const GLint* length),
-                    (shader, count, string, length))
+// The shader-only APIs (OpenGL ES 3, core profile); glShaderSource, which mediump-dot-6-bits
+// rewrites, is in entry_points_cubemap.inc.
 GLASSAY_ENTRY_POINT(glGetShaderPrecisionFormat, void,
                     (GLenum shadertype, GLenum precisiontype, GLint* range, GLint* precision),
                     (shadertype, precisiontype, range, precision))
