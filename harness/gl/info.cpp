@@ -113,7 +113,8 @@ bool exposes(const Info& info, const LimitQuery& q) {
     return info.version >= q.since || (q.extension && info.has(q.extension));
 }
 
-// GetShaderPrecisionFormat: ES 3.0 (es_spec_3.2 7.14) and desktop 4.1 or ARB_ES2_compatibility.
+// GetShaderPrecisionFormat: ES 3.0 (es_spec_3.2 7.12, glspec46.core 7.14) and desktop 4.1 or
+// ARB_ES2_compatibility.
 void queryPrecisions(const Api& gl, Info& info) {
     const bool exposed =
         info.api == ClientApi::Gles3 || info.atLeast(4, 1) || info.has("GL_ARB_ES2_compatibility");

@@ -17,7 +17,7 @@ struct Version {
 };
 
 // What GetShaderPrecisionFormat returns for one stage and type: log2 of the range's magnitudes
-// and the bits of precision (es_spec_3.2 7.14; GLSL ES 3.20 4.7.1).
+// and the bits of precision (es_spec_3.2 7.12; GLSL ES 3.20 4.7.1).
 struct PrecisionFormat {
     int rangeMin = 0, rangeMax = 0, precision = 0;
 };
