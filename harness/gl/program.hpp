@@ -5,6 +5,7 @@
 #include <initializer_list>
 #include <optional>
 #include <span>
+#include <stdexcept>
 #include <string>
 #include <utility>
 
@@ -48,6 +49,12 @@ struct ProgramBuild {
     std::string failedStage;  // "vertex shader", "fragment shader", "program link"; "" on success
     std::string log;          // the info log of the stage that failed (may be empty)
     explicit operator bool() const { return program.has_value(); }
+};
+
+// A valid program of the harness's own (the stencil readback's) that the driver did not build:
+// the driver's failure, so the runner makes it the case's failing verdict, not an internal error.
+struct ProgramBuildError : std::runtime_error {
+    using std::runtime_error::runtime_error;
 };
 
 // Compiles both stages, binds the attribute names to locations 0, 1, ... in the order given,

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "harness/gl/objects.hpp"
+#include "harness/gl/program.hpp"
 
 namespace glassay::runner {
 
@@ -137,8 +138,7 @@ reports::CaseResult executeCase(const Case& c, backend::Backend& backend, const 
                 "the harness framebuffer (RGBA8 color, {}, {}x{}) is incomplete: status 0x{:04X}; "
                 "{}",
                 separate ? "DEPTH_COMPONENT24 and STENCIL_INDEX8" : "DEPTH24_STENCIL8", s.width,
-                s.height, fbo->status(),
-                frameBufferRule(l.api.client));
+                s.height, fbo->status(), frameBufferRule(l.api.client));
             return finish();
         }
         fbo->bind();
@@ -164,6 +164,9 @@ reports::CaseResult executeCase(const Case& c, backend::Backend& backend, const 
         r.info = std::move(v.info);
         r.plots = std::move(v.plots);
         r.tables = std::move(v.tables);
+    } catch (const gl::ProgramBuildError& e) {
+        r.status = Status::Fail;
+        r.message = e.what();
     } catch (const std::exception& e) {
         internalError(e);
     }

@@ -34,3 +34,8 @@ GLASSAY_ENTRY_POINT(glGetIntegerv, void, (GLenum pname, GLint* data), (pname, da
 #include "entry_points_aniso.inc"
 #include "entry_points_dot3.inc"
 #include "entry_points_stencil.inc"
+// The GLSL a case hands the driver (the shader APIs; the harness's and several families' faults).
+GLASSAY_ENTRY_POINT(glShaderSource, void,
+                    (GLuint shader, GLsizei count, const GLchar* const* string,
+                     const GLint* length),
+                    (shader, count, string, length))

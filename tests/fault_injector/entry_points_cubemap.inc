@@ -22,8 +22,3 @@ GLASSAY_ENTRY_POINT(glNormalPointer, void, (GLenum type, GLsizei stride, const v
                     (type, stride, pointer))
 GLASSAY_ENTRY_POINT(glGetTexGenivOES, void, (GLenum coord, GLenum pname, GLint* params),
                     (coord, pname, params))
-// The shader path of the cubemap faults: the GLSL a case hands the driver.
-GLASSAY_ENTRY_POINT(glShaderSource, void,
-                    (GLuint shader, GLsizei count, const GLchar* const* string,
-                     const GLint* length),
-                    (shader, count, string, length))

@@ -7,6 +7,8 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <string>
 
 #include "fault_effects.hpp"
 #include "fault_registry.hpp"
@@ -102,6 +104,21 @@ void readback_one_ulp(Next<ep::glReadPixels> next, GLint x, GLint y, GLsizei wid
         for (std::size_t i = 0; i < row; ++i) bytes[r * stride + i] ^= 1;
 }
 
+// A compiler that refuses every shader with a real diagnostic: the source handed on keeps its
+// #version line and adds an #error, so the driver's own info log says why.
+void refuse_every_shader(Next<ep::glShaderSource> next, GLuint shader, GLsizei count,
+                         const GLchar* const* string, const GLint* length) {
+    std::string first;
+    if (count > 0 && string[0])
+        first.assign(string[0],
+                     length && length[0] >= 0 ? std::size_t(length[0]) : std::strlen(string[0]));
+    std::string source =
+        first.rfind("#version", 0) == 0 ? first.substr(0, first.find('\n') + 1) : "";
+    source += "#error glassay fault injector: this compiler refuses every shader\n";
+    const GLchar* text = source.c_str();
+    next(shader, 1, &text, nullptr);
+}
+
 }  // namespace
 
 std::span<const Fault> harness_faults() {
@@ -126,6 +143,7 @@ std::span<const Fault> harness_faults() {
     static const Hook suffix_hooks[] = {hook<ep::glGetString>(&harmless_renderer_suffix)};
     static const Hook finish_hooks[] = {hook<ep::glReadPixels>(&finish_before_read_pixels)};
     static const Hook ulp_hooks[] = {hook<ep::glReadPixels>(&readback_one_ulp)};
+    static const Hook refuse_hooks[] = {hook<ep::glShaderSource>(&refuse_every_shader)};
 
     static const Fault faults[] = {
         {"crash-cube-face-upload",
@@ -145,6 +163,10 @@ std::span<const Fault> harness_faults() {
          "glReadPixels of 8-bit RGBA moves every value by one unit in the last place (v ^ 1); "
          "every check with a precision bound must pass",
          ulp_hooks},
+        {"shader-compile-refused",
+         "glShaderSource hands the compiler an #error after the #version line: every shader "
+         "fails to compile with the driver's own info log",
+         refuse_hooks},
         {"flaky-cube-face-upload",
          "like crash-cube-face-upload, in every other process sharing the counter file "
          "$GLASSAY_FAULT_STATE (in every process without it)",

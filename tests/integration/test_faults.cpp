@@ -85,5 +85,53 @@ TEST(Faults, HarmlessChangesKeepEveryCasePassing) {
     EXPECT_NE(std::string(j["environment"]["gl_renderer"]).find("harmless"), std::string::npos);
 }
 
+// A compiler that refuses every shader: each shader case of every family fails with the stage and
+// the driver's own log, none crashes, and the fixed-function cases of the same run still pass.
+TEST(Faults, ACompilerThatRefusesEveryShaderFailsEachShaderCaseWithItsLog) {
+    const auto dir = freshDir("shader-refused");
+    const Finished f = runGlassay({"run",
+                                   "--backend",
+                                   "egl",
+                                   "--api",
+                                   "gl,gles3,glcore",
+                                   "--out",
+                                   dir.string(),
+                                   "--jobs",
+                                   "2",
+                                   "--retries",
+                                   "0",
+                                   "--images",
+                                   "none",
+                                   "--filter",
+                                   "*cubemap.sampler.faces_16",
+                                   "--filter",
+                                   "*aniso.sampler.overrides_texture",
+                                   "--filter",
+                                   "*dot3.shader.uniform_light_highp",
+                                   "--filter",
+                                   "*stencil.volume.zpass_incr_decr",
+                                   "--filter",
+                                   "*stencil.readback.all_values"},
+                                  llvmpipeWith("shader-compile-refused"));
+    EXPECT_EQ(f.exitCode, 1) << f.out << f.err;
+    const auto j = readJson(dir / "results.json");
+    int shaderCases = 0;
+    for (const auto& c : j["cases"]) {
+        const std::string id = c["id"], message = c["message"];
+        if (c["api"] == "gl") {
+            EXPECT_EQ(c["status"], "pass") << id << ": " << message;
+            continue;
+        }
+        ++shaderCases;
+        EXPECT_EQ(c["status"], "fail") << id << ": " << message;
+        EXPECT_NE(message.find("did not build"), std::string::npos) << id << ": " << message;
+        EXPECT_EQ(message.find("internal error"), std::string::npos) << id << ": " << message;
+        const auto log = c["info"].value("shader.log", std::string());
+        if (!log.empty())
+            EXPECT_NE(log.find("fault injector"), std::string::npos) << id << ": " << log;
+    }
+    EXPECT_EQ(shaderCases, 10);  // five rows on each shader API
+}
+
 }  // namespace
 }  // namespace glassay::testing
