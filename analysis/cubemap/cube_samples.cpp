@@ -115,7 +115,7 @@ bool tallyWrong(WrongPixels& wrong, const core::Image8& actual,
 
 // One line per kind of wrong pixel, the most frequent first; n pixels were checked.
 std::vector<std::string> problemLines(const WrongPixels& wrong, std::size_t n,
-                                      const std::string& levelRule) {
+                                      const std::string& levelRule, const CubeRuleText& rules) {
     struct Line {
         std::size_t count;
         std::string text;
@@ -129,10 +129,9 @@ std::vector<std::string> problemLines(const WrongPixels& wrong, std::size_t n,
                                  : "";
         lines.push_back({wrong.face.total,
                          fmt::format("face {} sampled where the spec table selects {} at {} of {} "
-                                     "pixels (first at {},{}: {}){}; ARB_texture_cube_map, "
-                                     "glspec21 3.8.6 table 3.19",
+                                     "pixels (first at {},{}: {}){}; {}",
                                      name(key.first), name(key.second), en.count, n, en.x, en.y,
-                                     en.detail, others)});
+                                     en.detail, others, rules.faceTable)});
     }
     if (auto p = wrong.texel.worst()) {
         const auto& [key, en] = *p;
@@ -140,35 +139,31 @@ std::vector<std::string> problemLines(const WrongPixels& wrong, std::size_t n,
         lines.push_back(
             {wrong.texel.total,
              fmt::format("face {} sampled at the wrong texel{} at {} of {} pixels (first at "
-                         "{},{}: {}); s = (sc/|ma| + 1)/2, t = (tc/|ma| + 1)/2 of glspec21 "
-                         "3.8.6 table 3.19, NEAREST texel of 3.8.8",
+                         "{},{}: {}); {}",
                          name(face), hint.empty() ? "" : " (" + hint + ")", wrong.texel.total, n,
-                         en.x, en.y, en.detail)});
+                         en.x, en.y, en.detail, rules.texelRule)});
     }
     if (auto p = wrong.level.worst()) {
         const auto& [key, en] = *p;
-        lines.push_back(
-            {wrong.level.total,
-             fmt::format("mip level {} sampled where {} selects level {} at {} of {} "
-                         "pixels (first at {},{}); glspec21 3.8.8, 3.8.9",
-                         key.first, levelRule, key.second, wrong.level.total, n, en.x, en.y)});
+        lines.push_back({wrong.level.total,
+                         fmt::format("mip level {} sampled where {} selects level {} at {} of {} "
+                                     "pixels (first at {},{}); {}",
+                                     key.first, levelRule, key.second, wrong.level.total, n, en.x,
+                                     en.y, rules.levelRule)});
     }
     // One key each (0): the worst entry is the first pixel of its kind.
     if (auto p = wrong.empty.worst())
         lines.push_back(
-            {wrong.empty.total, fmt::format("no cube texel at {} of {} pixels the drawing "
-                                            "covers (first at {},{}): texturing acted as "
-                                            "disabled, as for a cube-incomplete texture; "
-                                            "glspec21 3.8.10",
-                                            wrong.empty.total, n, p->second.x, p->second.y)});
+            {wrong.empty.total,
+             fmt::format("no cube texel at {} of {} pixels the drawing "
+                         "covers (first at {},{}): {}",
+                         wrong.empty.total, n, p->second.x, p->second.y, rules.noTexel)});
     if (auto p = wrong.invalid.worst())
         lines.push_back(
-            {wrong.invalid.total,
-             fmt::format("{} of {} pixels hold a color that is no texel "
-                         "of the texture (first at {},{}: RGBA {}); "
-                         "NEAREST returns one texel unchanged, glspec21 "
-                         "3.8.8 and 3.8.13",
-                         wrong.invalid.total, n, p->second.x, p->second.y, p->second.detail)});
+            {wrong.invalid.total, fmt::format("{} of {} pixels hold a color that is no texel "
+                                              "of the texture (first at {},{}: RGBA {}); {}",
+                                              wrong.invalid.total, n, p->second.x, p->second.y,
+                                              p->second.detail, rules.notATexel)});
     std::stable_sort(lines.begin(), lines.end(),
                      [](const Line& a, const Line& b) { return a.count > b.count; });
     std::vector<std::string> out;
@@ -179,7 +174,7 @@ std::vector<std::string> problemLines(const WrongPixels& wrong, std::size_t n,
 }  // namespace
 
 CubeSampleCheck checkCubeSamples(const core::Image8& actual, const rc::PixelExpectations& expected,
-                                 const std::string& levelRule) {
+                                 const std::string& levelRule, const CubeRuleText& rules) {
     const int w = actual.width, h = actual.height;
     CubeSampleCheck c;
     c.decodedFaces = core::Image8(w, h, 3, 0);
@@ -222,11 +217,12 @@ CubeSampleCheck checkCubeSamples(const core::Image8& actual, const rc::PixelExpe
         }
     }
     c.distinctTexels = distinct;
-    c.problems = problemLines(wrong, c.checked, levelRule);
+    c.problems = problemLines(wrong, c.checked, levelRule, rules);
     return c;
 }
 
-TieRule observeTieRule(const CubeSampleCheck& check, const std::map<int, glm::dvec3>& tieGroups) {
+TieRule observeTieRule(const CubeSampleCheck& check, const std::map<int, glm::dvec3>& tieGroups,
+                       const CubeRuleText& rules) {
     TieRule rule;
     // (tied axes, chosen axis) of each direction decided by exactly one face.
     std::vector<std::pair<std::vector<int>, int>> choices;
@@ -258,8 +254,8 @@ TieRule observeTieRule(const CubeSampleCheck& check, const std::map<int, glm::dv
     if (split)
         rule.problems.push_back(fmt::format(
             "{} of {} tie directions were sampled from more than one face (first {}): the tie "
-            "rule must be deterministic and depend only on (rx ry rz); glspec21 3.8.6",
-            split, tieGroups.size(), firstSplit));
+            "rule must be deterministic and depend only on (rx ry rz); {}",
+            split, tieGroups.size(), firstSplit, rules.tieRule));
     std::array<int, 3> order = {0, 1, 2};
     std::vector<std::string> fits;
     do {

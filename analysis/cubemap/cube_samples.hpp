@@ -25,10 +25,25 @@ struct CubeSampleCheck {
     core::Image8 decodedFaces, expectedFaces, errorMap;  // RGB
 };
 
+// What the messages cite and how they word the rules, in the API's own spec: the case passes
+// them in. The defaults are those of GL 2.1 with ARB_texture_cube_map, which the fixed-function
+// cases (desktop and ES 1.1) cite.
+struct CubeRuleText {
+    std::string faceTable = "ARB_texture_cube_map, glspec21 3.8.6 table 3.19";
+    std::string texelRule =
+        "s = (sc/|ma| + 1)/2, t = (tc/|ma| + 1)/2 of glspec21 3.8.6 table 3.19, NEAREST texel of "
+        "3.8.8";
+    std::string levelRule = "glspec21 3.8.8, 3.8.9";
+    std::string noTexel =
+        "texturing acted as disabled, as for a cube-incomplete texture; glspec21 3.8.10";
+    std::string notATexel = "NEAREST returns one texel unchanged, glspec21 3.8.8 and 3.8.13";
+    std::string tieRule = "glspec21 3.8.6";
+};
+
 // `levelRule` names what fixes the level in messages ("BASE_LEVEL = MAX_LEVEL").
 CubeSampleCheck checkCubeSamples(const core::Image8& actual,
                                  const reference::cubemap::PixelExpectations& expected,
-                                 const std::string& levelRule);
+                                 const std::string& levelRule, const CubeRuleText& rules = {});
 
 // The observed tie rule. For every tie direction (group -> direction) whose pixels all chose one
 // face: "x before y before z" when one priority of axes explains every choice, otherwise
@@ -41,6 +56,7 @@ struct TieRule {
     std::map<std::string, std::string> perDirection;  // "(+1,+1,+0.5)" -> "+X"
     std::vector<std::string> problems;
 };
-TieRule observeTieRule(const CubeSampleCheck& check, const std::map<int, glm::dvec3>& tieGroups);
+TieRule observeTieRule(const CubeSampleCheck& check, const std::map<int, glm::dvec3>& tieGroups,
+                       const CubeRuleText& rules = {});
 
 }  // namespace glassay::analysis::cubemap

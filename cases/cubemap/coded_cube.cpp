@@ -123,16 +123,38 @@ rc::SamplePrecision queryPrecision(const gl::Api& gl) {
     return p;
 }
 
+analysis::cubemap::CubeRuleText cubeRuleText(ClientApi api) {
+    if (!shaderOnly(api)) return {};
+    const bool es = api == ClientApi::Gles3;
+    const char* spec = es ? "es_spec_3.2" : "glspec46.core";
+    const char* table = es ? "table 8.20" : "table 8.19";
+    analysis::cubemap::CubeRuleText t;
+    t.faceTable = fmt::format("{} 8.13 {}", spec, table);
+    t.texelRule = fmt::format(
+        "s = (sc/|ma| + 1)/2, t = (tc/|ma| + 1)/2 of {} 8.13 {}, NEAREST texel of 8.14.2", spec,
+        table);
+    t.levelRule = fmt::format("{} 8.14.1, 8.14.3", spec);
+    // A shader's texture() on an incomplete texture returns (0,0,0,1), never "disabled".
+    t.noTexel = fmt::format(
+        "the fragment shader's texture() returned no texel, as for a texture that is not "
+        "complete; {} 8.17, 11.1.3.5",
+        spec);
+    t.notATexel = fmt::format("NEAREST returns one texel unchanged, {} 8.14.2 and 11.1.3.5", spec);
+    t.tieRule = fmt::format("{} 8.13", spec);
+    return t;
+}
+
 Verdict judgeCubeDrawing(CaseContext& ctx, const rc::PixelExpectations& expected,
                          const std::map<int, glm::dvec3>& tieGroups, const std::string& levelRule,
                          const std::string& what) {
     const core::Image8 actual = ctx.readColor();
+    const analysis::cubemap::CubeRuleText rules = cubeRuleText(ctx.api());
     analysis::cubemap::CubeSampleCheck check;
     analysis::cubemap::TieRule ties;
     {
         auto t = ctx.phase(Phase::Analysis);
-        check = analysis::cubemap::checkCubeSamples(actual, expected, levelRule);
-        ties = analysis::cubemap::observeTieRule(check, tieGroups);
+        check = analysis::cubemap::checkCubeSamples(actual, expected, levelRule, rules);
+        ties = analysis::cubemap::observeTieRule(check, tieGroups, rules);
     }
     ctx.savePng("actual", actual);
     ctx.savePng("decoded_faces", check.decodedFaces);
@@ -143,9 +165,10 @@ Verdict judgeCubeDrawing(CaseContext& ctx, const rc::PixelExpectations& expected
     problems.insert(problems.end(), ties.problems.begin(), ties.problems.end());
     Verdict v = problems.empty()
                     ? Verdict::pass(fmt::format(
-                          "{}: all {} pixels sampled a face and texel that table 3.19 allows ({} "
+                          "{}: all {} pixels sampled a face and texel that {} allows ({} "
                           "within the tie bound)",
-                          what, check.checked, check.ties))
+                          what, check.checked,
+                          shaderOnly(ctx.api()) ? rules.faceTable : "table 3.19", check.ties))
                     : Verdict::fail(fmt::format("{}", fmt::join(problems, "\n")));
     v.metrics["checked_pixels"] = double(check.checked);
     v.metrics["error_pixels"] = double(check.errors);

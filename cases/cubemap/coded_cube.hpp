@@ -7,6 +7,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "analysis/cubemap/cube_samples.hpp"
 #include "harness/case.hpp"
 #include "reference/cubemap/pixel_expectations.hpp"
 
@@ -45,6 +46,10 @@ void drawCubeTriangles(const gl::Api& gl, std::span<const reference::cubemap::Cu
 
 // 2^-SUBPIXEL_BITS and the spec's 1 part in 10^5.
 reference::cubemap::SamplePrecision queryPrecision(const gl::Api& gl);
+
+// The sections and wording the cube analysis cites on `api`: GL 2.1's (the analysis's defaults)
+// on the fixed-function APIs, es_spec_3.2's and glspec46.core's on the shader APIs.
+analysis::cubemap::CubeRuleText cubeRuleText(ClientApi api);
 
 // Reads, decodes and judges the drawing; saves actual, decoded_faces, expected_faces, error.
 // tieGroups: group -> the exact direction of that tie tile, for the observed tie rule.

@@ -238,22 +238,48 @@ struct SeamlessMetrics {
     }
 };
 
+// How the constant-zone messages name the seamless rule and cite it on each API: the desktop
+// wording unchanged; ES 3 has no enable (always seamless), the core profile its own section.
+struct SeamlessText {
+    std::string rule;
+    std::string source;
+};
+SeamlessText seamlessText(ClientApi api, Seamless how) {
+    if (api == ClientApi::Gles3)
+        return {"LINEAR on OpenGL ES 3 (always seamless)",
+                "es_spec_3.2 8.13.1 (seamless filtering, always on in ES 3)"};
+    if (api == ClientApi::GlCore && how == Seamless::PerTexture)
+        return {"LINEAR with the texture's TEXTURE_CUBE_MAP_SEAMLESS = TRUE",
+                "ARB_seamless_cubemap_per_texture; glspec46.core 8.13.1 (Seamless Cube Map "
+                "Filtering)"};
+    if (api == ClientApi::GlCore)
+        return {"LINEAR with TEXTURE_CUBE_MAP_SEAMLESS enabled",
+                "glspec46.core 8.13.1 (Seamless Cube Map Filtering)"};
+    return {"LINEAR with TEXTURE_CUBE_MAP_SEAMLESS",
+            "ARB_seamless_cube_map, Seamless Cube Map Filtering"};
+}
+
+// The wrap modes seamless filtering ignores, as set: with the border where there is one.
+std::string ignoredWrap(rc::CubeWrap wrap) {
+    const auto& b = rc::kRampBorder;
+    if (wrap != rc::CubeWrap::ClampToBorder) return fmt::format("{} here", rc::wrapName(wrap));
+    return fmt::format("CLAMP_TO_BORDER here, border {},{},{},{}", b[0], b[1], b[2], b[3]);
+}
+
 Verdict seamlessFailure(const ac::FilterCheck& check, const rc::SeamlessExpect& e,
                         const rc::PixelExpect& p, const rc::CubeSample& sample,
-                        const core::Image8& actual) {
-    const auto& b = rc::kRampBorder;
+                        const core::Image8& actual, const SeamlessText& text, rc::CubeWrap wrap) {
     return Verdict::fail(fmt::format(
-        "LINEAR with TEXTURE_CUBE_MAP_SEAMLESS: {} of {} pixels whose 2x2 footprint lies in "
+        "{}: {} of {} pixels whose 2x2 footprint lies in "
         "one constant-colored zone{} do not keep its color, by up to {:.1f} units (first at "
         "{},{}, face {}, direction {}: RGBA {} where every texel is {},{},{},{}); seamless "
         "filtering takes the texels beyond an edge from the neighbouring face and ignores the "
-        "wrap modes (CLAMP_TO_BORDER here, border {},{},{},{}); ARB_seamless_cube_map, "
-        "Seamless Cube Map Filtering",
-        check.errors, check.checked,
+        "wrap modes ({}); {}",
+        text.rule, check.errors, check.checked,
         e.crossesCorner ? " (here at a corner, where the fourth texel must equal the three)" : "",
         check.worstExcess, check.firstX, check.firstY, rc::faceName(p.tableFace),
         rc::formatDirection(sample.direction), rgbaAt(actual, check.firstX, check.firstY),
-        e.color[0], e.color[1], e.color[2], e.color[3], b[0], b[1], b[2], b[3]));
+        e.color[0], e.color[1], e.color[2], e.color[3], ignoredWrap(wrap), text.source));
 }
 
 }  // namespace
@@ -284,21 +310,19 @@ Verdict seamlessAtFaceEdges(CaseContext& ctx, Seamless how, const gl::Program* p
     ctx.savePng("actual", actual);
     ctx.savePng("error", check.errorMap);
     m.checked = check.checked, m.errors = check.errors;
+    const SeamlessText text = seamlessText(ctx.api(), how);
     Verdict v;
     if (check.errors == 0) {
-        v = Verdict::pass(fmt::format(
-            "LINEAR with TEXTURE_CUBE_MAP_SEAMLESS: all {} pixels whose footprint lies in one "
-            "constant zone keep its color ({} across a seam, {} at a cube corner)",
-            check.checked, m.seams, m.corners));
+        v = Verdict::pass(
+            fmt::format("{}: all {} pixels whose footprint lies in one "
+                        "constant zone keep its color ({} across a seam, {} at a cube corner)",
+                        text.rule, check.checked, m.seams, m.corners));
     } else {
         const rc::CubeSample sample = px.sample(check.firstX, check.firstY);
         v = seamlessFailure(check,
                             rc::linearSeamless(img, sample, precision.relative, kWeightSlack),
-                            px.at(check.firstX, check.firstY), sample, actual);
+                            px.at(check.firstX, check.firstY), sample, actual, text, wrap);
     }
-    if (v.status == Status::Fail && ctx.gl.shaderOnly())
-        v.message += ctx.es() ? "\nthe rule on this API: es_spec_3.2 8.13.1 (always seamless)"
-                              : "\nthe rule on this API: glspec46.core 8.13.1";
     m.writeTo(v);
     return v;
 }

@@ -123,9 +123,8 @@ Verdict reflectSphere(CaseContext& ctx, const ReflectCase& row) {
         v.message += fmt::format(
             "\nexpected the direction reflect(u, nf) = u - 2 (nf . u) nf per vertex ({} 8.5), "
             "u = normalize(eye position), nf = the inverse transpose of the modelview times the "
-            "normal{}, interpolated; the rules on this API: {}",
-            glslName(ctx), row.normalize ? ", normalized" : " (not normalized)",
-            ctx.es() ? "es_spec_3.2 8.13 table 8.20" : "glspec46.core 8.13 table 8.19");
+            "normal{}, interpolated",
+            glslName(ctx), row.normalize ? ", normalized" : " (not normalized)");
     v.metrics["triangles"] = double(sphere.drawn.size());
     return v;
 }

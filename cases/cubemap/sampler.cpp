@@ -33,12 +33,6 @@ int levelCount(int size) {
 // panel of level L, textureGrad() with gradients of footprint 2^L texels in that panel.
 enum class Lookup { Faces, Lod, Grad };
 
-// The section lines a failure adds: the analysis names the GL 2.1 sections of the same rules.
-std::string shaderSections(const CaseContext& ctx) {
-    return ctx.es() ? "the rules on this API: es_spec_3.2 8.13 table 8.20, 8.14.1 to 8.14.3"
-                    : "the rules on this API: glspec46.core 8.13 table 8.19, 8.14.1 to 8.14.3";
-}
-
 // textureGrad's gradients for each triangle of a central panel: along the face's sc and tc,
 // |dP| = 2^(L+1) / size so that rho = size |dP| / 2 = 2^L and lambda = L exactly (8.14.1 with
 // |ma| = 1 on the tile), the middle of the range NEAREST_MIPMAP_NEAREST maps to level L.
@@ -127,7 +121,6 @@ Verdict sampleInShader(CaseContext& ctx, Lookup lookup, int size) {
         levels == 1 ? fmt::format("texture(samplerCube, dir), {0}x{0} faces", size)
                     : fmt::format("{0}, {1}x{1} faces, levels 0..{2} under NEAREST_MIPMAP_NEAREST",
                                   rule, size, levels - 1));
-    if (v.status == Status::Fail) v.message += "\n" + shaderSections(ctx);
     v.metrics["face_size"] = size;
     v.metrics["position_quantum"] = precision.positionQuantum;
     return v;
