@@ -76,7 +76,41 @@ void main() {
 }
 )";
 
+// reflect() per fragment: only the eye-space position and normal are interpolated; both are
+// normalized and reflected at each fragment, in highp (the header's default precision on ES).
+constexpr const char* kFragmentReflectVertex = R"(
+in vec3 position;
+in vec3 normal;
+uniform mat4 modelview;
+uniform mat4 projection;
+uniform mat3 normalMatrix;
+out vec3 eyePosition;
+out vec3 eyeNormal;
+void main() {
+    vec4 eye = modelview * vec4(position, 1.0);
+    eyePosition = eye.xyz;
+    eyeNormal = normalMatrix * normal;
+    gl_Position = projection * eye;
+}
+)";
+
+constexpr const char* kFragmentReflectFragment = R"(
+in vec3 eyePosition;
+in vec3 eyeNormal;
+uniform highp samplerCube cube;
+out vec4 color;
+void main() {
+    color = texture(cube, reflect(normalize(eyePosition), normalize(eyeNormal)));
+}
+)";
+
 }  // namespace
+
+gl::ProgramBuild buildFragmentReflectProgram(const CaseContext& ctx) {
+    const std::string header = glslHeader(ctx, "highp");
+    return gl::buildProgram(ctx.gl, header + kFragmentReflectVertex,
+                            header + kFragmentReflectFragment, {"position", "normal"});
+}
 
 gl::ProgramBuild buildCubeSampler(const CaseContext& ctx) {
     const std::string header = glslHeader(ctx);

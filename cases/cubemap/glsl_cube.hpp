@@ -40,4 +40,10 @@ void drawGlslCubeTriangles(const CaseContext& ctx, const gl::Program& program,
 // uniforms modelview, projection, normalMatrix, normalizeNormal.
 gl::ProgramBuild buildReflectProgram(const CaseContext& ctx);
 
+// reflect() per fragment: the vertex shader writes the eye-space position (modelview * p) and
+// normal (normalMatrix * n), the fragment shader samples texture(cube, reflect(normalize(p),
+// normalize(n))) in highp (reference/cubemap/fragment_reflect.hpp). Attributes position, normal;
+// uniforms modelview, projection, normalMatrix.
+gl::ProgramBuild buildFragmentReflectProgram(const CaseContext& ctx);
+
 }  // namespace glassay::cases::cubemap

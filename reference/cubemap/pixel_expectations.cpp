@@ -97,11 +97,15 @@ bool sameBits(const glm::dvec3& a, const glm::dvec3& b) {
 // pixel of the same inputs (every pixel of a constant tile).
 class Decider {
   public:
-    explicit Decider(PixelExpectations& out) : out_(out) {
+    Decider(PixelExpectations& out, const SampleFunction* sampleOf)
+        : out_(out), sampleOf_(sampleOf) {
         out_.ranges.reserve(out_.pixels.size() + 16);
+        if (sampleOf_) out_.computed.resize(out_.pixels.size());
     }
-    void decide(PixelExpect& px, const TriangleSetup& s, const glm::dvec3& w) {
-        const CubeSample sample = sampleAt(s, out_.precision, w);
+    void decide(PixelExpect& px, size_t idx, const TriangleSetup& s, const glm::dvec3& w) {
+        const CubeSample sample =
+            sampleOf_ ? (*sampleOf_)(px.triangle, s, w) : sampleAt(s, out_.precision, w);
+        if (sampleOf_) out_.computed[idx] = sample;
         px.level = std::int8_t(s.tri.level);
         px.group = s.tri.group;
         px.tableFace = std::int8_t(selectFace(sample.direction));
@@ -122,6 +126,7 @@ class Decider {
 
   private:
     PixelExpectations& out_;
+    const SampleFunction* sampleOf_;
     const TriangleSetup* last_ = nullptr;
     glm::dvec3 lastDirection_{0}, lastEps_{0};
     int first_ = 0, count_ = 0;
@@ -129,8 +134,19 @@ class Decider {
 
 }  // namespace
 
+TriangleSetup interpolationSetup(const CubeTriangle& t, int width, int height,
+                                 const SamplePrecision& precision) {
+    return setUp(t, width, height, precision, {});
+}
+
 PixelExpectations expectPixels(int width, int height, std::span<const CubeTriangle> triangles,
                                int baseSize, const SamplePrecision& precision) {
+    return expectPixels(width, height, triangles, baseSize, precision, nullptr);
+}
+
+PixelExpectations expectPixels(int width, int height, std::span<const CubeTriangle> triangles,
+                               int baseSize, const SamplePrecision& precision,
+                               const SampleFunction& sampleOf) {
     PixelExpectations out;
     out.width = width, out.height = height, out.baseSize = baseSize, out.precision = precision;
     out.pixels.resize(size_t(width) * height);
@@ -141,7 +157,7 @@ PixelExpectations expectPixels(int width, int height, std::span<const CubeTriang
             edges.push_back(edgeKey(t.v[k].window, t.v[(k + 1) % 3].window));
     std::sort(edges.begin(), edges.end());
     out.setups.reserve(triangles.size());  // stable: the decider keeps a pointer to the last
-    Decider decider(out);
+    Decider decider(out, sampleOf ? &sampleOf : nullptr);
     // A pixel inside a triangle belongs to the first such triangle, and is decided there. One
     // just outside every triangle (within the snapping margin, where coverage may differ from the
     // exact triangle) takes the plane of the first triangle it lies near, extended to it: it is
@@ -181,7 +197,7 @@ PixelExpectations expectPixels(int width, int height, std::span<const CubeTriang
                     px.covered = true;
                     px.triangle = index;
                     px.mayBeEmpty = nearOuter;
-                    decider.decide(px, s, w);
+                    decider.decide(px, idx, s, w);
                 } else if (!px.covered) {
                     px.covered = true;
                     px.triangle = index;
@@ -196,7 +212,7 @@ PixelExpectations expectPixels(int width, int height, std::span<const CubeTriang
             PixelExpect& px = out.pixels[idx];
             if (!px.covered || claimed[idx]) continue;
             const TriangleSetup& s = out.setups[size_t(px.triangle)];
-            decider.decide(px, s, barycentric(s, x, y));
+            decider.decide(px, idx, s, barycentric(s, x, y));
         }
     return out;
 }

@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -72,6 +73,9 @@ struct PixelExpectations {
     std::vector<PixelExpect> pixels;  // row 0 at the bottom
     std::vector<TexelRange> ranges;   // what PixelExpect::firstRange indexes
     std::vector<TriangleSetup> setups;
+    // Where the direction is computed per fragment rather than interpolated (expectPixels with a
+    // SampleFunction): every covered pixel's sample, row 0 at the bottom; empty otherwise.
+    std::vector<CubeSample> computed;
 
     const PixelExpect& at(int x, int y) const { return pixels[static_cast<size_t>(y) * width + x]; }
     AllowedView allowed(const PixelExpect& p) const {
@@ -126,6 +130,7 @@ inline CubeSample sampleAt(const TriangleSetup& s, const SamplePrecision& p, con
 }
 
 inline CubeSample PixelExpectations::sample(int x, int y) const {
+    if (!computed.empty()) return computed[static_cast<size_t>(y) * width + x];
     const TriangleSetup& s = setups[size_t(at(x, y).triangle)];
     return sampleAt(s, precision, barycentric(s, x, y));
 }
@@ -134,5 +139,20 @@ inline CubeSample PixelExpectations::sample(int x, int y) const {
 // 3.8.8).
 PixelExpectations expectPixels(int width, int height, std::span<const CubeTriangle> triangles,
                                int baseSize, const SamplePrecision& precision);
+
+// The same coverage, but each pixel's direction and bound come from `sampleOf` (the triangle's
+// index and setup, the pixel's barycentric weights): a direction a fragment shader computes from
+// interpolated attributes, the triangles' coord being one of them. The samples are kept in
+// PixelExpectations::computed.
+using SampleFunction =
+    std::function<CubeSample(int triangle, const TriangleSetup&, const glm::dvec3& weights)>;
+PixelExpectations expectPixels(int width, int height, std::span<const CubeTriangle> triangles,
+                               int baseSize, const SamplePrecision& precision,
+                               const SampleFunction& sampleOf);
+
+// A triangle's interpolation planes and bound alone (no coverage): for a second attribute of the
+// triangles expectPixels covers, interpolated with the same window positions and clip w.
+TriangleSetup interpolationSetup(const CubeTriangle& t, int width, int height,
+                                 const SamplePrecision& precision);
 
 }  // namespace glassay::reference::cubemap

@@ -28,6 +28,12 @@ const ShaderFault kShaderFaults[] = {
      "face +X sampled where the spec table selects -X"},
     {"cube-faces-swapped-x", "glcore.cubemap.sampler.faces_16",
      "face +X sampled where the spec table selects -X"},
+    // reflect() computed per fragment: the same face rules reached through shader math.
+    {"cube-faces-swapped-x", "gles3.cubemap.reflect.per_fragment_perspective",
+     "face -X sampled where the spec table selects +X"},
+    {"cube-faces-swapped-x", "glcore.cubemap.reflect.per_fragment_front",
+     "face +X sampled where the spec table selects -X"},
+    {"cube-neg-z-sc-sign", "glcore.cubemap.reflect.per_fragment_perspective", "(s mirrored)"},
     {"cube-neg-z-sc-sign", "gles3.cubemap.sampler.faces_16", "(s mirrored)"},
     {"cube-pos-y-transposed", "glcore.cubemap.sampler.faces_npot_37", "(s and t transposed)"},
     {"cube-mip-levels-opposite-face", "gles3.cubemap.sampler.texture_lod_32",

@@ -5,7 +5,8 @@ add_executable(glassay_cubemap_unit_tests
   test_cube_samples.cpp
   test_texgen.cpp
   test_edge_filter.cpp
-  test_env_compare.cpp)
+  test_env_compare.cpp
+  test_fragment_reflect.cpp)
 target_link_libraries(glassay_cubemap_unit_tests PRIVATE
   glassay_analysis glassay_reference GTest::gtest_main)
 gtest_discover_tests(glassay_cubemap_unit_tests TEST_PREFIX "unit.cubemap.")
