@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <set>
 
 #include "glassay_process.hpp"
 
@@ -24,11 +25,22 @@ TEST(Apis, AnUnknownApiNameExits2WithTheKnownNames) {
     }
 }
 
-TEST(Apis, OsmesaRunsDesktopGlOnlyUnlessAsked) {
-    const auto j = runForResults("apis-osmesa-default", {"--filter", "*stencil.limits.*"});
-    ASSERT_FALSE(j["cases"].empty());
-    for (const auto& c : j["cases"]) EXPECT_EQ(c["api"], "gl") << c["id"];
+// OSMesa makes desktop contexts of both profiles and no ES ones: by default a run takes gl and
+// glcore, and describes the ES APIs as unavailable.
+TEST(Apis, OsmesaRunsTheDesktopApisUnlessAsked) {
+    const auto j = runForResults("apis-osmesa-default", {"--filter", "*stencil.volume.zpass_*"});
+    std::set<std::string> apis;
+    for (const auto& c : j["cases"]) apis.insert(c["api"].get<std::string>());
+    EXPECT_EQ(apis, (std::set<std::string>{"gl", "glcore"}));
     EXPECT_EQ(j["environment"]["api"], "gl");
+    // Every API is described: the ES ones as unavailable, with the reason.
+    for (const auto& a : j["environment"]["apis"]) {
+        const bool es = a["api"] == "gles1" || a["api"] == "gles3";
+        EXPECT_EQ(a.value("available", true), !es) << a.dump();
+        if (a["api"] == "glcore") {
+            EXPECT_NE(a["gl_version"].get<std::string>().find("Core Profile"), std::string::npos);
+        }
+    }
 }
 
 TEST(Apis, AnApiTheBackendCannotMakeIsSaidOnceAndItsCasesAreSkipped) {
@@ -72,7 +84,7 @@ TEST(Apis, EglRunsEveryApiAndRunsSplitByApiMergeIntoOne) {
     const auto j = readJson(merged / "results.json");
     EXPECT_EQ(j["cases"].size(), both["cases"].size());
     EXPECT_EQ(j["environment"]["api"], "gl");
-    EXPECT_EQ(j["environment"]["apis"].size(), 4u);
+    EXPECT_EQ(j["environment"]["apis"].size(), 2u);  // the two runs asked for gl and gles1
 }
 
 }  // namespace

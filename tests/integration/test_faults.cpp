@@ -127,8 +127,9 @@ TEST(Faults, ACompilerThatRefusesEveryShaderFailsEachShaderCaseWithItsLog) {
         EXPECT_NE(message.find("did not build"), std::string::npos) << id << ": " << message;
         EXPECT_EQ(message.find("internal error"), std::string::npos) << id << ": " << message;
         const auto log = c["info"].value("shader.log", std::string());
-        if (!log.empty())
+        if (!log.empty()) {
             EXPECT_NE(log.find("fault injector"), std::string::npos) << id << ": " << log;
+        }
     }
     EXPECT_EQ(shaderCases, 10);  // five rows on each shader API
 }

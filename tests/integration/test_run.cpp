@@ -66,8 +66,8 @@ TEST(Run, ARunWritesEveryOutput) {
     EXPECT_EQ(results.environment.backend, "osmesa");
     EXPECT_FALSE(results.environment.extensions.empty());
     EXPECT_TRUE(results.environment.limits.contains("MAX_CUBE_MAP_TEXTURE_SIZE"));
-    // list names every API's cases; OSMesa runs desktop GL's only.
-    const Finished list = runGlassay({"list", "--api", "gl", "--filter", "*.limits.*"});
+    // list names every API's cases; OSMesa runs desktop GL's and the core profile's.
+    const Finished list = runGlassay({"list", "--api", "gl,glcore", "--filter", "*.limits.*"});
     EXPECT_EQ(std::count(list.out.begin(), list.out.end(), '\n'),
               static_cast<long>(results.cases.size()));
     EXPECT_TRUE(std::filesystem::exists(dir / "index.html"));
