@@ -12,6 +12,7 @@ add_library(glassay_fault_table OBJECT
   real_entry_points.cpp
   faults_harness.cpp
   faults_cubemap.cpp
+  faults_cubemap_shader.cpp
   faults_aniso.cpp
   faults_dot3.cpp
   faults_dot3_raster.cpp

@@ -10,9 +10,10 @@ namespace glassay::fault_injector {
 
 std::span<const Fault> harness_faults();  // faults_harness.cpp: crashes, hangs, hostile strings
 std::span<const Fault> cubemap_faults();  // faults_cubemap.cpp
-std::span<const Fault> aniso_faults();    // faults_aniso.cpp
-std::span<const Fault> dot3_faults();     // faults_dot3.cpp
-std::span<const Fault> stencil_faults();  // faults_stencil.cpp
+std::span<const Fault> cubemap_shader_faults();  // faults_cubemap_shader.cpp: GLSL path only
+std::span<const Fault> aniso_faults();           // faults_aniso.cpp
+std::span<const Fault> dot3_faults();            // faults_dot3.cpp
+std::span<const Fault> stencil_faults();         // faults_stencil.cpp
 
 std::size_t known_fault_count();
 const Fault& known_fault(std::size_t index);  // index < known_fault_count(), in registry order

@@ -272,46 +272,6 @@ void cube_seamless_ignored(Next<ep::glEnable> next, GLenum cap) {
     next(cap);
 }
 
-// ARB_seamless_cubemap_per_texture's TEXTURE_CUBE_MAP_SEAMLESS texture parameter is accepted and
-// dropped: the texture keeps filtering each face as its own 2D image.
-void cube_per_texture_seamless_ignored(Next<ep::glTexParameteri> next, GLenum target, GLenum pname,
-                                       GLint param) {
-    if (target == GL_TEXTURE_CUBE_MAP && pname == GL_TEXTURE_CUBE_MAP_SEAMLESS) return;
-    next(target, pname, param);
-}
-
-// textureGrad on a cube map with the level of detail computed from the gradients without the
-// 1/2 of s = (sc/|ma| + 1)/2: the footprint is twice too large, one level too coarse. Only
-// explicit gradients are affected (implicit derivatives are right), which only the GLSL path
-// can show. Imitated in the shader source: a fragment shader that calls textureGrad and samples
-// only cube maps gets its gradients doubled.
-std::string join_sources(GLsizei count, const GLchar* const* string, const GLint* length) {
-    std::string all;
-    for (GLsizei k = 0; k < count; ++k)
-        all.append(string[k],
-                   length && length[k] >= 0 ? std::size_t(length[k]) : std::strlen(string[k]));
-    return all;
-}
-
-void cube_grad_unhalved(Next<ep::glShaderSource> next, GLuint shader, GLsizei count,
-                        const GLchar* const* string, const GLint* length) {
-    std::string src = join_sources(count, string, length);
-    if (src.find("textureGrad(") == std::string::npos ||
-        src.find("samplerCube") == std::string::npos || src.find("sampler2D") != std::string::npos)
-        return next(shader, count, string, length);
-    for (std::size_t at; (at = src.find("textureGrad(")) != std::string::npos;)
-        src.replace(at, 12, "glassayFaultGrad(");
-    // After the default precision statement (ES) or the version line (core).
-    std::size_t line = src.find("precision ");
-    if (line == std::string::npos) line = src.find("#version");
-    const std::size_t end = src.find('\n', line) + 1;
-    src.insert(end,
-               "vec4 glassayFaultGrad(highp samplerCube s, vec3 p, vec3 dx, vec3 dy) {\n"
-               "    return textureGrad(s, p, 2.0 * dx, 2.0 * dy);\n}\n");
-    const GLchar* one = src.c_str();
-    next(shader, 1, &one, nullptr);
-}
-
 // Seamless filtering implemented as REPEAT within the face: the texels beyond an edge come from
 // the face's opposite edge instead of the neighbouring face. The bound cube map's wraps are set
 // to REPEAT when seamless filtering is enabled.
@@ -457,9 +417,6 @@ std::span<const Fault> cubemap_faults() {
     static const Hook wrap_hooks[] = {hook<ep::glTexParameteri>(&cube_wrap_forced_clamp_to_edge)};
     static const Hook seamless_ignored_hooks[] = {hook<ep::glEnable>(&cube_seamless_ignored)};
     static const Hook seamless_repeat_hooks[] = {hook<ep::glEnable>(&cube_seamless_as_repeat)};
-    static const Hook per_texture_hooks[] = {
-        hook<ep::glTexParameteri>(&cube_per_texture_seamless_ignored)};
-    static const Hook grad_hooks[] = {hook<ep::glShaderSource>(&cube_grad_unhalved)};
     static const Hook seamless_always_hooks[] = {hook<ep::glBegin>(&cube_seamless_always)};
     static const Hook affine_hooks[] = {
         hook<ep::glBegin>(&affine_begin), hook<ep::glEnd>(&affine_end),
@@ -509,15 +466,6 @@ std::span<const Fault> cubemap_faults() {
          "seamless cube filtering takes the texels beyond an edge from the same face's opposite "
          "edge (REPEAT) instead of the neighbouring face",
          seamless_repeat_hooks},
-        {"cube-per-texture-seamless-ignored",
-         "TexParameteri(TEXTURE_CUBE_MAP, TEXTURE_CUBE_MAP_SEAMLESS, TRUE) "
-         "(ARB_seamless_cubemap_per_texture) is accepted and ignored: faces filtered with their "
-         "wrap modes",
-         per_texture_hooks},
-        {"cube-grad-lod-unhalved",
-         "textureGrad on a cube map takes its level of detail from the gradients without the 1/2 "
-         "of s = (sc/|ma| + 1)/2: one level too coarse (GLSL path only)",
-         grad_hooks},
         {"cube-seamless-always",
          "cube maps are always filtered seamlessly, even with TEXTURE_CUBE_MAP_SEAMLESS disabled",
          seamless_always_hooks},
