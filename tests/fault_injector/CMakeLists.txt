@@ -16,6 +16,7 @@ add_library(glassay_fault_table OBJECT
   faults_aniso.cpp
   faults_dot3.cpp
   faults_dot3_raster.cpp
+  faults_dot3_shader.cpp
   faults_stencil.cpp
 )
 target_compile_features(glassay_fault_table PUBLIC cxx_std_20)

@@ -34,7 +34,9 @@ GLASSAY_ENTRY_POINT(glPushMatrix, void, (void), ())
 GLASSAY_ENTRY_POINT(glPopMatrix, void, (void), ())
 GLASSAY_ENTRY_POINT(glLoadIdentity, void, (void), ())
 // The shader-only APIs (OpenGL ES 3, core profile); glShaderSource, which mediump-dot-6-bits
-// rewrites, is in entry_points_cubemap.inc.
+// rewrites, is in entry_points.inc.
 GLASSAY_ENTRY_POINT(glGetShaderPrecisionFormat, void,
                     (GLenum shadertype, GLenum precisiontype, GLint* range, GLint* precision),
                     (shadertype, precisiontype, range, precision))
+GLASSAY_ENTRY_POINT(glUniform3f, void, (GLint location, GLfloat v0, GLfloat v1, GLfloat v2),
+                    (location, v0, v1, v2))

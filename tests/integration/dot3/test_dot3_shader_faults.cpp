@@ -140,8 +140,8 @@ TEST(Dot3ShaderFaults, TextureEnvironmentFaultsDoNotApply) {
     expectAllPass(runAll("dot3-shader-texenv-faults", all, nullptr));
 }
 
-// The mediump faults change no other feature's verdict on the shader APIs: every case of theirs
-// that does not pass under it ends the same way without it.
+// The shader-only dot3 faults change no other feature's verdict on the shader APIs: every case of
+// theirs that does not pass under it ends the same way without it.
 TEST(Dot3ShaderFaults, MediumpFaultLeavesOtherFeaturesAlone) {
     const auto faulty = freshDir("dot3-shader-others-faulty"),
                base = freshDir("dot3-shader-others");
@@ -151,7 +151,8 @@ TEST(Dot3ShaderFaults, MediumpFaultLeavesOtherFeaturesAlone) {
                                      "--filter", "*cubemap.*", "--filter",
                                      "*aniso.*", "--filter",   "*stencil.*"};
     args.insert(args.end(), common.begin(), common.end());
-    const Finished f = runGlassay(args, withFaults("mediump-dot-6-bits,mediump-reported-8-bits"));
+    const Finished f = runGlassay(
+        args, withFaults("mediump-dot-6-bits,mediump-reported-8-bits,uniform3f-z-dropped"));
     // Exit status 2: no other feature has shader cases in this build yet.
     if (f.exitCode == 2 && f.err.find("no case matches") != std::string::npos)
         GTEST_SKIP() << f.err;
@@ -170,6 +171,29 @@ TEST(Dot3ShaderFaults, MediumpFaultLeavesOtherFeaturesAlone) {
         ASSERT_FALSE(ref.is_null()) << c["id"];
         EXPECT_EQ(c["status"], ref["status"]) << c["id"] << ": " << c["message"];
     }
+}
+
+// A vec3 uniform whose z never reaches the shader (glUniform3f stores (x, y, 0)): every case
+// whose light vector is the uniform fails, naming the formula and that light; the interpolated
+// and cube-map lights, which are not uniforms, pass.
+TEST(Dot3ShaderFaults, AUniformThatLosesItsZFailsTheUniformLightCases) {
+    int exitCode = 0;
+    const auto j = runAll("dot3-shader-uniform3f-z-dropped", "uniform3f-z-dropped", &exitCode);
+    EXPECT_EQ(exitCode, 1);
+    for (const char* api : kApis)
+        for (const char* id : kIds) {
+            const std::string full = std::string(api) + "." + id;
+            const auto c = findCase(j, full);
+            ASSERT_FALSE(c.is_null()) << full;
+            const std::string msg = c["message"];
+            if (std::string(id).find("uniform_light") == std::string::npos) {
+                EXPECT_EQ(c["status"], "pass") << full << ": " << msg;
+                continue;
+            }
+            EXPECT_EQ(c["status"], "fail") << full << ": " << msg;
+            EXPECT_NE(msg.find("with a uniform light vector"), std::string::npos) << msg;
+            EXPECT_NE(msg.find("is violated at"), std::string::npos) << msg;
+        }
 }
 
 }  // namespace
