@@ -139,6 +139,8 @@ class CaseContext {
     void addTime(Phase p, double seconds);
 
     core::Image8 readStencilThroughColorGlsl();
+    // The eight passes and two reads both readbacks share; drawQuad covers the framebuffer.
+    core::Image8 stencilFromBitPasses(const std::function<void()>& drawQuad);
     void writePng(const std::string& name, const core::Image8& img);
     void writeExr(const std::string& name, const core::ImageF& img);
 

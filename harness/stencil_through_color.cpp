@@ -142,13 +142,17 @@ class SavedState {
 core::Image8 CaseContext::readStencilThroughColor() {
     if (gl.shaderOnly()) return readStencilThroughColorGlsl();
     auto t = phase(Phase::Readback);
-    core::Image8 stencil(width_, height_, 1);
     SavedState saved(gl, glInfo);
     static constexpr GLfloat kQuad[] = {-1, -1, 1, -1, -1, 1, 1, 1};
     gl.VertexPointer(2, GL_FLOAT, 0, kQuad);
+    gl.Color4f(1, 1, 1, 1);
+    return stencilFromBitPasses([&] { gl.DrawArrays(GL_TRIANGLE_STRIP, 0, 4); });
+}
+
+core::Image8 CaseContext::stencilFromBitPasses(const std::function<void()>& drawQuad) {
+    core::Image8 stencil(width_, height_, 1);
     gl.StencilMask(0);
     gl.StencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
-    gl.Color4f(1, 1, 1, 1);
     // Bits 0-3 land in R, G, B, A of one image, bits 4-7 in those of a second.
     for (int group = 0; group < 2; ++group) {
         gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
@@ -158,7 +162,7 @@ core::Image8 CaseContext::readStencilThroughColor() {
             const GLuint bit = 1u << (group * 4 + channel);
             gl.ColorMask(channel == 0, channel == 1, channel == 2, channel == 3);
             gl.StencilFunc(GL_EQUAL, static_cast<GLint>(bit), bit);
-            gl.DrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+            drawQuad();
         }
         const core::Image8 bits = readColor();
         for (int i = 0; i < width_ * height_; ++i)

@@ -106,32 +106,12 @@ gl::Program whiteProgram(const gl::Api& gl) {
 
 core::Image8 CaseContext::readStencilThroughColorGlsl() {
     auto t = phase(Phase::Readback);
-    core::Image8 stencil(width_, height_, 1);
     SavedShaderState saved(gl);
     const gl::Program program = whiteProgram(gl);
     static constexpr GLfloat kQuad[] = {-1, -1, 1, -1, -1, 1, 1, 1};
     const gl::VertexData quad(gl, kQuad, {{0, 2}});
     program.use();
-    gl.StencilMask(0);
-    gl.StencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
-    // Bits 0-3 land in R, G, B, A of one image, bits 4-7 in those of a second.
-    for (int group = 0; group < 2; ++group) {
-        gl.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-        gl.ClearColor(0, 0, 0, 0);
-        gl.Clear(GL_COLOR_BUFFER_BIT);
-        for (int channel = 0; channel < 4; ++channel) {
-            const GLuint bit = 1u << (group * 4 + channel);
-            gl.ColorMask(channel == 0, channel == 1, channel == 2, channel == 3);
-            gl.StencilFunc(GL_EQUAL, static_cast<GLint>(bit), bit);
-            quad.draw(GL_TRIANGLE_STRIP);
-        }
-        const core::Image8 bits = readColor();
-        for (int i = 0; i < width_ * height_; ++i)
-            for (int channel = 0; channel < 4; ++channel)
-                if (bits.data[i * 4 + channel] >= 128)
-                    stencil.data[i] |= static_cast<std::uint8_t>(1u << (group * 4 + channel));
-    }
-    return stencil;
+    return stencilFromBitPasses([&] { quad.draw(GL_TRIANGLE_STRIP); });
 }
 
 }  // namespace glassay

@@ -57,4 +57,9 @@ Verdict judgeCubeDrawing(CaseContext& ctx, const reference::cubemap::PixelExpect
                          const std::map<int, glm::dvec3>& tieGroups, const std::string& levelRule,
                          const std::string& what);
 
+// Whether a face size is a power of two: the ids and requirements of NPOT rows depend on it.
+inline bool powerOfTwo(int n) {
+    return n > 0 && (n & (n - 1)) == 0;
+}
+
 }  // namespace glassay::cases::cubemap

@@ -173,10 +173,6 @@ Verdict perspectiveCoordinates(CaseContext& ctx, int size) {
     return v;
 }
 
-bool powerOfTwo(int n) {
-    return n > 0 && (n & (n - 1)) == 0;
-}
-
 // How a row draws its faces: one panel of level 0 with (s t r) interpolated linearly in window
 // space, one panel per mip level, or face tiles under glFrustum.
 enum class Drawing { Faces, MipLevels, Perspective };

@@ -126,10 +126,6 @@ Verdict sampleInShader(CaseContext& ctx, Lookup lookup, int size) {
     return v;
 }
 
-bool powerOfTwo(int n) {
-    return n > 0 && (n & (n - 1)) == 0;
-}
-
 struct SamplerCase {
     Lookup lookup;
     int size;

@@ -176,11 +176,25 @@ Verdict judgeChecks(const std::vector<Check>& checks, const std::string& failSuf
     return v;
 }
 
-// ES 3 and the core profile: the GLSL colour passes against ReadPixels(STENCIL_INDEX) (core:
-// glspec46.core 18.2; ES 3: only with NV_read_stencil, es_spec_3.2 16.1 reads colour, depth and
-// stencil only where an extension adds them) and against the values written.
-Verdict runShaderReadback(CaseContext& ctx, const Painter& painter, const ReadbackCase& c) {
+// What a failing readback message cites: the row's rule and the readback method, in the
+// sections of the API the case ran on.
+std::string citation(const CaseContext& ctx, const ReadbackCase& c) {
+    if (shaderOnly(ctx.api()))
+        return citedForShaders(ctx.api(), std::string(c.shaderSource) + "; " +
+                                              "the GLSL colour-pass readback: StencilFunc(EQUAL, "
+                                              "2^i, 2^i) passes where bit i is set, {stencil}; "
+                                              "ReadPixels(STENCIL_INDEX), {read}");
+    return fmt::format("{}; {}", ctx.es() ? c.esSource : c.source, ctx.es() ? kMethodEs : kMethod);
+}
+
+// The colour passes against the values written and against a second read: ReadPixels
+// (STENCIL_INDEX) where the context has it (desktop; core: glspec46.core 18.2; ES 3 only with
+// NV_read_stencil, es_spec_3.2 16.1), else the colour passes again (ES 1.1, es_full_spec_1.1
+// 4.3.1), which must find the stencil as the first passes left it.
+Verdict runReadback(CaseContext& ctx, const ReadbackCase& c) {
     const int w = ctx.width(), h = ctx.height();
+    const Painter painter(ctx);
+    if (auto failed = painter.failure(ctx)) return *failed;
     {
         auto t = ctx.phase(Phase::Render);
         c.fill(painter, w, h);
@@ -192,7 +206,7 @@ Verdict runShaderReadback(CaseContext& ctx, const Painter& painter, const Readba
     }
     const bool pixels = ctx.readsStencilPixels();
     const core::Image8 through = ctx.readStencilThroughColor();
-    const core::Image8 again = pixels ? ctx.readStencilPixels() : ctx.readStencilThroughColor();
+    const core::Image8 again = ctx.readStencil();
     std::vector<Check> checks;
     {
         auto t = ctx.phase(Phase::Analysis);
@@ -213,79 +227,22 @@ Verdict runShaderReadback(CaseContext& ctx, const Painter& painter, const Readba
     ctx.savePng("through_color", analysis::stencil::falseColor(through));
     ctx.savePng(pixels ? "read_pixels" : "through_color_again",
                 analysis::stencil::falseColor(again));
-    const std::string method = citedForShaders(
-        ctx.api(),
-        "the GLSL colour-pass readback: StencilFunc(EQUAL, 2^i, 2^i) passes where bit "
-        "i is set, {stencil}; ReadPixels(STENCIL_INDEX), {read}");
-    const std::string skipped =
-        pixels ? std::string()
-               : "; the ReadPixels(STENCIL_INDEX) half is skipped: the context has no "
-                 "GL_NV_read_stencil, without which ES 3 reads no stencil (es_spec_3.2 16.1)";
+    const bool esWithoutReadPixels = ctx.api() == ClientApi::Gles3 && !pixels;
     Verdict v = judgeChecks(
-        checks, citedForShaders(ctx.api(), c.shaderSource) + "; " + method,
+        checks, citation(ctx, c),
         fmt::format("{}: the colour-pass readback matches {} at all {} pixels{}", c.name,
                     pixels ? "ReadPixels(STENCIL_INDEX) and the values written"
                            : "the values written and itself read again",
-                    expected.pixelCount(), skipped));
-    v.info["readback.read_pixels"] = pixels ? "ReadPixels(STENCIL_INDEX) compared pixel for pixel"
-                                            : "skipped: no NV_read_stencil";
-    return v;
-}
-
-Verdict runReadback(CaseContext& ctx, const ReadbackCase& c) {
-    const int w = ctx.width(), h = ctx.height();
-    const Painter painter(ctx);
-    if (auto failed = painter.failure(ctx)) return *failed;
-    if (shaderOnly(ctx.api())) return runShaderReadback(ctx, painter, c);
-    {
-        auto t = ctx.phase(Phase::Render);
-        c.fill(painter, w, h);
-    }
-    core::Image8 expected;
-    {
-        auto t = ctx.phase(Phase::Reference);
-        expected = c.expected(w, h);
-    }
-    const core::Image8 through = ctx.readStencilThroughColor();
-    // Desktop: ReadPixels(STENCIL_INDEX). ES 1.1: the colour passes again, which must find the
-    // stencil as the first passes left it.
-    const core::Image8 again = ctx.readStencil();
-    std::vector<Check> checks;
-    {
-        auto t = ctx.phase(Phase::Analysis);
-        if (!ctx.es())
-            checks.push_back({"ReadPixels(STENCIL_INDEX) differs from the values written",
-                              analysis::compareExact(again, expected)});
-        checks.push_back(
-            {"the stencil read through the colour buffer differs from the values "
-             "written",
-             analysis::compareExact(through, expected)});
-        checks.push_back({ctx.es() ? "a second colour-pass readback differs from the first (the "
-                                     "readback changed the stencil)"
-                                   : "the colour-pass readback differs from "
-                                     "ReadPixels(STENCIL_INDEX)",
-                          analysis::compareExact(through, again)});
-    }
-    ctx.savePng("expected", analysis::stencil::falseColor(expected));
-    ctx.savePng("through_color", analysis::stencil::falseColor(through));
-    ctx.savePng(ctx.es() ? "through_color_again" : "read_pixels",
-                analysis::stencil::falseColor(again));
-    std::size_t mismatches = 0;
-    const Check* first = nullptr;
-    for (const Check& k : checks) {
-        mismatches += k.diff.mismatches;
-        if (k.diff.mismatches && !first) first = &k;
-    }
-    const char* source = ctx.es() ? c.esSource : c.source;
-    Verdict v = first ? Verdict::fail(fmt::format("{} at {}; {}; {}", first->what,
-                                                  analysis::describe(first->diff), source,
-                                                  ctx.es() ? kMethodEs : kMethod))
-                      : Verdict::pass(fmt::format(
-                            "{}: the colour-pass readback matches {} at all {} pixels", c.name,
-                            ctx.es() ? "the values written and itself read again"
-                                     : "ReadPixels(STENCIL_INDEX) and the values written",
-                            expected.pixelCount()));
-    v.metrics["mismatched_pixels"] = static_cast<double>(mismatches);
+                    expected.pixelCount(),
+                    esWithoutReadPixels
+                        ? "; the ReadPixels(STENCIL_INDEX) half is skipped: the context has no "
+                          "GL_NV_read_stencil, without which ES 3 reads no stencil "
+                          "(es_spec_3.2 16.1)"
+                        : ""));
+    if (shaderOnly(ctx.api()))
+        v.info["readback.read_pixels"] = pixels
+                                             ? "ReadPixels(STENCIL_INDEX) compared pixel for pixel"
+                                             : "skipped: no NV_read_stencil";
     return v;
 }
 

@@ -1,29 +1,30 @@
 #include "harness/gl/program.hpp"
 
-#include <vector>
+#include <algorithm>
+#include <string>
 
 namespace glassay::gl {
 
 namespace {
 
-std::string shaderLog(const Api& gl, GLuint shader) {
+// The info log of a shader or a program: the same two queries under the object's own names.
+template <auto GetParameter, auto GetLog>
+std::string infoLog(const Api& gl, GLuint object) {
     GLint length = 0;
-    gl.GetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
+    (gl.*GetParameter)(object, GL_INFO_LOG_LENGTH, &length);
     std::string log(static_cast<std::size_t>(std::max(length, 1)), '\0');
     GLsizei written = 0;
-    gl.GetShaderInfoLog(shader, length, &written, log.data());
+    (gl.*GetLog)(object, length, &written, log.data());
     log.resize(static_cast<std::size_t>(std::max(written, 0)));
     return log;
 }
 
+std::string shaderLog(const Api& gl, GLuint shader) {
+    return infoLog<&Api::GetShaderiv, &Api::GetShaderInfoLog>(gl, shader);
+}
+
 std::string programLog(const Api& gl, GLuint program) {
-    GLint length = 0;
-    gl.GetProgramiv(program, GL_INFO_LOG_LENGTH, &length);
-    std::string log(static_cast<std::size_t>(std::max(length, 1)), '\0');
-    GLsizei written = 0;
-    gl.GetProgramInfoLog(program, length, &written, log.data());
-    log.resize(static_cast<std::size_t>(std::max(written, 0)));
-    return log;
+    return infoLog<&Api::GetProgramiv, &Api::GetProgramInfoLog>(gl, program);
 }
 
 // A compiled shader object, or 0 with the log in `log`.
