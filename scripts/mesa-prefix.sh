@@ -81,6 +81,12 @@ MIRROR=$(debian_mirror "$CODENAME" | head -n1)
 
 mkdir -p "$DIR"
 DIR=$(cd "$DIR" && pwd)
+# A prefix made before for the same release is kept: tests call this on every run.
+if [ -f "$DIR/env" ] && grep -qx "export GLASSAY_MESA_VERSION='$VERSION'" "$DIR/env" &&
+    (check_prefix "$DIR") 2>/dev/null; then
+    echo "mesa-prefix: Mesa $VERSION already in $DIR; use it with: . $DIR/env"
+    exit 0
+fi
 APT_DIR=$DIR/.apt
 mkdir -p "$APT_DIR/lists/partial" "$APT_DIR/cache/archives/partial" "$DIR/.debs"
 {
@@ -92,8 +98,10 @@ APT=(-o "Dir::Etc::SourceList=$APT_DIR/sources.list" -o "Dir::Etc::SourceParts=/
     -o "Dir::State::Lists=$APT_DIR/lists" -o "Dir::Cache=$APT_DIR/cache"
     -o "Dir::State::Status=/dev/null" -o "APT::Sandbox::User=root")
 echo "mesa-prefix: reading $MIRROR ($CODENAME, $CODENAME-updates, $CODENAME-backports)"
-apt-get "${APT[@]}" update -qq >/dev/null 2>"$APT_DIR/update.log" ||
-    die 3 "apt-get update from $MIRROR failed: $(tail -n1 "$APT_DIR/update.log")"
+# apt-get update exits 0 when a fetch fails unless told otherwise: an unreachable archive must
+# read as "could not reach", not as "has no such Mesa".
+apt-get "${APT[@]}" --error-on=any update -qq >/dev/null 2>"$APT_DIR/update.log" ||
+    die 3 "apt-get update from $MIRROR failed: $(grep -m1 -E '^(E|W):' "$APT_DIR/update.log")"
 
 # The archive's version string of a package for this Mesa release ("" if it has none).
 archive_version() {

@@ -15,7 +15,7 @@ add_executable(glassay_integration_tests
   test_gate.cpp)
 target_link_libraries(glassay_integration_tests PRIVATE glassay_it_support GTest::gtest_main)
 target_compile_definitions(glassay_integration_tests PRIVATE
-  GLASSAY_BASELINES="${CMAKE_CURRENT_SOURCE_DIR}/baselines")
+  GLASSAY_BASELINES="${CMAKE_CURRENT_SOURCE_DIR}/baselines/mesa-22.3.6")  # the system Mesa
 gtest_discover_tests(glassay_integration_tests TEST_PREFIX "integration."
   PROPERTIES TIMEOUT 300)
 
@@ -31,7 +31,7 @@ add_test(NAME integration.markup_report_run
     LD_PRELOAD=$<TARGET_FILE:glassay_fault_injector> GLASSAY_FAULT=markup-renderer
     GALLIUM_DRIVER=llvmpipe
     $<TARGET_FILE:glassay> run --out ${markup_report}
-      --baseline ${CMAKE_CURRENT_SOURCE_DIR}/baselines/llvmpipe-fails.txt)
+      --baseline ${CMAKE_CURRENT_SOURCE_DIR}/baselines/mesa-22.3.6/llvmpipe-fails.txt)
 set_tests_properties(integration.markup_report_run PROPERTIES FIXTURES_SETUP markup_report)
 add_test(NAME browser.real_run_with_markup_renderer
   COMMAND ${GLASSAY_CHECK_REPORT_SCRIPT} ${markup_report})
@@ -44,3 +44,26 @@ foreach(feature ${GLASSAY_FEATURES})
   endif()
 endforeach()
 add_subdirectory(bench)  # glassay bench end to end
+
+# Mesa 25.0.7, from the bookworm-backports suite of the Debian archive this machine uses,
+# unpacked into the build tree when the tests run (label mesa-25.0.7): each of its drivers must
+# meet its own baseline. The prefix test is skipped when the archive cannot be reached, and the
+# driver tests are skipped without a prefix.
+set(mesa25_prefix ${CMAKE_BINARY_DIR}/mesa-25.0.7)
+add_test(NAME mesa-25.0.7.prefix
+  COMMAND ${PROJECT_SOURCE_DIR}/scripts/mesa-prefix.sh ${mesa25_prefix} 25.0.7)
+set_tests_properties(mesa-25.0.7.prefix PROPERTIES
+  LABELS mesa-25.0.7 SKIP_RETURN_CODE 3 TIMEOUT 600)
+foreach(run llvmpipe:egl llvmpipe:osmesa softpipe:egl softpipe:osmesa zink:egl)
+  string(REPLACE ":" ";" parts ${run})
+  list(GET parts 0 driver)
+  list(GET parts 1 backend)
+  set(name mesa-25.0.7.${driver}_${backend})
+  add_test(NAME ${name}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mesa_release_suite.sh $<TARGET_FILE:glassay>
+      ${mesa25_prefix} 25.0.7 ${driver} ${backend}
+      ${CMAKE_CURRENT_SOURCE_DIR}/baselines/mesa-25.0.7/${driver}-fails.txt
+      ${CMAKE_CURRENT_BINARY_DIR}/${name})
+  set_tests_properties(${name} PROPERTIES LABELS mesa-25.0.7 SKIP_RETURN_CODE 77
+    DEPENDS mesa-25.0.7.prefix RESOURCE_LOCK glassay_whole_suite TIMEOUT 600)
+endforeach()
