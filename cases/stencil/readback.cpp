@@ -61,6 +61,23 @@ core::Image8 scissoredClearsExpected(int w, int h) {
         reference::clearStencil(e, c.scissor, c.value, c.mask);
     return e;
 }
+// Which clear set the pixel last, over what: the value, mask and old value a driver developer
+// needs to tell a mask bug from a scissor bug.
+std::string scissoredClearAt(int w, int h, int x, int y, int got) {
+    core::Image8 pixel(1, 1, 1, 0);
+    std::string last;
+    for (const MaskedClear& c : clearsFor(w, h)) {
+        const core::Rect& r = c.scissor;
+        if (x < r.x || y < r.y || x >= r.x + r.width || y >= r.y + r.height) continue;
+        const int before = pixel.at(0, 0);
+        reference::clearStencil(pixel, {0, 0, 1, 1}, c.value, c.mask);
+        last = fmt::format(
+            "; there 0x{:02X} cleared with 0x{:02X} under StencilMask 0x{:02X} "
+            "must give 0x{:02X}, read 0x{:02X}",
+            before, c.value, c.mask, pixel.at(0, 0), got);
+    }
+    return last;
+}
 
 // Over every value 0..255, eight vertical bands drawn with INVERT or REPLACE under a different
 // write mask each.
@@ -118,6 +135,8 @@ struct ReadbackCase {
     const char* source;        // the rules the pattern's values rest on, desktop GL
     const char* esSource;      // and OpenGL ES 1.1
     const char* shaderSource;  // and ES 3 and the core profile, sections in braces
+    // What the pattern wrote at a wrong pixel, appended to the message (none: nothing to add).
+    std::string (*explain)(int w, int h, int x, int y, int got) = nullptr;
 
     std::string id() const { return std::string("stencil.readback.") + name; }
     std::string description() const { return text; }
@@ -137,7 +156,7 @@ constexpr ReadbackCase kReadbackCases[] = {
      scissoredClears, scissoredClearsExpected,
      "glspec21 4.2.2 (StencilMask), 4.2.3 (Clear honours scissor and mask)",
      "es_full_spec_1.1 4.2.2 (StencilMask), 4.2.3 (Clear honours scissor and mask)",
-     "{masks} (StencilMask), {clear} (Clear honours scissor and mask)"},
+     "{masks} (StencilMask), {clear} (Clear honours scissor and mask)", scissoredClearAt},
     {"masked_writes",
      "INVERT and REPLACE under eight write masks over every value read back exactly", maskedWrites,
      maskedWritesExpected,
@@ -158,20 +177,26 @@ constexpr const char* kMethodEs =
 struct Check {
     const char* what;
     analysis::ExactDiff diff;
+    bool againstWritten = true;  // false: two readbacks compared with each other
 };
 
 // The result of the checks: the first that breaks, as the verdict's message, or a pass.
-Verdict judgeChecks(const std::vector<Check>& checks, const std::string& failSuffix,
-                    const std::string& passMessage) {
+Verdict judgeChecks(const std::vector<Check>& checks, const ReadbackCase& c, int w, int h,
+                    const std::string& failSuffix, const std::string& passMessage) {
     std::size_t mismatches = 0;
     const Check* first = nullptr;
     for (const Check& k : checks) {
         mismatches += k.diff.mismatches;
         if (k.diff.mismatches && !first) first = &k;
     }
-    Verdict v = first ? Verdict::fail(fmt::format("{} at {}; {}", first->what,
-                                                  analysis::describe(first->diff), failSuffix))
-                      : Verdict::pass(passMessage);
+    const std::string explained =
+        first && first->againstWritten && c.explain
+            ? c.explain(w, h, first->diff.firstX, first->diff.firstY, first->diff.firstActual)
+            : "";
+    Verdict v =
+        first ? Verdict::fail(fmt::format("{} at {}{}; {}", first->what,
+                                          analysis::describe(first->diff), explained, failSuffix))
+              : Verdict::pass(passMessage);
     v.metrics["mismatched_pixels"] = static_cast<double>(mismatches);
     return v;
 }
@@ -221,7 +246,7 @@ Verdict runReadback(CaseContext& ctx, const ReadbackCase& c) {
                                    "ReadPixels(STENCIL_INDEX)"
                                  : "a second colour-pass readback differs from the first (the "
                                    "readback changed the stencil)",
-                          analysis::compareExact(through, again)});
+                          analysis::compareExact(through, again), false});
     }
     ctx.savePng("expected", analysis::stencil::falseColor(expected));
     ctx.savePng("through_color", analysis::stencil::falseColor(through));
@@ -229,7 +254,7 @@ Verdict runReadback(CaseContext& ctx, const ReadbackCase& c) {
                 analysis::stencil::falseColor(again));
     const bool esWithoutReadPixels = ctx.api() == ClientApi::Gles3 && !pixels;
     Verdict v = judgeChecks(
-        checks, citation(ctx, c),
+        checks, c, w, h, citation(ctx, c),
         fmt::format("{}: the colour-pass readback matches {} at all {} pixels{}", c.name,
                     pixels ? "ReadPixels(STENCIL_INDEX) and the values written"
                            : "the values written and itself read again",

@@ -20,3 +20,5 @@ GLASSAY_ENTRY_POINT(glStencilFuncSeparateATI, void,
 GLASSAY_ENTRY_POINT(glStencilMaskSeparate, void, (GLenum face, GLuint mask), (face, mask))
 GLASSAY_ENTRY_POINT(glDisable, void, (GLenum cap), (cap))
 GLASSAY_ENTRY_POINT(glUseProgram, void, (GLuint program), (program))
+GLASSAY_ENTRY_POINT(glClear, void, (GLbitfield mask), (mask))
+GLASSAY_ENTRY_POINT(glClearStencil, void, (GLint s), (s))

@@ -233,6 +233,22 @@ void two_side_disable_dropped(Next<ep::glDisable> next, GLenum cap) {
     if (cap != GL_STENCIL_TEST_TWO_SIDE_EXT) next(cap);
 }
 
+// A stencil clear under a write mask other than all ones writes 0, not the clear value, into the
+// bits the mask enables (zink on lavapipe does this, Mesa 25.0.7): full-mask clears, and masks
+// that only clear bits, come out right.
+void masked_clear_zeroes(Next<ep::glClear> next, GLbitfield mask) {
+    const auto getInteger = next.real<ep::glGetIntegerv>();
+    const auto clearStencil = next.real<ep::glClearStencil>();
+    GLint writeMask = 0xFF, value = 0;
+    if ((mask & GL_STENCIL_BUFFER_BIT) && getInteger && clearStencil)
+        getInteger(GL_STENCIL_WRITEMASK, &writeMask);
+    if ((writeMask & 0xFF) == 0xFF) return next(mask);
+    getInteger(GL_STENCIL_CLEAR_VALUE, &value);
+    clearStencil(0);
+    next(mask);
+    clearStencil(value);
+}
+
 }  // namespace
 
 std::span<const Fault> stencil_faults() {
@@ -257,6 +273,7 @@ std::span<const Fault> stencil_faults() {
         hook<ep::glStencilMaskSeparate>(&back_mask_to_both),
     };
     static const Hook two_side_hooks[] = {hook<ep::glDisable>(&two_side_disable_dropped)};
+    static const Hook masked_clear_hooks[] = {hook<ep::glClear>(&masked_clear_zeroes)};
 
     static const Fault faults[] = {
         {"stencil-invert-as-incr",
@@ -317,6 +334,9 @@ std::span<const Fault> stencil_faults() {
         {"stencil-two-side-disable-ignored",
          "glDisable(STENCIL_TEST_TWO_SIDE_EXT) is dropped: back faces keep the back state",
          two_side_hooks},
+        {"stencil-masked-clear-zeroes",
+         "a stencil clear under a partial write mask writes 0 into the bits the mask enables",
+         masked_clear_hooks},
         {"stencil-program-winding-reversed",
          "while a GLSL program is in use, FrontFace is programmed reversed (facing from a "
          "y-flipped gl_Position)",

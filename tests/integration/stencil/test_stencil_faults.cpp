@@ -68,6 +68,10 @@ const FaultProof kProofs[] = {
      "StencilMask",
      {"stencil.semantics.ops"}},
     {"stencil-back-state-to-both-faces", {"stencil.semantics.faces_gl20"}, "front-facing"},
+    {"stencil-masked-clear-zeroes",
+     {"stencil.limits.clear_readback", "stencil.readback.scissored_clears"},
+     "Clear honours scissor and mask",
+     {"stencil.readback.all_values", "stencil.readback.masked_writes"}},
     {"stencil-two-side-disable-ignored",
      {"stencil.semantics.faces_ext"},
      "TWO_SIDE_EXT disabled",
@@ -112,6 +116,10 @@ const FaultProof kEsProofs[] = {
      {"gles1.stencil.semantics.write_masks", "gles1.stencil.volume.invert_write_mask"},
      "StencilMask",
      {"gles1.stencil.semantics.ops"}},
+    {"stencil-masked-clear-zeroes",
+     {"gles1.stencil.readback.scissored_clears"},
+     "Clear honours scissor and mask",
+     {"gles1.stencil.readback.masked_writes"}},
 };
 
 // The faults whose entry points ES 1.1 does not have (separate and two-sided stencil).

@@ -51,6 +51,10 @@ const FaultProof kShaderProofs[] = {
      "StencilMask",
      {"stencil.semantics.ops"}},
     {"stencil-back-state-to-both-faces", {"stencil.semantics.faces_gl20"}, "front-facing"},
+    {"stencil-masked-clear-zeroes",
+     {"stencil.readback.scissored_clears"},
+     "Clear honours scissor and mask",
+     {"stencil.readback.masked_writes"}},
     // Only the shader path binds a program: the winding reversed under it.
     {"stencil-program-winding-reversed",
      {"stencil.volume.two_sided_gl20", "stencil.volume.two_sided_front_face_cw",
