@@ -15,37 +15,70 @@
 namespace glassay::testing {
 namespace {
 
+// Why a dot3 case failed, as its message must show: for a stage-level fault, the colour half
+// (RGB or alpha) of the first wrong pixel and a word of the environment drawn there in that
+// half (a function, operand, source or scale: what the fault breaks); for the others, a word of
+// the rule anywhere in the message. Alternatives are separated by '|'.
+struct Reason {
+    enum class Half { Any, Rgb, Alpha };
+    Half half;
+    const char* token;
+};
+constexpr Reason rgb(const char* t) {
+    return {Reason::Half::Rgb, t};
+}
+constexpr Reason alpha(const char* t) {
+    return {Reason::Half::Alpha, t};
+}
+constexpr Reason rule(const char* t) {
+    return {Reason::Half::Any, t};
+}
+
 struct FaultCase {
     const char* fault;
     std::vector<const char*> mustFail;  // dot3 cases that check the rule the fault breaks
+    Reason reason;
 };
 
 const FaultCase kFaults[] = {
-    {"dot3-as-modulate", {"dot3.arb.dot3_rgb_scale1", "dot3.pipeline.flat_quad"}},
-    {"dot3-arb-unscaled", {"dot3.arb.dot3_rgb_scale2", "dot3.arb.dot3_rgba_scale4"}},
-    {"dot3-ext-scaled", {"dot3.ext.dot3_rgb_scale4", "dot3.ext.dot3_rgba_scale2"}},
-    {"dot3-rgba-keeps-combine-alpha", {"dot3.arb.dot3_rgba_scale1", "dot3.ext.dot3_rgba_scale1"}},
-    {"operand-one-minus-color-as-color", {"dot3.lattice.combine"}},
-    {"operand-src-alpha-as-color", {"dot3.lattice.combine"}},
-    {"operand-alpha-one-minus-ignored", {"dot3.lattice.combine"}},
+    {"dot3-as-modulate",
+     {"dot3.arb.dot3_rgb_scale1", "dot3.pipeline.flat_quad"},
+     rule("DOT3_RGB(")},
+    {"dot3-arb-unscaled",
+     {"dot3.arb.dot3_rgb_scale2", "dot3.arb.dot3_rgba_scale4"},
+     rule("RGB_SCALE 2|RGB_SCALE 4")},
+    {"dot3-ext-scaled",
+     {"dot3.ext.dot3_rgb_scale4", "dot3.ext.dot3_rgba_scale2"},
+     rule("not multiplied by")},
+    {"dot3-rgba-keeps-combine-alpha",
+     {"dot3.arb.dot3_rgba_scale1", "dot3.ext.dot3_rgba_scale1"},
+     alpha("DOT3_RGBA")},
+    {"operand-one-minus-color-as-color", {"dot3.lattice.combine"}, rgb("ONE_MINUS_SRC_COLOR")},
+    {"operand-src-alpha-as-color", {"dot3.lattice.combine"}, rgb("SRC_ALPHA")},
+    {"operand-alpha-one-minus-ignored", {"dot3.lattice.combine"}, alpha("ONE_MINUS_SRC_ALPHA")},
     {"crossbar-reads-current-unit",
-     {"dot3.lattice.crossbar", "dot3.interpolation.normalization_cube_map"}},
-    {"previous-is-primary-color", {"dot3.arb.dot3_rgb_scale1"}},
-    {"constant-color-lost", {"dot3.lattice.combine"}},
-    {"add-signed-unbiased", {"dot3.lattice.combine"}},
-    {"add-biased", {"dot3.lattice.combine"}},
-    {"subtract-reversed", {"dot3.lattice.combine"}},
-    {"interpolate-weight-inverted", {"dot3.lattice.combine"}},
-    {"replace-reads-arg1", {"dot3.lattice.combine"}},
-    {"modulate-ignores-arg1", {"dot3.pipeline.flat_quad"}},
-    {"rgb-scale-ignored", {"dot3.lattice.combine"}},
-    {"alpha-scale-ignored", {"dot3.arb.dot3_rgb_scale1"}},
+     {"dot3.lattice.crossbar", "dot3.interpolation.normalization_cube_map"},
+     rule("crossbar")},
+    {"previous-is-primary-color", {"dot3.arb.dot3_rgb_scale1"}, alpha("PREVIOUS")},
+    {"constant-color-lost", {"dot3.lattice.combine"}, alpha("CONSTANT")},
+    {"add-signed-unbiased", {"dot3.lattice.combine"}, alpha("ADD_SIGNED(")},
+    {"add-biased", {"dot3.lattice.combine"}, alpha("ADD(")},
+    {"subtract-reversed", {"dot3.lattice.combine"}, alpha("SUBTRACT(")},
+    {"interpolate-weight-inverted", {"dot3.lattice.combine"}, alpha("INTERPOLATE(")},
+    {"replace-reads-arg1", {"dot3.lattice.combine"}, rgb("REPLACE(")},
+    {"modulate-ignores-arg1", {"dot3.pipeline.flat_quad"}, rule("MODULATE")},
+    {"rgb-scale-ignored", {"dot3.lattice.combine"}, rgb(" x2| x4")},
+    {"alpha-scale-ignored", {"dot3.arb.dot3_rgb_scale1"}, alpha(" x2| x4")},
     {"combine-primary-color-flat",
-     {"dot3.pipeline.light_vectors", "dot3.interpolation.smooth_primitives"}},
-    {"previous-on-unit0-reads-texture", {"dot3.lattice.unit0"}},
+     {"dot3.pipeline.light_vectors", "dot3.interpolation.smooth_primitives"},
+     rule("ShadeModel(SMOOTH)")},
+    {"previous-on-unit0-reads-texture", {"dot3.lattice.unit0"}, rule("(PREVIOUS = PRIMARY_COLOR)")},
     {"flat-shading-first-vertex",
-     {"dot3.interpolation.flat_light_vectors", "dot3.interpolation.flat_primitives"}},
-    {"color-screen-linear", {"dot3.interpolation.perspective", "dot3.pipeline.perspective_quad"}},
+     {"dot3.interpolation.flat_light_vectors", "dot3.interpolation.flat_primitives"},
+     rule("ShadeModel(FLAT)")},
+    {"color-screen-linear",
+     {"dot3.interpolation.perspective", "dot3.pipeline.perspective_quad"},
+     rule("Frustum|perspective")},
 };
 
 // The same proofs on OpenGL ES 1.1 (gles1.dot3.*, EGL). Two faults have no ES case to fail:
@@ -56,46 +89,118 @@ const FaultCase kFaults[] = {
 struct EsFaultCase {
     const char* fault;
     std::vector<const char*> mustFail;
+    Reason reason;
     bool pixels = true;  // the failure names pixels (an image check), not a broken query
 };
 
 const EsFaultCase kEsFaults[] = {
     {"dot3-as-modulate",
      {"gles1.dot3.core.dot3_rgb_scale1", "gles1.dot3.pipeline.flat_quad",
-      "gles1.dot3.fixed.dot3_rgb_scale2_texenvx"}},
+      "gles1.dot3.fixed.dot3_rgb_scale2_texenvx"},
+     rule("DOT3_RGB(")},
     {"dot3-arb-unscaled",
      {"gles1.dot3.core.dot3_rgb_scale2", "gles1.dot3.core.dot3_rgba_scale4",
-      "gles1.dot3.fixed.dot3_rgba_scale4_texenvxv"}},
+      "gles1.dot3.fixed.dot3_rgba_scale4_texenvxv"},
+     rule("RGB_SCALE 2|RGB_SCALE 4")},
     {"dot3-rgba-keeps-combine-alpha",
-     {"gles1.dot3.core.dot3_rgba_scale1", "gles1.dot3.fixed.dot3_rgba_scale2_texenvxv"}},
-    {"operand-one-minus-color-as-color", {"gles1.dot3.lattice.combine"}},
-    {"operand-src-alpha-as-color", {"gles1.dot3.lattice.combine"}},
-    {"operand-alpha-one-minus-ignored", {"gles1.dot3.lattice.combine"}},
+     {"gles1.dot3.core.dot3_rgba_scale1", "gles1.dot3.fixed.dot3_rgba_scale2_texenvxv"},
+     alpha("DOT3_RGBA")},
+    {"operand-one-minus-color-as-color",
+     {"gles1.dot3.lattice.combine"},
+     rgb("ONE_MINUS_SRC_COLOR")},
+    {"operand-src-alpha-as-color", {"gles1.dot3.lattice.combine"}, rgb("SRC_ALPHA")},
+    {"operand-alpha-one-minus-ignored",
+     {"gles1.dot3.lattice.combine"},
+     alpha("ONE_MINUS_SRC_ALPHA")},
     {"crossbar-reads-current-unit",
-     {"gles1.dot3.lattice.crossbar", "gles1.dot3.interpolation.normalization_cube_map"}},
-    {"previous-is-primary-color", {"gles1.dot3.core.dot3_rgb_scale1"}},
+     {"gles1.dot3.lattice.crossbar", "gles1.dot3.interpolation.normalization_cube_map"},
+     rule("crossbar")},
+    {"previous-is-primary-color", {"gles1.dot3.core.dot3_rgb_scale1"}, alpha("PREVIOUS")},
     {"constant-color-lost",
-     {"gles1.dot3.lattice.combine", "gles1.dot3.fixed.dot3_rgb_scale1_texenvx"}},
-    {"add-signed-unbiased", {"gles1.dot3.lattice.combine"}},
-    {"add-biased", {"gles1.dot3.lattice.combine"}},
-    {"subtract-reversed", {"gles1.dot3.lattice.combine"}},
-    {"interpolate-weight-inverted", {"gles1.dot3.lattice.combine"}},
-    {"replace-reads-arg1", {"gles1.dot3.lattice.combine"}},
-    {"modulate-ignores-arg1", {"gles1.dot3.pipeline.flat_quad"}},
-    {"rgb-scale-ignored", {"gles1.dot3.lattice.combine"}},
+     {"gles1.dot3.lattice.combine", "gles1.dot3.fixed.dot3_rgb_scale1_texenvx"},
+     rule("CONSTANT")},
+    {"add-signed-unbiased", {"gles1.dot3.lattice.combine"}, alpha("ADD_SIGNED(")},
+    {"add-biased", {"gles1.dot3.lattice.combine"}, alpha("ADD(")},
+    {"subtract-reversed", {"gles1.dot3.lattice.combine"}, alpha("SUBTRACT(")},
+    {"interpolate-weight-inverted", {"gles1.dot3.lattice.combine"}, alpha("INTERPOLATE(")},
+    {"replace-reads-arg1", {"gles1.dot3.lattice.combine"}, rgb("REPLACE(")},
+    {"modulate-ignores-arg1", {"gles1.dot3.pipeline.flat_quad"}, rule("MODULATE")},
+    {"rgb-scale-ignored", {"gles1.dot3.lattice.combine"}, rgb(" x2| x4")},
     {"alpha-scale-ignored",
-     {"gles1.dot3.core.dot3_rgb_scale1", "gles1.dot3.fixed.dot3_rgb_scale1_texenvx"}},
+     {"gles1.dot3.core.dot3_rgb_scale1", "gles1.dot3.fixed.dot3_rgb_scale1_texenvx"},
+     alpha(" x2| x4")},
     {"combine-primary-color-flat",
-     {"gles1.dot3.pipeline.light_vectors", "gles1.dot3.interpolation.smooth_primitives"}},
-    {"previous-on-unit0-reads-texture", {"gles1.dot3.lattice.unit0"}},
+     {"gles1.dot3.pipeline.light_vectors", "gles1.dot3.interpolation.smooth_primitives"},
+     rule("ShadeModel(SMOOTH)")},
+    {"previous-on-unit0-reads-texture",
+     {"gles1.dot3.lattice.unit0"},
+     rule("(PREVIOUS = PRIMARY_COLOR)")},
     {"flat-shading-first-vertex",
-     {"gles1.dot3.interpolation.flat_light_vectors", "gles1.dot3.interpolation.flat_primitives"}},
+     {"gles1.dot3.interpolation.flat_light_vectors", "gles1.dot3.interpolation.flat_primitives"},
+     rule("ShadeModel(FLAT)")},
     {"texenvx-as-integer",
      {"gles1.dot3.fixed.dot3_rgb_scale2_texenvx", "gles1.dot3.fixed.dot3_rgba_scale4_texenvxv"},
+     rule("es_full_spec_1.1 2.1.2"),
      false},
 };
 
 const std::vector<std::string> kEs = {"--backend", "egl", "--api", "gles1"};
+
+bool containsAny(const std::string& text, const std::string& alternatives) {
+    std::size_t start = 0;
+    while (true) {
+        const std::size_t bar = alternatives.find('|', start);
+        if (text.find(alternatives.substr(start, bar - start)) != std::string::npos) return true;
+        if (bar == std::string::npos) return false;
+        start = bar + 1;
+    }
+}
+
+// The environment drawn at the first wrong pixel, split into its RGB and alpha halves ("...,
+// alpha ..." in the lattice and the DOT3 bands; a DOT3_RGBA stage has one half for both).
+struct DrawnStage {
+    std::string rgb, alpha;
+};
+DrawnStage drawnStage(const std::string& msg) {
+    const std::size_t at = msg.find("drawn there: ");
+    if (at == std::string::npos) return {};
+    std::string text = msg.substr(at + 13, msg.find("; ", at) - at - 13);
+    if (const std::size_t colon = text.find("): ");
+        text.rfind("tile ", 0) == 0 && colon != std::string::npos)
+        text = text.substr(colon + 3);  // "tile k (column c, row r): " names the place
+    const std::size_t split = text.find(", alpha ");
+    if (split == std::string::npos) return {text, text};
+    return {text.substr(0, split), text.substr(split + 8)};
+}
+
+// The channel of the first wrong pixel ("first at x,y: green 111, ...").
+std::string firstChannel(const std::string& msg) {
+    const std::size_t at = msg.find("(first at ");
+    if (at == std::string::npos) return "";
+    const std::size_t colon = msg.find(": ", at);
+    const std::size_t space = msg.find(' ', colon + 2);
+    return colon == std::string::npos ? "" : msg.substr(colon + 2, space - colon - 2);
+}
+
+// The message shows the reason the fault targets, not only that something failed.
+::testing::AssertionResult showsReason(const std::string& msg, const Reason& r) {
+    if (r.half == Reason::Half::Any) {
+        if (containsAny(msg, r.token)) return ::testing::AssertionSuccess();
+        return ::testing::AssertionFailure() << "no '" << r.token << "' in: " << msg;
+    }
+    const bool wantAlpha = r.half == Reason::Half::Alpha;
+    const std::string channel = firstChannel(msg);
+    if ((channel == "alpha") != wantAlpha)
+        return ::testing::AssertionFailure()
+               << "the first wrong pixel is in " << channel << ", not the "
+               << (wantAlpha ? "alpha" : "RGB") << " half the fault breaks: " << msg;
+    const DrawnStage stage = drawnStage(msg);
+    const std::string& half = wantAlpha ? stage.alpha : stage.rgb;
+    if (containsAny(half, r.token)) return ::testing::AssertionSuccess();
+    return ::testing::AssertionFailure()
+           << "the " << (wantAlpha ? "alpha" : "RGB") << " half of the stage drawn there ('" << half
+           << "') has no '" << r.token << "': " << msg;
+}
 
 std::vector<std::string> esRun(const std::filesystem::path& dir) {
     std::vector<std::string> args = {"run", "--out", dir.string(), "--jobs", "2"};
@@ -140,6 +245,7 @@ TEST_P(Dot3Fault, FailsTheCaseThatChecksItsRule) {
         const std::string msg = c["message"];
         EXPECT_NE(msg.find("pixels (first at"), std::string::npos) << msg;
         EXPECT_NE(msg.find("ulp"), std::string::npos) << msg;
+        EXPECT_TRUE(showsReason(msg, fc.reason)) << id;
     }
 }
 
@@ -166,10 +272,10 @@ TEST_P(Dot3EsFault, FailsTheEsCaseThatChecksItsRule) {
         ASSERT_FALSE(c.is_null()) << id;
         EXPECT_EQ(c["status"], "fail") << id << ": " << c["message"];
         const std::string msg = c["message"];
-        if (fc.pixels)
+        if (fc.pixels) {
             EXPECT_NE(msg.find("pixels (first at"), std::string::npos) << msg;
-        else
-            EXPECT_NE(msg.find("es_full_spec_1.1 2.1.2"), std::string::npos) << msg;
+        }
+        EXPECT_TRUE(showsReason(msg, fc.reason)) << id;
     }
 }
 
@@ -231,6 +337,37 @@ INSTANTIATE_TEST_SUITE_P(Harmless, Dot3EsHarmless,
                                  if (c == '-') c = '_';
                              return n;
                          });
+
+// A proof holds only if the cases it needs to fail pass without the fault, under the same
+// options: every targeted case, in one clean run per API.
+template <class Table>
+void expectTargetsPassClean(const Table& table, const std::string& name,
+                            std::vector<std::string> args) {
+    const auto dir = freshDir(name);
+    args.insert(args.end(), {"--out", dir.string()});
+    std::set<std::string> ids;
+    for (const auto& fc : table)
+        for (const char* id : fc.mustFail) ids.insert(id);
+    for (const std::string& id : ids) args.insert(args.end(), {"--filter", id});
+    const Finished f = runGlassay(args);
+    EXPECT_EQ(f.exitCode, 0) << f.out << f.err;
+    const auto j = readJson(dir / "results.json");
+    for (const std::string& id : ids) {
+        const auto c = findCase(j, id);
+        ASSERT_FALSE(c.is_null()) << id;
+        EXPECT_EQ(c["status"], "pass") << id << ": " << c["message"];
+    }
+}
+
+TEST(Dot3Faults, EveryTargetedCasePassesWithoutAFault) {
+    expectTargetsPassClean(kFaults, "dot3-targets-clean", {"run", "--jobs", "2"});
+}
+
+TEST(Dot3EsFaults, EveryTargetedCasePassesWithoutAFault) {
+    std::vector<std::string> args = {"run", "--jobs", "2"};
+    args.insert(args.end(), kEs.begin(), kEs.end());
+    expectTargetsPassClean(kEsFaults, "dot3-es-targets-clean", args);
+}
 
 TEST(Dot3Faults, HarmlessReadbackUlpFailsNoDot3Case) {
     const auto dir = freshDir("dot3-harmless");
