@@ -57,10 +57,10 @@ target_link_libraries(fault_injector_probe PRIVATE PkgConfig::OSMESA PkgConfig::
 # fault_injector_test(<name> ARGS <probe arguments> [FAULT <names>] [check_run.cmake options])
 function(fault_injector_test name)
   cmake_parse_arguments(PARSE_ARGV 1 test ""
-    "FAULT;TIMEOUT;EXPECT_EXIT;BASELINE;SAME_STDERR;RENDERER_PREFIX;RENDERER_SUFFIX;STDOUT_LINE;STDERR_LINE;STDERR_MATCHES"
+    "FAULT;TIMEOUT;EXPECT_EXIT;BASELINE;SAME_STDERR;TRACE;RENDERER_PREFIX;RENDERER_SUFFIX;STDOUT_LINE;STDERR_LINE;STDERR_MATCHES"
     "ARGS")
   set(options -DINJECTOR=$<TARGET_FILE:glassay_fault_injector>)
-  foreach(option FAULT TIMEOUT EXPECT_EXIT BASELINE SAME_STDERR RENDERER_PREFIX RENDERER_SUFFIX
+  foreach(option FAULT TIMEOUT EXPECT_EXIT BASELINE SAME_STDERR TRACE RENDERER_PREFIX RENDERER_SUFFIX
                  STDOUT_LINE STDERR_LINE STDERR_MATCHES)
     if(option IN_LIST ARGN)  # also FAULT "": set, but empty
       list(APPEND options "-D${option}=${test_${option}}")
@@ -106,8 +106,16 @@ fault_injector_test(combined_renderer_faults ARGS renderers osmesa
                     STDERR_LINE
                     "glassay fault injector: active: markup-renderer, harmless-renderer-suffix")
 
+# The harmless faults act: each is seen doing what it says (the suite's "every check still
+# passes" proofs would pass too if a hook never fired). The extra glFinish changes no pixel.
 fault_injector_test(harmless_extra_finish ARGS read-pixels FAULT harmless-extra-finish
-                    BASELINE ON STDERR_LINE "glassay fault injector: active: harmless-extra-finish")
+                    BASELINE ON TRACE ON
+                    STDERR_LINE "glassay fault injector: acted: harmless-extra-finish called glFinish before glReadPixels")
+# The clear colour (0.25, 0.5, 0.75, 1) reads 64 128 191 255 without it; every byte ^ 1.
+fault_injector_test(no_fault.read_pixels ARGS read-pixels STDOUT_LINE "pixel	64 128 191 255")
+fault_injector_test(harmless_readback_ulp ARGS read-pixels FAULT harmless-readback-ulp TRACE ON
+                    STDOUT_LINE "pixel	65 129 190 254"
+                    STDERR_LINE "glassay fault injector: acted: harmless-readback-ulp flipped the low bit of every colour byte read")
 
 fault_injector_test(crash_cube_face_upload ARGS cube-face-upload FAULT crash-cube-face-upload
                     EXPECT_EXIT "Segmentation fault"
@@ -122,6 +130,7 @@ fault_injector_test(unknown_fault ARGS renderers FAULT "markup-renderer,no-such-
                     STDERR_MATCHES
                     "glassay fault injector: unknown fault 'no-such-fault' \\(known: .*markup-renderer.*\\)")
 
-add_test(NAME fault_injector.list COMMAND glassay-faults --names)
-set_tests_properties(fault_injector.list PROPERTIES PASS_REGULAR_EXPRESSION
-  "crash-cube-face-upload\nhang-aniso-parameter\nmarkup-renderer\nharmless-renderer-suffix\nharmless-extra-finish\n")
+# The list exits 0, and every fault in it is used by at least one proof.
+add_test(NAME fault_injector.list
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_fault_list.sh $<TARGET_FILE:glassay-faults>
+          ${PROJECT_SOURCE_DIR}/tests)

@@ -9,6 +9,7 @@
 #                   reproduced, each "<path><TAB><value>" line's value wrapped in
 #                   RENDERER_PREFIX and RENDERER_SUFFIX (both empty: byte-identical)
 #   SAME_STDERR     ON: stderr must also equal the baseline's
+#   TRACE           ON: GLASSAY_FAULT_TRACE=1, so that harmless faults say that they acted
 #   STDOUT_LINE     a whole line stdout must contain
 #   STDERR_LINE     a whole line stderr must contain
 #   STDERR_MATCHES  stderr must be exactly one line, matching this regular expression
@@ -58,6 +59,9 @@ if(DEFINED FAULT)
   list(APPEND environment "GLASSAY_FAULT=${FAULT}")
 else()
   list(PREPEND environment -u GLASSAY_FAULT)
+endif()
+if(TRACE)
+  list(APPEND environment GLASSAY_FAULT_TRACE=1)
 endif()
 set(timeout)
 if(TIMEOUT)

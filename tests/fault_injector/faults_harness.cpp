@@ -5,6 +5,7 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -51,9 +52,21 @@ const GLubyte* harmless_renderer_suffix(Next<ep::glGetString> next, GLenum name)
     return name == GL_RENDERER ? decorated_string(real, "", kHarmlessSuffix) : real;
 }
 
+// With GLASSAY_FAULT_TRACE set, a harmless fault says on stderr, once per process, what it
+// did: the proof that it acted at all, which "every check still passes" cannot give.
+void trace_once(std::atomic<bool>& said, const char* what) {
+    const char* trace = getenv("GLASSAY_FAULT_TRACE");
+    if (trace == nullptr || *trace == '\0' || said.exchange(true)) return;
+    std::fprintf(stderr, "glassay fault injector: acted: %s\n", what);
+}
+
 void finish_before_read_pixels(Next<ep::glReadPixels> next, GLint x, GLint y, GLsizei width,
                                GLsizei height, GLenum format, GLenum type, void* pixels) {
-    if (auto finish = next.real<ep::glFinish>()) finish();
+    static std::atomic<bool> said{false};
+    if (auto finish = next.real<ep::glFinish>()) {
+        finish();
+        trace_once(said, "harmless-extra-finish called glFinish before glReadPixels");
+    }
     next(x, y, width, height, format, type, pixels);
 }
 
@@ -102,6 +115,8 @@ void readback_one_ulp(Next<ep::glReadPixels> next, GLint x, GLint y, GLsizei wid
     auto* bytes = static_cast<unsigned char*>(pixels);
     for (GLsizei r = 0; r < height; ++r)
         for (std::size_t i = 0; i < row; ++i) bytes[r * stride + i] ^= 1;
+    static std::atomic<bool> said{false};
+    trace_once(said, "harmless-readback-ulp flipped the low bit of every colour byte read");
 }
 
 // A compiler that refuses every shader with a real diagnostic: the source handed on keeps its

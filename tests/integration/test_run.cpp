@@ -30,7 +30,8 @@ void expectTheSuiteMeetsItsBaseline(const std::string& driver, const std::string
     const auto dir = freshDir("suite-" + driver + "-" + backend);
     const std::string baseline = std::string(GLASSAY_BASELINES) + "/" + driver + "-fails.txt";
     const Finished f =
-        runGlassay({"run", "--backend", backend, "--out", dir.string(), "--baseline", baseline},
+        runGlassay({"run", "--backend", backend, "--out", dir.string(), "--baseline", baseline,
+                    "--jobs", "2"},
                    {{"GALLIUM_DRIVER", driver}});
     EXPECT_EQ(f.exitCode, 0) << f.out << f.err;
     const auto results = reports::readResultsJson(dir / "results.json");  // validates the schema

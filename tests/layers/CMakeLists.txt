@@ -6,14 +6,15 @@
 function(glassay_layer_probe name layer header)
   add_library(glassay_layer_probe_${name} OBJECT EXCLUDE_FROM_ALL ${name}.cpp)
   target_link_libraries(glassay_layer_probe_${name} PRIVATE ${layer})
-  add_test(NAME build.layers.${name}
-    COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target glassay_layer_probe_${name})
+  set(build ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target glassay_layer_probe_${name})
+  if(header)  # the build must fail, and for that header
+    add_test(NAME build.layers.${name}
+      COMMAND ${GLASSAY_EXPECT_RUN} nonzero "${header}: No such file or directory" -- ${build})
+  else()
+    add_test(NAME build.layers.${name} COMMAND ${build})
+  endif()
   # One build of the tree at a time: each probe runs the build system on the same build tree.
   set_tests_properties(build.layers.${name} PROPERTIES RESOURCE_LOCK glassay_build_tree)
-  if(header)
-    set_tests_properties(build.layers.${name} PROPERTIES
-      PASS_REGULAR_EXPRESSION "${header}: No such file or directory")
-  endif()
 endfunction()
 
 glassay_layer_probe(reference_includes_analysis glassay_reference "analysis/compare.hpp")

@@ -11,7 +11,9 @@ namespace {
 
 namespace rc = reference::cubemap;
 
-// What a conforming GL draws: the reference's own choice at every pixel.
+// What a conforming GL draws: the reference's own choice at every pixel. Tests built on it check
+// the analysis against the reference, not the reference against the spec: face selection is
+// checked against table 3.19 by hand in test_face_selection.cpp.
 core::Image8 conforming(const rc::PixelExpectations& e) {
     core::Image8 img(e.width, e.height, 4, 0);
     for (int y = 0; y < e.height; ++y)
@@ -48,7 +50,7 @@ rc::PixelExpectations scene(std::map<int, glm::dvec3>* ties = nullptr) {
     return rc::expectPixels(96, 80, s.triangles, 16, rc::SamplePrecision{});
 }
 
-TEST(CubeSamples, AConformingDrawingPassesAndOneUnitOffStillDoes) {
+TEST(CubeSamples, SelfConsistencyTheReferencesOwnChoicesPassAndOneUnitOffStillDoes) {
     std::map<int, glm::dvec3> ties;
     const auto e = scene(&ties);
     auto img = conforming(e);

@@ -191,7 +191,9 @@ TEST(Expectation, MeshIndexLocatesLikeLocateAll) {
     EXPECT_THROW(MeshIndex(fan, 0, 0, 4, 4).all(4, 0), std::out_of_range);
 }
 
-// nearestTexels as it was first written: the candidates, clamped, sorted, unique.
+// nearestTexels as it was first written: the candidates, clamped, sorted, unique. A refactoring
+// guard, not a spec oracle: Raster.NearestTexelsNearABoundaryAreBothPossible checks hand-computed
+// texels of glspec21 3.8.8 (NEAREST, CLAMP_TO_EDGE).
 std::vector<int> nearestTexelsByCandidates(double s, int size) {
     const double t = s * size;
     const int i = static_cast<int>(std::floor(t));
@@ -204,7 +206,7 @@ std::vector<int> nearestTexelsByCandidates(double s, int size) {
     return out;
 }
 
-TEST(Expectation, NearestTexelRangeIsTheCandidateSet) {
+TEST(Expectation, RefactoringGuardNearestTexelsEqualsItsFirstVersion) {
     for (int size : {1, 2, 16, 64})
         for (int k = -300; k <= 1300; ++k)
             for (double d : {0.0, 1e-7, -1e-7, 2e-5, -2e-5, 0.37}) {

@@ -17,7 +17,10 @@ namespace {
 
 using Visits = std::map<std::pair<int, int>, std::pair<double, double>>;
 
-// The test at every centre of the box, as the reference did before it had spans.
+// The test at every centre of the box, as the reference did before it had spans: a refactoring
+// guard (the spans against the code they replaced), not a spec oracle; the coverage rule itself is
+// checked against an independent point-in-triangle test of the projected triangle in
+// test_homogeneous_triangle.cpp.
 Visits everyCentre(const HomogeneousTriangle& t, const RasterSettings& s) {
     Visits v;
     const double g = t.depth().gradient();
@@ -40,7 +43,7 @@ Visits scanned(const ScanTriangle& t, const RasterSettings& s) {
     return v;
 }
 
-TEST(TriangleScan, VisitsExactlyTheCentresTheFullTestKeeps) {
+TEST(TriangleScan, RefactoringGuardSpansVisitExactlyTheCentresThePerPixelTestKept) {
     std::mt19937 rng(7);
     std::uniform_real_distribution<float> u(-2, 2), w(-1, 2);
     std::size_t visited = 0;
