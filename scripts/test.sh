@@ -6,4 +6,5 @@ GLASSAY_ROOT=$(cd "$(dirname "$0")/.." && pwd)
 glassay_install_missing $GLASSAY_BUILD_PACKAGES $GLASSAY_TEST_PACKAGES
 glassay_build "$GLASSAY_ROOT/build-tests" -DGLASSAY_BUILD_TESTS=ON
 cd "$GLASSAY_ROOT/build-tests"
-ctest -j "$(nproc)" --output-on-failure "$@"
+# --no-tests=error: a build that registered no test must fail, not pass vacuously.
+ctest -j "$(nproc)" --output-on-failure --no-tests=error "$@"

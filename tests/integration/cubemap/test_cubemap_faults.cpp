@@ -186,12 +186,21 @@ TEST(CubemapFaultsOnGles1, AffineCoordinatesAreAnAllowedReadingOnEs) {
 TEST(CubemapFaults, FailNoCaseOfAnotherFeature) {
     std::string all;
     for (const auto& fc : kFaults) all += std::string(all.empty() ? "" : ",") + fc.fault;
-    const auto faulted = run("others-faulted", {"aniso.*", "dot3.*", "stencil.*"}, withFaults(all));
-    if (faulted.empty()) return;
-    const auto baseline = run("others-baseline", faulted, {});
-    const std::set<std::string> before(baseline.begin(), baseline.end());
-    for (const auto& id : faulted)
-        EXPECT_TRUE(before.count(id)) << id << " fails only under the cubemap faults";
+    nlohmann::json j;
+    run("others-faulted", {"aniso.*", "dot3.*", "stencil.*"}, withFaults(all), &j);
+    // Skips count too: a case the faults make skip (a context that no longer comes up) must
+    // skip without them as well.
+    std::vector<std::string> notPassing;
+    for (const auto& c : j["cases"])
+        if (c["status"] != "pass") notPassing.push_back(c["id"].get<std::string>());
+    ASSERT_GT(j["cases"].size(), notPassing.size()) << "no case of another feature passed";
+    if (notPassing.empty()) return;
+    nlohmann::json baseline;
+    run("others-baseline", notPassing, {}, &baseline);
+    for (const auto& id : notPassing)
+        EXPECT_EQ(findCase(baseline, id)["status"], findCase(j, id)["status"])
+            << id
+            << " ends otherwise only under the cubemap faults: " << findCase(j, id)["message"];
 }
 
 // The one-unit readback change moves no verdict: cases that pass still pass, and llvmpipe's

@@ -2,6 +2,7 @@
 // What the stencil fault proofs share: a proof (a fault, the cases it must fail with the rule its
 // message must name, the cases it must leave alone) and the run that checks it.
 #include <gtest/gtest.h>
+#include <algorithm>
 
 #include <ostream>
 #include <string>
@@ -40,6 +41,38 @@ inline nlohmann::json run(const std::string& name, std::vector<std::string> args
     return runForResults(name, args, env);
 }
 
+// The size every proof runs at (quicker than the default 256x256).
+inline const std::vector<std::string> kProofSize = {"--size", "128x96"};
+
+// A proof shows its fault's effect only if its cases pass without the fault at the size and on
+// the API it runs them with: every case the proofs name, in one clean run.
+inline void expectCleanAtTheProofsSize(const std::vector<std::string>& ids,
+                                       const std::vector<std::string>& api,
+                                       const std::string& dir) {
+    std::vector<std::string> args = api;
+    const std::vector<std::string> selected = filters(ids);
+    args.insert(args.end(), selected.begin(), selected.end());
+    args.insert(args.end(), kProofSize.begin(), kProofSize.end());
+    const auto j = run(dir, args, {});
+    for (const auto& id : ids) {
+        const auto c = findCase(j, id);
+        ASSERT_FALSE(c.is_null()) << id;
+        EXPECT_EQ(c["status"], "pass") << id << " at 128x96 without a fault: " << c["message"];
+    }
+}
+
+// Every case a table of proofs names, with `prefix` before each ("gles3." on a shader API).
+template <class Proofs>
+std::vector<std::string> provenCases(const Proofs& proofs, const std::string& prefix = "") {
+    std::vector<std::string> ids;
+    for (const FaultProof& p : proofs)
+        for (const auto* list : {&p.mustFail, &p.mustPass})
+            for (const auto& id : *list)
+                if (std::find(ids.begin(), ids.end(), prefix + id) == ids.end())
+                    ids.push_back(prefix + id);
+    return ids;
+}
+
 // Runs the proof's cases under its fault (with `api` first, if any) and checks the verdicts.
 inline void expectProof(const FaultProof& p, const std::vector<std::string>& api,
                         const std::string& dir) {
@@ -49,7 +82,7 @@ inline void expectProof(const FaultProof& p, const std::vector<std::string>& api
     std::vector<std::string> args = api;
     const std::vector<std::string> selected = filters(ids);
     args.insert(args.end(), selected.begin(), selected.end());
-    args.insert(args.end(), {"--size", "128x96"});
+    args.insert(args.end(), kProofSize.begin(), kProofSize.end());
     const auto j = run(dir, args, withFaults(p.fault), "1");
     for (const auto& id : p.mustFail) {
         const auto c = findCase(j, id);

@@ -146,6 +146,14 @@ TEST_P(StencilFaultGles1, FailsTheCasesAimedAtItsRule) {
 
 INSTANTIATE_TEST_SUITE_P(Each, StencilFaultGles1, ::testing::ValuesIn(kEsProofs), testName);
 
+TEST(StencilFaults, EveryProvenCasePassesCleanAtTheProofsSize) {
+    expectCleanAtTheProofsSize(provenCases(kProofs), {}, "clean-at-proof-size");
+}
+
+TEST(StencilFaultsGles1, EveryProvenCasePassesCleanAtTheProofsSize) {
+    expectCleanAtTheProofsSize(provenCases(kEsProofs), kGles1, "gles1-clean-at-proof-size");
+}
+
 TEST(StencilFaults, TogetherFailNoCaseOfAnotherFeature) {
     std::string all;
     for (const auto& p : kProofs) {
@@ -157,7 +165,7 @@ TEST(StencilFaults, TogetherFailNoCaseOfAnotherFeature) {
     const auto faulted = run("others-faulted", others, withFaults(all));
     std::vector<std::string> failing;
     for (const auto& c : faulted["cases"])
-        if (c["status"] != "pass" && c["status"] != "skip") failing.push_back(c["id"]);
+        if (c["status"] != "pass") failing.push_back(c["id"]);  // a skip must skip without them too
     if (failing.empty()) return;
     // Another feature's case failing on its own (a driver deviation, work in progress) is not
     // this family's doing: it must fail the same way without the faults.

@@ -103,6 +103,12 @@ void expectAllPass(const ShaderApi& a, const std::string& dir, const std::string
 
 // harmless-readback-ulp flips the low bit of every RGBA byte: the GLSL colour passes threshold
 // at 128 and the composites allow one unit, so nothing may change.
+TEST(StencilShaderFaults, EveryProvenCasePassesCleanAtTheProofsSize) {
+    for (const ShaderApi& a : kApis)
+        expectCleanAtTheProofsSize(provenCases(kShaderProofs, std::string(a.name) + "."),
+                                   apiArgs(a), std::string(a.name) + "-clean-at-proof-size");
+}
+
 TEST(StencilShaderFaults, HarmlessFaultsFailNoStencilCase) {
     for (const ShaderApi& a : kApis)
         expectAllPass(a, std::string(a.name) + "-harmless",
