@@ -45,6 +45,7 @@ add_library(glassay_cli STATIC
   cli/cli.cpp
   cli/info_text.cpp
   cli/compare_command.cpp
+  cli/matrix_command.cpp
   cli/bench_command.cpp
   cli/bench_measure.cpp
   cli/bench_summary.cpp

@@ -1,5 +1,5 @@
 # Writers of a report directory: results.json, junit.xml, index.html and the image artifacts;
-# and the comparison of two runs (compare*.cpp).
+# the comparison of two runs (compare*.cpp) and the matrix of several (matrix_*.cpp).
 # OpenImageIO and OpenEXR come through pkg-config (PkgConfig::OIIO, PkgConfig::OPENEXR; see the top
 # level CMakeLists.txt for why). OpenImageIO is linked only into the PNG module, glassay-png.so,
 # which images.cpp loads on the first PNG (png_codec.hpp says why).
@@ -28,6 +28,10 @@ add_library(glassay_reports STATIC
   html_page.cpp
   images.cpp
   junit.cpp
+  matrix_html.cpp
+  matrix_json.cpp
+  matrix_load.cpp
+  matrix_model.cpp
   results.cpp
   results_file.cpp
   strict_json.cpp

@@ -302,12 +302,30 @@ constexpr std::string_view kIndex = R"js(
   toolbar.hidden = false;
 )js";
 
+// The matrix page: a link to #<anchor> inside a collapsed feature block opens that block.
+constexpr std::string_view kOpenLinked = R"js(
+  function openLinked() {
+    var target = location.hash ? document.getElementById(location.hash.slice(1)) : null;
+    for (var node = target; node; node = node.parentElement) {
+      if (node.tagName === 'DETAILS') node.open = true;
+    }
+  }
+  window.addEventListener('hashchange', openLinked);
+  openLinked();
+)js";
+
 constexpr std::string_view kReady = R"js(
   document.body.dataset.ready = '1';
 })();
 )js";
 
 }  // namespace
+
+std::string_view matrixScript() {
+    static const std::string text = std::string(kOnError) + "(function () {\n  'use strict';" +
+                                    std::string(kOpenLinked) + std::string(kReady);
+    return text;
+}
 
 std::string_view script() {
     static const std::string text = std::string(kOnError) + "(function () {\n  'use strict';" +

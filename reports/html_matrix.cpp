@@ -11,9 +11,6 @@
 #include "reports/html_parts.hpp"
 
 namespace glassay::reports::html {
-namespace {
-
-// Features in the order of the conformance matrix; features not listed follow alphabetically.
 std::vector<std::string> matrixFeatures(const RunResults& r) {
     std::vector<std::string> features(std::begin(core::kFeatures), std::end(core::kFeatures));
     std::vector<std::string> others;
@@ -27,6 +24,8 @@ std::vector<std::string> matrixFeatures(const RunResults& r) {
     return features;
 }
 
+namespace {
+
 // The APIs glassay knows, in the order the matrix shows them.
 constexpr std::string_view kKnownApis[] = {"gl", "gles1", "gles3", "glcore"};
 
@@ -35,7 +34,8 @@ int apiRank(const std::string& api) {
     return static_cast<int>(it - std::begin(kKnownApis));
 }
 
-// The APIs of the run's cases: the known ones in their order, the others as they first appear.
+}  // namespace
+
 std::vector<std::string> matrixApis(const RunResults& r) {
     std::vector<std::string> apis;
     for (const CaseResult& c : r.cases)
@@ -46,6 +46,8 @@ std::vector<std::string> matrixApis(const RunResults& r) {
     if (apis.empty()) apis.push_back("gl");
     return apis;
 }
+
+namespace {
 
 // How the matrix names an API: its name, then what it is ("gles3: OpenGL ES 3.x").
 std::string apiTitle(const std::string& api) {
@@ -70,7 +72,7 @@ std::map<Status, int> countsOf(const RunResults& r, const std::string& api,
 // gate, by name, of the cases that ran), then "&middot; 2 skipped" where some did not run;
 // "skipped (3)" (grey) where none ran; "not run" where there is no case.
 void appendApiCell(std::string& out, const std::map<Status, int>& counts, const std::string& api,
-                   const std::string& what) {
+                   const std::string& what, std::string_view hrefPrefix) {
     int total = 0, skipped = 0, failing = 0;
     std::string passing, failures;
     for (const auto& [status, n] : counts) {
@@ -97,13 +99,17 @@ void appendApiCell(std::string& out, const std::map<Status, int>& counts, const 
         cls = failing > 0 ? "cell status-fail" : "cell status-pass";
     }
     fmt::format_to(std::back_inserter(out),
-                   "<td class=\"{}\" title=\"{} on {}\"><a href=\"#matrix-{}\">{}</a></td>", cls,
-                   escapeHtml(what), escapeHtml(api), escapeHtml(api), text);
+                   "<td class=\"{}\" title=\"{} on {}\"><a href=\"{}matrix-{}\">{}</a></td>", cls,
+                   escapeHtml(what), escapeHtml(api), hrefPrefix, escapeHtml(api), text);
 }
 
-// Features by API, so that a feature that passes on one API and fails on another stands out.
-void appendApiTable(std::string& out, const RunResults& r, const std::vector<std::string>& apis) {
-    out += "<table class=\"matrix by-api\" id=\"matrix-apis\"><thead><tr><th>Feature</th>";
+}  // namespace
+
+void appendApiTable(std::string& out, const RunResults& r, const std::vector<std::string>& apis,
+                    std::string_view hrefPrefix, std::string_view tableId) {
+    out += "<table class=\"matrix by-api\"";
+    if (!tableId.empty()) fmt::format_to(std::back_inserter(out), " id=\"{}\"", tableId);
+    out += "><thead><tr><th>Feature</th>";
     for (const std::string& api : apis)
         fmt::format_to(std::back_inserter(out),
                        "<th class=\"api\"><abbr title=\"{}\">{}</abbr></th>",
@@ -112,14 +118,16 @@ void appendApiTable(std::string& out, const RunResults& r, const std::vector<std
     for (const std::string& feature : matrixFeatures(r)) {
         fmt::format_to(std::back_inserter(out), "<tr><th>{}</th>", orDash(feature));
         for (const std::string& api : apis)
-            appendApiCell(out, countsOf(r, api, &feature), api, feature);
+            appendApiCell(out, countsOf(r, api, &feature), api, feature, hrefPrefix);
         out += "</tr>\n";
     }
     out += "<tr class=\"all\"><th>all features</th>";
     for (const std::string& api : apis)
-        appendApiCell(out, countsOf(r, api, nullptr), api, "all features");
+        appendApiCell(out, countsOf(r, api, nullptr), api, "all features", hrefPrefix);
     out += "</tr>\n</tbody></table>\n";
 }
+
+namespace {
 
 // One API's features by status.
 void appendMatrixTable(std::string& out, const RunResults& r, const std::vector<Status>& statuses,
@@ -153,7 +161,7 @@ void appendMatrix(std::string& out, const RunResults& r, const std::vector<Statu
     out += "<section class=\"panel\" id=\"matrix\">\n<h2>Conformance matrix</h2>\n";
     const std::vector<std::string> apis = matrixApis(r);
     const bool desktopOnly = apis.size() == 1 && apis.front() == "gl";
-    if (!desktopOnly) appendApiTable(out, r, apis);
+    if (!desktopOnly) appendApiTable(out, r, apis, "#", "matrix-apis");
     for (const std::string& api : apis) {
         if (!desktopOnly)
             fmt::format_to(std::back_inserter(out), "<h3 class=\"sub\" id=\"matrix-{}\">{}</h3>\n",

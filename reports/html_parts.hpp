@@ -15,6 +15,7 @@ namespace glassay::reports::html {
 std::string_view styleSheet();     // html_assets.cpp
 std::string_view script();         // html_assets.cpp, index.html's
 std::string_view compareScript();  // html_assets.cpp, the compare page's (zoom only)
+std::string_view matrixScript();   // html_assets.cpp, the matrix page's (opens a linked block)
 
 // ---- the page's frame (html_page.cpp) ------------------------------------------------------
 
@@ -59,6 +60,15 @@ void appendGate(std::string& out, const RunResults& r,
 // <section id="matrix">: for a run of several APIs, features by API, each cell linking to that
 // API's table (id "matrix-<api>"); then each API's features by status (html_matrix.cpp).
 void appendMatrix(std::string& out, const RunResults& r, const std::vector<Status>& statuses);
+// Features in the order of the conformance matrix; features not listed follow alphabetically.
+std::vector<std::string> matrixFeatures(const RunResults& r);
+// The APIs of the run's cases: the known ones in their order, the others as they first appear.
+std::vector<std::string> matrixApis(const RunResults& r);
+// The table of features by API alone, each cell linking to `hrefPrefix` + "matrix-<api>" (the
+// API's table: "#" on index.html itself, "RUN/index.html#" from another page); `tableId` is the
+// table's id, none where empty. `hrefPrefix` is already a safe URL.
+void appendApiTable(std::string& out, const RunResults& r, const std::vector<std::string>& apis,
+                    std::string_view hrefPrefix, std::string_view tableId);
 
 // <section id="cases">: toolbar and one <details class="case"> per case, images embedded from
 // `dir` (the report directory the artifact paths are relative to).

@@ -15,6 +15,7 @@
 #include "harness/cli/bench_command.hpp"
 #include "harness/cli/compare_command.hpp"
 #include "harness/cli/info_text.hpp"
+#include "harness/cli/matrix_command.hpp"
 #include "harness/gate/lists.hpp"
 #include "harness/gate/merge.hpp"
 #include "harness/gate/shard.hpp"
@@ -97,6 +98,8 @@ struct Commands {
     std::string reportDir;  // report
     std::string compareOld, compareNew, compareOut;
     double threshold = 5;
+    std::vector<std::string> matrixRuns;
+    std::string matrixOut;
     gate::MergeOptions mergeOpt;
     std::vector<std::string> mergeInputs;
     std::string mergeOut;
@@ -104,7 +107,8 @@ struct Commands {
     runner::WorkerArgs workerArgs;
 
     CLI::App *list = nullptr, *info = nullptr, *run = nullptr, *report = nullptr,
-             *compare = nullptr, *merge = nullptr, *bench = nullptr, *worker = nullptr;
+             *compare = nullptr, *matrix = nullptr, *merge = nullptr, *bench = nullptr,
+             *worker = nullptr;
 
     void addTo(CLI::App& app);
     int execute(const Registry& registry);
@@ -179,6 +183,14 @@ void Commands::addReportCompareMerge(CLI::App& app) {
         ->check(CLI::NonNegativeNumber)
         ->capture_default_str();
 
+    matrix = app.add_subcommand("matrix", "Several runs side by side: what differs between them");
+    matrix
+        ->add_option("RUN", matrixRuns,
+                     "[NAME=]DIR: a report directory (or its results.json), columns in this "
+                     "order (earlier -> later)")
+        ->required();
+    matrix->add_option("--out", matrixOut, "Directory for index.html and matrix.json")->required();
+
     merge = app.add_subcommand("merge", "Combine shard reports into one");
     merge->add_option("DIR", mergeInputs, "Shard report directories")->required();
     merge->add_option("--out", mergeOut, "Merged report directory")->required();
@@ -220,6 +232,7 @@ int Commands::execute(const Registry& registry) {
             compareOld, compareNew,
             compareOut.empty() ? std::nullopt : std::optional<std::string>(compareOut), threshold);
     }
+    if (*matrix) return matrixCommand(matrixRuns, matrixOut);
     if (*merge) {
         for (const std::string& in : mergeInputs) mergeOpt.inputs.push_back(in);
         mergeOpt.out = mergeOut;
@@ -273,11 +286,11 @@ int main(int argc, char** argv) {
     Commands commands;
     commands.addTo(app);
 
-    const std::set<std::string> names = {"list",    "info",  "run",    "report",
-                                         "compare", "merge", "worker", "bench"};
+    const std::set<std::string> names = {"list",   "info",  "run",    "report", "compare",
+                                         "matrix", "merge", "worker", "bench"};
     if (argc > 1 && argv[1][0] != '-' && !names.count(argv[1]))
         return usageError(fmt::format(
-            "unknown command '{}' (known: list, info, run, report, compare, merge, bench)",
+            "unknown command '{}' (known: list, info, run, report, compare, matrix, merge, bench)",
             argv[1]));
     try {
         app.parse(argc, argv);

@@ -23,6 +23,12 @@ add_test(NAME browser.sample_compare_renders
 set_tests_properties(browser.sample_compare_renders PROPERTIES
   FIXTURES_REQUIRED browser_sample_report TIMEOUT 180)
 
+# The matrix page of both sample runs (markup in run names, messages, ids and renderers).
+add_test(NAME browser.sample_matrix_renders
+         COMMAND bash ${GLASSAY_CHECK_REPORT_SCRIPT} ${sample_report}/matrix)
+set_tests_properties(browser.sample_matrix_renders PROPERTIES
+  FIXTURES_REQUIRED browser_sample_report TIMEOUT 180)
+
 # The checker itself must reject broken pages, or the test above would prove nothing.
 foreach(broken IN ITEMS "pwned|injected markup ran" "live-markup|became live elements"
                         "script-error|script errors" "unfinished|did not finish")

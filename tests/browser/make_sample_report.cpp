@@ -1,13 +1,15 @@
 // Writes a small report directory for the browser test: markup as GL_RENDERER, in messages and in
 // what the gate says, in plots, tables and choices; cases with PNG (embedded) and EXR (linked)
 // artifacts; every status the gate gives, retries, and the environments of two shards. Also
-// REPORT_DIR/compare/index.html, the compare page against an older run in REPORT_DIR/old.
+// REPORT_DIR/compare/index.html, the compare page against an older run in REPORT_DIR/old, and
+// REPORT_DIR/matrix/index.html, the matrix of both, with markup in a column's name too.
 //   make_sample_report REPORT_DIR
 #include <cstdio>
 #include <exception>
 #include <filesystem>
 
 #include "reports/compare.hpp"
+#include "reports/matrix_model.hpp"
 #include "reports/writers.hpp"
 
 namespace {
@@ -200,6 +202,15 @@ int main(int argc, char** argv) {
         writeResultsJson(oldDir, old);
         std::filesystem::create_directories(dir / "compare");
         writeCompareHtml(dir / "compare", compareRuns(old, r, 0.05), oldDir, dir);
+
+        // DIR/matrix/: the matrix page of DIR/old and DIR.
+        std::vector<MatrixRun> runs = {loadMatrixRun(oldDir), loadMatrixRun(dir)};
+        // An older glassay with another schema: its column says so, the page still renders.
+        runs[0].glassayVersion = std::string("0.0.1 ") + kMarkup;
+        runs[0].schema = std::string("glassay.results.v0 ") + kMarkup;
+        nameColumns(runs, {std::string("old ") + kMarkup, ""});
+        std::filesystem::create_directories(dir / "matrix");
+        writeMatrix(dir / "matrix", buildMatrix(std::move(runs)), kMarkup);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "make_sample_report: %s\n", e.what());
         return 1;

@@ -12,7 +12,8 @@ add_executable(glassay_integration_tests
   test_apis.cpp
   test_faults.cpp
   test_exit_codes.cpp
-  test_gate.cpp)
+  test_gate.cpp
+  test_matrix.cpp)
 target_link_libraries(glassay_integration_tests PRIVATE glassay_it_support GTest::gtest_main)
 target_compile_definitions(glassay_integration_tests PRIVATE
   GLASSAY_BASELINES="${CMAKE_CURRENT_SOURCE_DIR}/baselines")
@@ -37,6 +38,25 @@ add_test(NAME browser.real_run_with_markup_renderer
   COMMAND ${GLASSAY_CHECK_REPORT_SCRIPT} ${markup_report})
 set_tests_properties(browser.real_run_with_markup_renderer PROPERTIES
   FIXTURES_REQUIRED markup_report TIMEOUT 120)
+
+# The matrix page of a small real run with markup as GL_RENDERER beside a plain one, in headless
+# Chromium: the renderer, the column named after it and the run's messages must stay text.
+set(markup_matrix ${CMAKE_CURRENT_BINARY_DIR}/markup-matrix)
+add_test(NAME integration.markup_matrix_runs
+  COMMAND bash -c "rm -rf \"$1\" && \
+    ( LD_PRELOAD=$<TARGET_FILE:glassay_fault_injector> GLASSAY_FAULT=markup-renderer \
+      $<TARGET_FILE:glassay> run --out \"$1/markup\" --filter 'stencil.limits.*' --jobs 1 \
+      || [ $? -eq 1 ] ) && \
+    ( $<TARGET_FILE:glassay> run --out \"$1/plain\" --filter 'stencil.limits.*' --jobs 1 \
+      || [ $? -eq 1 ] ) && \
+    $<TARGET_FILE:glassay> matrix \"$1/plain\" \"$1/markup\" --out \"$1/matrix\""
+    bash ${markup_matrix})
+set_tests_properties(integration.markup_matrix_runs PROPERTIES
+  ENVIRONMENT GALLIUM_DRIVER=llvmpipe FIXTURES_SETUP markup_matrix TIMEOUT 300)
+add_test(NAME browser.real_matrix_with_markup_renderer
+  COMMAND ${GLASSAY_CHECK_REPORT_SCRIPT} ${markup_matrix}/matrix)
+set_tests_properties(browser.real_matrix_with_markup_renderer PROPERTIES
+  FIXTURES_REQUIRED markup_matrix TIMEOUT 120)
 
 foreach(feature ${GLASSAY_FEATURES})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${feature}/CMakeLists.txt)

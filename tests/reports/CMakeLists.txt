@@ -1,5 +1,5 @@
 # Unit tests of the report writers: schema, escaping, atomic writes, JUnit, HTML and images; and
-# of compare.
+# of compare and the matrix.
 add_executable(glassay_reports_tests
   test_apis.cpp
   test_atomic_file.cpp
@@ -12,6 +12,7 @@ add_executable(glassay_reports_tests
   test_html_gate.cpp
   test_images.cpp
   test_junit.cpp
+  test_matrix.cpp
   test_results_file.cpp
   test_results_json.cpp
 )
