@@ -43,8 +43,8 @@ foreach(broken IN ITEMS "pwned|injected markup ran" "live-markup|became live ele
 endforeach()
 
 # Without a browser the checker must fail loudly, never pass.
+# expect_run checks both: a non-zero exit and the message.
 add_test(NAME browser.checker_requires_chromium
-         COMMAND ${CMAKE_COMMAND} -E env CHROMIUM=${CMAKE_CURRENT_BINARY_DIR}/no-such-chromium
+         COMMAND ${GLASSAY_EXPECT_RUN} nonzero "ERROR: Chromium not found" --
+                 ${CMAKE_COMMAND} -E env CHROMIUM=${CMAKE_CURRENT_BINARY_DIR}/no-such-chromium
                  bash ${GLASSAY_CHECK_REPORT_SCRIPT} ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/unfinished)
-set_tests_properties(browser.checker_requires_chromium PROPERTIES
-  PASS_REGULAR_EXPRESSION "ERROR: Chromium not found")
