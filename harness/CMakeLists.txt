@@ -42,7 +42,11 @@ add_library(glassay_cli STATIC
   runner/run_stats.cpp
   runner/suite_run.cpp
   runner/runner.cpp
+  runner/out_lock.cpp
   cli/cli.cpp
+  cli/gtest_filter.cpp
+  cli/gtest_mode.cpp
+  cli/gtest_printer.cpp
   cli/info_text.cpp
   cli/compare_command.cpp
   cli/bench_command.cpp

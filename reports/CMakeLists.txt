@@ -16,6 +16,7 @@ add_library(glassay_reports STATIC
   compare.cpp
   compare_html.cpp
   compare_text.cpp
+  deqp_csv.cpp
   escape.cpp
   gate_text.cpp
   html.cpp

@@ -14,6 +14,7 @@
 #include "cases/all_cases.hpp"
 #include "harness/cli/bench_command.hpp"
 #include "harness/cli/compare_command.hpp"
+#include "harness/cli/gtest_mode.hpp"
 #include "harness/cli/info_text.hpp"
 #include "harness/gate/lists.hpp"
 #include "harness/gate/merge.hpp"
@@ -102,6 +103,7 @@ struct Commands {
     std::string mergeOut;
     BenchOptions benchOpt;
     runner::WorkerArgs workerArgs;
+    std::optional<GtestRequest> gtest;  // `glassay --gtest_...`: run with GoogleTest's protocol
 
     CLI::App *list = nullptr, *info = nullptr, *run = nullptr, *report = nullptr,
              *compare = nullptr, *merge = nullptr, *bench = nullptr, *worker = nullptr;
@@ -256,6 +258,10 @@ int Commands::runCommand(const Registry& registry) {
     runOpt.settings.outDir = std::filesystem::absolute(outDir);
     runOpt.settings.images = *imagePolicyFromString(images);
     parseSize(size, runOpt.settings);
+    if (gtest)
+        return gtestCommand(
+            *gtest, runOpt, registry,
+            {run->count("--out") > 0, run->count("--timeout") > 0, run->count("--retries") > 0});
     return runner::runSuite(runOpt, registry);
 }
 
@@ -279,8 +285,18 @@ int main(int argc, char** argv) {
         return usageError(fmt::format(
             "unknown command '{}' (known: list, info, run, report, compare, merge, bench)",
             argv[1]));
+    // GoogleTest's flags (deqp-runner's gtest-runner) make the rest `run`'s flags.
+    std::vector<std::string> args(argv, argv + argc);
     try {
-        app.parse(argc, argv);
+        commands.gtest = takeGtestFlags(args);
+    } catch (const runner::UsageError& e) {
+        return usageError(e.what());
+    }
+    if (commands.gtest) args.insert(args.begin() + 1, "run");
+    std::vector<char*> argvParsed;
+    for (std::string& a : args) argvParsed.push_back(a.data());
+    try {
+        app.parse(static_cast<int>(argvParsed.size()), argvParsed.data());
     } catch (const CLI::CallForHelp& e) {
         return app.exit(e);
     } catch (const CLI::CallForVersion& e) {

@@ -27,12 +27,16 @@ bool unexpectedFailure(const GateSetup& g, const reports::CaseResult& first) {
 
 }  // namespace
 
-bool wantsRetry(const GateSetup& g, const std::vector<reports::CaseResult>& attempts) {
+bool wantsRetry(const GateSetup& g, const std::vector<reports::CaseResult>& attempts,
+                bool retryTimeouts) {
     const reports::CaseResult& first = attempts.front();
     if (!unexpectedFailure(g, first)) return false;
     if (g.flakes && g.flakes->match(first.id)) return false;
     if (passed(attempts.back().status) && attempts.size() > 1) return false;
-    return static_cast<int>(attempts.size()) <= g.retries;
+    const int retries = first.status != Status::Timeout ? g.retries
+                        : retryTimeouts                 ? std::min(g.retries, 1)
+                                                        : 0;
+    return static_cast<int>(attempts.size()) <= retries;
 }
 
 reports::CaseResult judge(const GateSetup& g, const std::vector<reports::CaseResult>& attempts) {

@@ -17,8 +17,11 @@ struct GateSetup {
     int retries = 2;  // extra attempts, in a fresh process, for an unexpected failure
 };
 
-// Whether another attempt is due after `attempts` (the first is the case's own run).
-bool wantsRetry(const GateSetup& g, const std::vector<reports::CaseResult>& attempts);
+// Whether another attempt is due after `attempts` (the first is the case's own run). A case whose
+// own run timed out is retried once at most (each retry waits the whole --timeout again), and
+// not at all when `retryTimeouts` is false (the run found the driver wedged).
+bool wantsRetry(const GateSetup& g, const std::vector<reports::CaseResult>& attempts,
+                bool retryTimeouts = true);
 
 // The final result: the first attempt's result (its images, metrics) with the gate's status,
 // the baseline line it matched, every attempt, and why it does or does not fail the gate.

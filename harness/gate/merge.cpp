@@ -9,6 +9,7 @@
 #include "harness/gate/judge.hpp"
 #include "harness/gate/lists.hpp"
 #include "harness/gl/client_api.hpp"
+#include "reports/deqp_csv.hpp"
 #include "reports/writers.hpp"
 
 namespace glassay::gate {
@@ -158,6 +159,7 @@ int mergeRuns(const MergeOptions& o, const Registry& registry) {
     reports::writeFileAtomically(o.out / "failures.txt", failuresTxt(merged));
     reports::writeHtml(o.out, merged);
     reports::writeJunit(o.out, merged);
+    reports::writeDeqpCsv(o.out, merged);
     std::printf("glassay: merged %zu shards, %zu cases; report: %s\n", shards.size(),
                 merged.cases.size(), (o.out / "index.html").c_str());
     for (const reports::CaseResult& c : merged.cases)

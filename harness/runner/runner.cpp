@@ -9,8 +9,10 @@
 #include "harness/runner/host.hpp"
 #include "harness/runner/interrupt.hpp"
 #include "harness/runner/launcher.hpp"
+#include "harness/runner/out_lock.hpp"
 #include "harness/runner/suite_run.hpp"
 #include "harness/version.hpp"
+#include "reports/writers.hpp"
 
 namespace glassay::runner {
 
@@ -60,6 +62,7 @@ UsageError noCaseMatches(const RunOptions& o, const std::vector<ClientApi>& apis
 std::vector<const Case*> selectCases(const RunOptions& o, const Registry& registry,
                                      const std::vector<ClientApi>& apis) {
     std::vector<const Case*> cases = registry.select(o.filters, apis);
+    if (o.accept) std::erase_if(cases, [&](const Case* c) { return !o.accept(c->info.id); });
     if (cases.empty()) throw noCaseMatches(o, apis);
     return cases;
 }
@@ -98,6 +101,18 @@ void createOutDir(const std::filesystem::path& dir) {
                          (ec ? ": " + ec.message() : ""));
 }
 
+// The cases of an earlier results.json in `dir`; none when there is none or it cannot be read.
+std::vector<reports::CaseResult> earlierResults(const std::filesystem::path& dir) {
+    const auto file = dir / "results.json";
+    if (!std::filesystem::exists(file)) return {};
+    try {
+        return reports::readResultsJson(file).cases;
+    } catch (const reports::ResultsError& e) {
+        std::fprintf(stderr, "glassay: %s; starting a new one\n", e.what());
+        return {};
+    }
+}
+
 }  // namespace
 
 nlohmann::json probeContext(const backend::Options& backend, double timeoutS,
@@ -115,11 +130,12 @@ int runSuite(const RunOptions& o, const Registry& registry) {
     const auto start = Clock::now();
     std::vector<const Case*> cases = selectCases(o, registry, askedApis(o));
     createOutDir(o.settings.outDir);
+    const OutDirLock lock(o.settings.outDir);
     if (o.shard) cases = o.shard->pick(cases);
     nlohmann::json gate = describeGate(o, registry);
     for (const auto& stale : gate["stale"])
-        std::printf("glassay: stale baseline line, no such case: %s\n",
-                    stale.get<std::string>().c_str());
+        std::fprintf(o.quiet ? stderr : stdout, "glassay: stale baseline line, no such case: %s\n",
+                     stale.get<std::string>().c_str());
     if (o.settings.images != ImagePolicy::None) loadPngCodecForWorkers();
     InterruptGuard guard;
     ApiProbe probe;
@@ -133,6 +149,7 @@ int runSuite(const RunOptions& o, const Registry& registry) {
     });
     if (cases.empty()) throw noCaseMatches(o, apis);
     SuiteRun suite(o, std::move(cases), launcher);
+    if (o.keepEarlierResults) suite.keepEarlierResults(earlierResults(o.settings.outDir));
     std::map<ClientApi, std::string> skipped;
     for (ClientApi api : apis)
         if (probe.unavailable.count(api)) skipped[api] = probe.unavailable.at(api);

@@ -2,6 +2,7 @@
 // `glassay run` and `glassay info`: cases run in worker processes, so a crash or a hang inside
 // the driver costs only the case that caused it.
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -26,6 +27,18 @@ struct NoContextError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
+// Told of each case as the run goes (gtest mode prints GoogleTest's lines from it). Called on
+// the runner's thread; the run has one job when an observer may stop it.
+struct RunObserver {
+    virtual ~RunObserver() = default;
+    virtual void started(const std::string& id) = 0;
+    // The case's final result; true stops the run: no further case starts, the reports are
+    // written with the cases finished so far and runSuite returns kExitStopped.
+    virtual bool finished(const reports::CaseResult& r) = 0;
+};
+
+inline constexpr int kExitStopped = 4;
+
 struct RunOptions {
     backend::Options backend;
     CaseSettings settings;
@@ -41,15 +54,22 @@ struct RunOptions {
     std::optional<WorkerSpawn> spawn;
     RunStats* stats = nullptr;  // when given, filled with where the run's time went
     bool quiet = false;         // no progress lines and no summary line
+    RunObserver* observer = nullptr;
+    // When set, only the selected cases whose id it accepts run (gtest mode's --gtest_filter).
+    std::function<bool(const std::string& id)> accept;
+    // Keep the cases of the results.json already in the directory that this run does not run
+    // (gtest mode: deqp-runner starts one process per group of cases, all into one directory).
+    bool keepEarlierResults = false;
 };
 
 // The spawn mode to use: `asked`, else GLASSAY_WORKER_SPAWN ("exec" or "fork"), else fork.
 WorkerSpawn chooseSpawn(std::optional<WorkerSpawn> asked);
 
 // Runs the selected cases and writes DIR/results.json (while cases finish, at most once a
-// second, and at the end), index.html, junit.xml and failures.txt. Returns the exit code: 0
-// nothing failed, 1 something failed, crashed or timed out, 130 interrupted. Throws UsageError,
-// NoContextError.
+// second, and at the end), index.html, junit.xml, failures.txt, results.csv and failures.csv,
+// holding DIR's lock (OutDirLock) throughout. Returns the exit code: 0 nothing failed, 1
+// something failed, crashed or timed out, 130 interrupted, kExitStopped stopped by the
+// observer. Throws UsageError (also when another run holds DIR), NoContextError.
 int runSuite(const RunOptions& options, const Registry& registry);
 
 // Describes a fresh context of each of `apis` (every API when empty), created in a worker process

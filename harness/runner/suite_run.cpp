@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "harness/runner/interrupt.hpp"
+#include "reports/deqp_csv.hpp"
 #include "reports/writers.hpp"
 
 namespace glassay::runner {
@@ -48,7 +49,7 @@ int SuiteRun::run(Launcher::Started firstWorker, reports::Environment environmen
     slots_[0].worker = std::move(firstWorker);
     queueCases(unavailable);
     writeResults();
-    while (finished_ < cases_.size() && !interrupted()) {
+    while (finished_ < cases_.size() && !interrupted() && !stopped_) {
         dispatch();
         waitAndCollect();
         // Idle workers get their next case before results.json is rewritten, so that the
@@ -59,10 +60,21 @@ int SuiteRun::run(Launcher::Started firstWorker, reports::Environment environmen
         if (resultsChanged_ && Clock::now() - lastWrite_ >= kResultsInterval) writeResults();
     }
     for (Slot& s : slots_) retire(s);
-    const bool wasInterrupted = finished_ < cases_.size();
+    const bool wasInterrupted = finished_ < cases_.size() && !stopped_;
+    if (!timeoutRetriesStoppedAt_.empty())
+        run_.gate["timeout_retries_stopped_at"] = timeoutRetriesStoppedAt_;
     writeResults();
     writeFinalReports(wasInterrupted);
+    if (stopped_) return kExitStopped;
     return exitCode(wasInterrupted);
+}
+
+void SuiteRun::keepEarlierResults(std::vector<reports::CaseResult> earlier) {
+    std::erase_if(earlier, [&](const reports::CaseResult& e) {
+        return std::any_of(cases_.begin(), cases_.end(),
+                           [&](const Case* c) { return c->info.id == e.id; });
+    });
+    earlier_ = std::move(earlier);
 }
 
 // Cases the skips list names, and those of an API without a context, are recorded at once; the
@@ -87,7 +99,13 @@ void SuiteRun::writeFinalReports(bool interrupted) {
     reports::writeFileAtomically(opt_.settings.outDir / "failures.txt", gate::failuresTxt(run_));
     reports::writeHtml(opt_.settings.outDir, run_);
     reports::writeJunit(opt_.settings.outDir, run_);
+    reports::writeDeqpCsv(opt_.settings.outDir, run_);
     if (opt_.stats) opt_.stats->final_reports_s = secondsSince(reportsStart);
+    if (!timeoutRetriesStoppedAt_.empty() && !opt_.quiet)
+        std::printf(
+            "glassay: %d cases in a row timed out, up to %s: the driver looks wedged, later "
+            "timeouts were not retried\n",
+            kTimeoutsInARow, timeoutRetriesStoppedAt_.c_str());
     progress_.summary(run_, (opt_.settings.outDir / "index.html").string(), interrupted);
 }
 
@@ -99,6 +117,7 @@ int SuiteRun::exitCode(bool interrupted) const {
 }
 
 void SuiteRun::dispatch() {
+    if (stopped_) return;
     for (Slot& s : slots_) {
         if (s.running || pending_.empty()) continue;
         dispatchTo(s);
@@ -121,6 +140,7 @@ void SuiteRun::dispatchTo(Slot& s) {
     s.worker.proc->clearOutputTail();
     const std::string& id = cases_[w.index]->info.id;
     progress_.started(id);
+    if (opt_.observer && w.attempt == 1) opt_.observer->started(id);
     s.sent = Clock::now();
     s.harness = nullptr;
     // A failed send means the worker is already gone; the pipe's EOF charges the case.
@@ -226,13 +246,26 @@ void SuiteRun::attemptDone(Slot& s, reports::CaseResult r) {
                      cases_[w.index]->info.id + "'");
         s.running.reset();
     }
+    if (w.attempt == 1) noteFirstAttempt(w, r);
     std::vector<reports::CaseResult>& attempts = attempts_[w.index];
     attempts.push_back(std::move(r));
-    if (gate::wantsRetry(opt_.gate, attempts)) {
+    const bool retryTimeouts = timeoutRetriesStoppedAt_.empty();
+    if (gate::wantsRetry(opt_.gate, attempts, retryTimeouts)) {
         pending_.push_front({w.index, w.attempt + 1});
         return;
     }
-    record(w.index, gate::judge(opt_.gate, attempts));
+    reports::CaseResult judged = gate::judge(opt_.gate, attempts);
+    if (!retryTimeouts && attempts.size() == 1 && attempts[0].status == reports::Status::Timeout &&
+        opt_.gate.retries > 0 && reports::isFailure(judged.status))
+        judged.gate += fmt::format("; not retried: {} cases in a row timed out", kTimeoutsInARow);
+    record(w.index, std::move(judged));
+}
+
+// Counts the cases in a row whose own run timed out; retries do not count, they are the same case.
+void SuiteRun::noteFirstAttempt(const Work& w, const reports::CaseResult& r) {
+    timeoutsInARow_ = r.status == reports::Status::Timeout ? timeoutsInARow_ + 1 : 0;
+    if (timeoutsInARow_ >= kTimeoutsInARow && timeoutRetriesStoppedAt_.empty())
+        timeoutRetriesStoppedAt_ = cases_[w.index]->info.id;
 }
 
 void SuiteRun::noteCost(const Slot& s, const Work& w, const reports::CaseResult& r) {
@@ -246,6 +279,7 @@ void SuiteRun::noteCost(const Slot& s, const Work& w, const reports::CaseResult&
 
 void SuiteRun::record(std::size_t i, reports::CaseResult r) {
     progress_.finished(r);
+    if (opt_.observer && opt_.observer->finished(r)) stopped_ = true;
     results_[i] = std::move(r);
     ++finished_;
     resultsChanged_ = true;
@@ -255,7 +289,7 @@ void SuiteRun::writeResults() {
     resultsChanged_ = false;
     const auto start = Clock::now();
     lastWrite_ = start;
-    run_.cases.clear();
+    run_.cases = earlier_;
     for (const auto& r : results_)
         if (r) run_.cases.push_back(*r);
     run_.environment.duration_s = secondsSince(started_);

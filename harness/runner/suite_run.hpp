@@ -25,6 +25,13 @@ class SuiteRun {
     // The cases of `unavailable` APIs are skipped with the reason given.
     int run(Launcher::Started firstWorker, reports::Environment environment, nlohmann::json gate,
             std::map<ClientApi, std::string> unavailable = {});
+    // Cases of an earlier run in the same directory, kept in its reports unless this run has
+    // them too.
+    void keepEarlierResults(std::vector<reports::CaseResult> earlier);
+
+    // This many cases in a row whose own run timed out look like a wedged driver: timeouts are
+    // retried no more, each retry would wait the whole --timeout again.
+    static constexpr int kTimeoutsInARow = 3;
 
   private:
     struct Work {
@@ -55,6 +62,7 @@ class SuiteRun {
     void attemptDone(Slot& s, reports::CaseResult r);
     void noteCost(const Slot& s, const Work& w, const reports::CaseResult& r);
     void record(std::size_t i, reports::CaseResult r);
+    void noteFirstAttempt(const Work& w, const reports::CaseResult& r);
     void writeResults();
 
     const RunOptions& opt_;
@@ -66,8 +74,12 @@ class SuiteRun {
     std::vector<Slot> slots_;
     Progress progress_;
     reports::RunResults run_;
+    std::vector<reports::CaseResult> earlier_;
     std::size_t finished_ = 0;
-    bool resultsChanged_ = false;  // a case finished since results.json was last written
+    bool stopped_ = false;  // by the observer
+    int timeoutsInARow_ = 0;
+    std::string timeoutRetriesStoppedAt_;  // the case after which timeouts were not retried
+    bool resultsChanged_ = false;          // a case finished since results.json was last written
     Clock::time_point lastWrite_;
     Clock::time_point started_ = Clock::now();
 };
