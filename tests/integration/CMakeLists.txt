@@ -44,6 +44,7 @@ foreach(feature ${GLASSAY_FEATURES})
   endif()
 endforeach()
 add_subdirectory(bench)  # glassay bench end to end
+add_subdirectory(gtest_protocol)  # deqp-runner's view, report directory locks, wedged drivers
 
 # Mesa 25.0.7, from the bookworm-backports suite of the Debian archive this machine uses,
 # unpacked into the build tree when the tests run (label mesa-25.0.7): each of its drivers must

@@ -6,6 +6,7 @@ add_executable(glassay_reports_tests
   test_base64.cpp
   test_compare.cpp
   test_compare_html.cpp
+  test_deqp_csv.cpp
   test_escape.cpp
   test_figures.cpp
   test_html.cpp

@@ -10,7 +10,8 @@ add_executable(glassay_unit_tests
   test_phase_timing.cpp
   test_enum_names.cpp
   test_image_policy.cpp
-  test_reference_memo.cpp)
+  test_reference_memo.cpp
+  test_gtest_mode.cpp)
 target_link_libraries(glassay_unit_tests PRIVATE glassay_cli GTest::gtest_main)
 gtest_discover_tests(glassay_unit_tests TEST_PREFIX "unit.")
 
