@@ -3,9 +3,10 @@
 #include <signal.h>
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
-#include <set>
+#include <map>
 
 #include "harness/cli/gtest_filter.hpp"
 #include "harness/cli/gtest_printer.hpp"
@@ -36,6 +37,12 @@ std::vector<const Case*> selected(const GtestRequest& request, const runner::Run
         const GtestFilter filter(*request.filter);
         std::erase_if(cases, [&](const Case* c) { return !filter.matches(c->info.id); });
     }
+    // Suite by suite, as GoogleTest lists and runs them: the registry interleaves the APIs.
+    std::map<std::string, std::size_t> suiteOrder;
+    for (const Case* c : cases) suiteOrder.emplace(gtestSuiteOf(c->info.id), suiteOrder.size());
+    std::stable_sort(cases.begin(), cases.end(), [&](const Case* a, const Case* b) {
+        return suiteOrder.at(gtestSuiteOf(a->info.id)) < suiteOrder.at(gtestSuiteOf(b->info.id));
+    });
     return cases;
 }
 
@@ -112,8 +119,7 @@ int gtestCommand(const GtestRequest& request, runner::RunOptions o, const Regist
     o.keepEarlierResults = true;
     o.shard.reset();  // applied above
     o.filters.clear();
-    const std::set<std::string> chosen(ids.begin(), ids.end());
-    o.accept = [&](const std::string& id) { return chosen.count(id) > 0; };
+    o.ids = ids;
     const int rc = runner::runSuite(o, registry);
     if (rc == runner::kExitStopped) dieLikeACrashedTest();
     const int gtestRc = printer.end();

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <map>
 #include <type_traits>
 
 #include "harness/runner/host.hpp"
@@ -62,7 +63,13 @@ UsageError noCaseMatches(const RunOptions& o, const std::vector<ClientApi>& apis
 std::vector<const Case*> selectCases(const RunOptions& o, const Registry& registry,
                                      const std::vector<ClientApi>& apis) {
     std::vector<const Case*> cases = registry.select(o.filters, apis);
-    if (o.accept) std::erase_if(cases, [&](const Case* c) { return !o.accept(c->info.id); });
+    if (o.ids) {
+        std::map<std::string, const Case*> byId;
+        for (const Case* c : cases) byId[c->info.id] = c;
+        cases.clear();
+        for (const std::string& id : *o.ids)
+            if (auto it = byId.find(id); it != byId.end()) cases.push_back(it->second);
+    }
     if (cases.empty()) throw noCaseMatches(o, apis);
     return cases;
 }

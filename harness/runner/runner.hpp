@@ -2,7 +2,6 @@
 // `glassay run` and `glassay info`: cases run in worker processes, so a crash or a hang inside
 // the driver costs only the case that caused it.
 #include <filesystem>
-#include <functional>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -55,8 +54,9 @@ struct RunOptions {
     RunStats* stats = nullptr;  // when given, filled with where the run's time went
     bool quiet = false;         // no progress lines and no summary line
     RunObserver* observer = nullptr;
-    // When set, only the selected cases whose id it accepts run (gtest mode's --gtest_filter).
-    std::function<bool(const std::string& id)> accept;
+    // When set, exactly these of the selected cases run, in this order (gtest mode: the cases
+    // --gtest_filter names, suite by suite).
+    std::optional<std::vector<std::string>> ids;
     // Keep the cases of the results.json already in the directory that this run does not run
     // (gtest mode: deqp-runner starts one process per group of cases, all into one directory).
     bool keepEarlierResults = false;

@@ -92,7 +92,12 @@ TEST(GtestShapes, ListingIsGroupsAndIndentedTestsOnly) {
     ASSERT_EQ(mine.exitCode, 0) << mine.err;
     EXPECT_EQ(distinct(shapesOf(real.out)), (std::set<std::string>{"group", "test"})) << real.out;
     EXPECT_EQ(distinct(shapesOf(mine.out)), (std::set<std::string>{"group", "test"})) << mine.out;
-    EXPECT_NE(mine.out.find("cubemap.limits.\n  seamless_toggle\n"), std::string::npos);
+    // Each suite once, with all its tests, as GoogleTest lists them.
+    EXPECT_EQ(mine.out,
+              "cubemap.limits.\n  max_texture_size\n  max_size_face_definable\n"
+              "  faces_must_be_square\n  texgen_modes\n  seamless_toggle\n"
+              "gles1.cubemap.limits.\n  max_texture_size\n  faces_must_be_square\n"
+              "  texgen_modes\n");
 }
 
 TEST(GtestShapes, RunLinesHaveTheShapesOfARealGoogleTestBinary) {
