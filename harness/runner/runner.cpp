@@ -94,6 +94,7 @@ std::vector<ClientApi> apisOfRun(const RunOptions& o, const ApiProbe& probe,
         if (why == probe.unavailable.end()) continue;
         const auto n = std::count_if(cases.begin(), cases.end(),
                                      [&](const Case* c) { return c->info.api == api; });
+        if (n == 0) continue;  // gtest mode asks for every API, whatever it selected
         std::fprintf(stderr, "glassay: %s: %s; its %td case(s) are skipped\n",
                      std::string(toString(api)).c_str(), why->second.c_str(), n);
     }
