@@ -4,13 +4,16 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <map>
 #include <type_traits>
 
 #include "harness/runner/host.hpp"
 #include "harness/runner/interrupt.hpp"
 #include "harness/runner/launcher.hpp"
+#include "harness/runner/out_lock.hpp"
 #include "harness/runner/suite_run.hpp"
 #include "harness/version.hpp"
+#include "reports/writers.hpp"
 
 namespace glassay::runner {
 
@@ -60,6 +63,13 @@ UsageError noCaseMatches(const RunOptions& o, const std::vector<ClientApi>& apis
 std::vector<const Case*> selectCases(const RunOptions& o, const Registry& registry,
                                      const std::vector<ClientApi>& apis) {
     std::vector<const Case*> cases = registry.select(o.filters, apis);
+    if (o.ids) {
+        std::map<std::string, const Case*> byId;
+        for (const Case* c : cases) byId[c->info.id] = c;
+        cases.clear();
+        for (const std::string& id : *o.ids)
+            if (auto it = byId.find(id); it != byId.end()) cases.push_back(it->second);
+    }
     if (cases.empty()) throw noCaseMatches(o, apis);
     return cases;
 }
@@ -84,6 +94,7 @@ std::vector<ClientApi> apisOfRun(const RunOptions& o, const ApiProbe& probe,
         if (why == probe.unavailable.end()) continue;
         const auto n = std::count_if(cases.begin(), cases.end(),
                                      [&](const Case* c) { return c->info.api == api; });
+        if (n == 0) continue;  // gtest mode asks for every API, whatever it selected
         std::fprintf(stderr, "glassay: %s: %s; its %td case(s) are skipped\n",
                      std::string(toString(api)).c_str(), why->second.c_str(), n);
     }
@@ -96,6 +107,18 @@ void createOutDir(const std::filesystem::path& dir) {
     if (ec || !std::filesystem::is_directory(dir))
         throw UsageError("--out " + dir.string() + ": cannot create directory" +
                          (ec ? ": " + ec.message() : ""));
+}
+
+// The cases of an earlier results.json in `dir`; none when there is none or it cannot be read.
+std::vector<reports::CaseResult> earlierResults(const std::filesystem::path& dir) {
+    const auto file = dir / "results.json";
+    if (!std::filesystem::exists(file)) return {};
+    try {
+        return reports::readResultsJson(file).cases;
+    } catch (const reports::ResultsError& e) {
+        std::fprintf(stderr, "glassay: %s; starting a new one\n", e.what());
+        return {};
+    }
 }
 
 }  // namespace
@@ -115,11 +138,12 @@ int runSuite(const RunOptions& o, const Registry& registry) {
     const auto start = Clock::now();
     std::vector<const Case*> cases = selectCases(o, registry, askedApis(o));
     createOutDir(o.settings.outDir);
+    const OutDirLock lock(o.settings.outDir);
     if (o.shard) cases = o.shard->pick(cases);
     nlohmann::json gate = describeGate(o, registry);
     for (const auto& stale : gate["stale"])
-        std::printf("glassay: stale baseline line, no such case: %s\n",
-                    stale.get<std::string>().c_str());
+        std::fprintf(o.quiet ? stderr : stdout, "glassay: stale baseline line, no such case: %s\n",
+                     stale.get<std::string>().c_str());
     if (o.settings.images != ImagePolicy::None) loadPngCodecForWorkers();
     InterruptGuard guard;
     ApiProbe probe;
@@ -133,6 +157,7 @@ int runSuite(const RunOptions& o, const Registry& registry) {
     });
     if (cases.empty()) throw noCaseMatches(o, apis);
     SuiteRun suite(o, std::move(cases), launcher);
+    if (o.keepEarlierResults) suite.keepEarlierResults(earlierResults(o.settings.outDir));
     std::map<ClientApi, std::string> skipped;
     for (ClientApi api : apis)
         if (probe.unavailable.count(api)) skipped[api] = probe.unavailable.at(api);
