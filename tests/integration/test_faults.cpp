@@ -1,6 +1,9 @@
 // Injected driver bugs: a crash or a hang costs only the case that met it, the report stays
 // valid, and a harmless change keeps every case passing.
 #include <gtest/gtest.h>
+#include <unistd.h>
+#include <filesystem>
+#include <fstream>
 
 #include "glassay_process.hpp"
 #include "reports/writers.hpp"
@@ -46,11 +49,30 @@ TEST(Faults, ACrashInsideAGlCallIsChargedToItsCaseAndTheRestStillRun) {
     EXPECT_NE(junit.find("<failure"), std::string::npos);
 }
 
+// The processes still alive whose environment holds `marker` (NAME=VALUE).
+std::vector<int> processesWith(const std::string& marker) {
+    std::vector<int> pids;
+    for (const auto& entry : std::filesystem::directory_iterator("/proc")) {
+        const std::string name = entry.path().filename();
+        if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+        std::ifstream in(entry.path() / "environ", std::ios::binary);
+        const std::string environ((std::istreambuf_iterator<char>(in)), {});
+        if (environ.find(marker + '\0') != std::string::npos) pids.push_back(std::stoi(name));
+    }
+    return pids;
+}
+
+// A timeout well above a worker's start (tenths of a second), no retries: the verdict does not
+// depend on the machine's speed. The hung workers, and every process they started, are gone
+// when glassay returns: their process group was killed.
 TEST(Faults, AHangBecomesATimeoutAndItsProcessGroupIsKilled) {
     const auto dir = freshDir("hang");
+    const std::string marker = "GLASSAY_TEST_HANG_MARKER=" + std::to_string(getpid());
+    Env env = withFaults("hang-aniso-parameter");
+    env.push_back({"GLASSAY_TEST_HANG_MARKER", std::to_string(getpid())});
     const Finished f = runGlassay({"run", "--out", dir.string(), "--filter", "aniso.limits.*",
-                                   "--timeout", "2", "--jobs", "2"},
-                                  withFaults("hang-aniso-parameter"));
+                                   "--timeout", "10", "--retries", "0", "--jobs", "2"},
+                                  env);
     EXPECT_EQ(f.exitCode, 1) << f.out << f.err;
     const auto j = readJson(dir / "results.json");
     for (const char* id :
@@ -59,6 +81,7 @@ TEST(Faults, AHangBecomesATimeoutAndItsProcessGroupIsKilled) {
     for (const char* id : {"aniso.limits.max_anisotropy_ext", "aniso.limits.initial_value"})
         EXPECT_EQ(findCase(j, id)["status"], "pass") << id;
     EXPECT_EQ(j["summary"]["timeout"], 2);
+    EXPECT_TRUE(processesWith(marker).empty()) << "a worker of the run outlived it";
 }
 
 TEST(Faults, MarkupInTheRendererStringIsDataNotCode) {
