@@ -1,4 +1,8 @@
-# The glassay binary end to end: real drivers, injected faults, exit codes.
+# The glassay binary end to end: real drivers, injected faults, exit codes. Every test that
+# starts glassay carries the label glassay_runs (`ctest -LE glassay_runs` runs the rest) and
+# bounds its own parallelism (--jobs 1 or 2, at most two runs at once), so `ctest -j N` on a
+# small machine slows them down but does not change a verdict; the whole-suite runs of other
+# Mesa releases also take the lock glassay_whole_suite.
 add_library(glassay_it_support STATIC glassay_process.cpp)
 target_include_directories(glassay_it_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(glassay_it_support PUBLIC glassay_reports GTest::gtest)
@@ -18,12 +22,12 @@ target_link_libraries(glassay_integration_tests PRIVATE glassay_it_support GTest
 target_compile_definitions(glassay_integration_tests PRIVATE
   GLASSAY_BASELINES="${CMAKE_CURRENT_SOURCE_DIR}/baselines/mesa-22.3.6")  # the system Mesa
 gtest_discover_tests(glassay_integration_tests TEST_PREFIX "integration."
-  PROPERTIES TIMEOUT 300)
+  PROPERTIES LABELS glassay_runs TIMEOUT 300)
 
 # The backends in-process: no glassay binary, one context at a time.
 add_executable(glassay_backend_tests test_es_context.cpp test_shader_contexts.cpp)
 target_link_libraries(glassay_backend_tests PRIVATE glassay_cli GTest::gtest_main)
-gtest_discover_tests(glassay_backend_tests TEST_PREFIX "integration." PROPERTIES TIMEOUT 60)
+gtest_discover_tests(glassay_backend_tests TEST_PREFIX "integration." PROPERTIES LABELS glassay_runs TIMEOUT 60)
 
 # A real run with markup as GL_RENDERER, then its index.html in headless Chromium.
 set(markup_report ${CMAKE_CURRENT_BINARY_DIR}/markup-report)
@@ -87,4 +91,5 @@ foreach(run llvmpipe:egl llvmpipe:osmesa softpipe:egl softpipe:osmesa zink:egl)
       ${CMAKE_CURRENT_BINARY_DIR}/${name})
   set_tests_properties(${name} PROPERTIES LABELS mesa-25.0.7 SKIP_RETURN_CODE 77
     DEPENDS mesa-25.0.7.prefix RESOURCE_LOCK glassay_whole_suite TIMEOUT 600)
+  set_property(TEST ${name} APPEND PROPERTY LABELS glassay_runs)
 endforeach()

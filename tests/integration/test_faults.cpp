@@ -13,7 +13,12 @@ namespace {
 
 // A whole-suite run on llvmpipe, against its baseline of genuine deviations (docs/findings.md).
 std::vector<std::string> wholeSuiteOnLlvmpipe(const std::filesystem::path& out) {
-    return {"run", "--out", out.string(), "--baseline",
+    return {"run",
+            "--out",
+            out.string(),
+            "--jobs",
+            "2",
+            "--baseline",
             std::string(GLASSAY_BASELINES) + "/llvmpipe-fails.txt"};
 }
 
@@ -26,9 +31,9 @@ Env llvmpipeWith(const std::string& faults) {
 TEST(Faults, ACrashInsideAGlCallIsChargedToItsCaseAndTheRestStillRun) {
     const auto dir = freshDir("crash");
     // One worker: the cases after the crash must be run again in a fresh process.
-    const Finished f =
-        runGlassay({"run", "--out", dir.string(), "--filter", "cubemap.limits.*", "--jobs", "1"},
-                   withFaults("crash-cube-face-upload"));
+    const Finished f = runGlassay({"run", "--out", dir.string(), "--filter", "cubemap.limits.*",
+                                   "--jobs", "1", "--retries", "0"},
+                                  withFaults("crash-cube-face-upload"));
     EXPECT_EQ(f.exitCode, 1) << f.out << f.err;
     const auto results = reports::readResultsJson(dir / "results.json");
     ASSERT_EQ(results.cases.size(), 5u);

@@ -2,4 +2,4 @@
 add_executable(glassay_aniso_integration_tests test_aniso_faults.cpp)
 target_link_libraries(glassay_aniso_integration_tests PRIVATE glassay_it_support GTest::gtest_main)
 gtest_discover_tests(glassay_aniso_integration_tests TEST_PREFIX "integration.aniso."
-  PROPERTIES TIMEOUT 120)
+  PROPERTIES LABELS glassay_runs TIMEOUT 120)

@@ -13,4 +13,4 @@ target_compile_definitions(glassay_gtest_protocol_tests PRIVATE
   GLASSAY_BINARY="$<TARGET_FILE:glassay>" GTEST_SAMPLE="$<TARGET_FILE:gtest_sample>")
 add_dependencies(glassay_gtest_protocol_tests gtest_sample)
 gtest_discover_tests(glassay_gtest_protocol_tests TEST_PREFIX "integration."
-  PROPERTIES TIMEOUT 300 RESOURCE_LOCK glassay_whole_suite)
+  PROPERTIES LABELS glassay_runs TIMEOUT 300 RESOURCE_LOCK glassay_whole_suite)

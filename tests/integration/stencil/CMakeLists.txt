@@ -5,5 +5,5 @@ foreach(suite stencil_faults stencil_shader_faults)
   add_executable(glassay_${suite}_tests test_${suite}.cpp)
   target_link_libraries(glassay_${suite}_tests PRIVATE glassay_it_support GTest::gtest_main)
   gtest_discover_tests(glassay_${suite}_tests TEST_PREFIX "integration.stencil."
-    PROPERTIES TIMEOUT 240)
+    PROPERTIES LABELS glassay_runs TIMEOUT 240)
 endforeach()
