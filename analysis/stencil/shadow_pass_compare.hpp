@@ -14,10 +14,13 @@ namespace glassay::analysis::stencil {
 // the pass that does not write a pixel must leave it exactly as it was read back before; the
 // other is the reported bound. The caller has checked the images' shapes.
 template <class Expected>
-BlendDiff compareShadowPass(const core::Image8& actual, const core::Image8& shadow, const core::Image8& excluded,
-                            double shadowTolerance, double litTolerance, Expected&& expected) {
+BlendDiff compareShadowPass(const core::Image8& actual, const core::Image8& shadow,
+                            const core::Image8& excluded, double shadowTolerance,
+                            double litTolerance, Expected&& expected) {
     BlendDiff d;
     d.bound = std::max(shadowTolerance, litTolerance);
+    d.shadowBound = shadowTolerance;
+    d.litBound = litTolerance;
     d.errorMap = core::Image8(actual.width, actual.height, 3);
     d.excluded = forEachIncluded(excluded, d.errorMap, [&](int x, int y) {
         ++d.compared;
@@ -36,6 +39,8 @@ BlendDiff compareShadowPass(const core::Image8& actual, const core::Image8& shad
                 d.firstChannel = c;
                 d.firstActual = actual.at(x, y, c);
                 d.firstExpected = e;
+                d.firstInShadow = inShadow;
+                d.firstBound = tolerance;
             }
             bad = true;
         }

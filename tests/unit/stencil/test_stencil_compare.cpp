@@ -1,5 +1,6 @@
 #include <cmath>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "analysis/stencil/blend_compare.hpp"
@@ -54,6 +55,44 @@ TEST(BlendCompare, BlendsInShadowWithinTheBoundAndLeavesTheRestExact) {
     EXPECT_EQ(d.firstX, 1);
     EXPECT_EQ(d.firstChannel, 3);
     EXPECT_EQ(d.errorMap.at(1, 0, 0), 255);
+}
+
+// The message cites the bound of the pixel it names: an unshaded pixel is never written, so its
+// bound is 0, not the blend's 2.5 units in shadow.
+TEST(BlendCompare, CitesTheBoundThatAppliedAtTheFirstMismatch) {
+    core::Image8 base(2, 1, 4, 200), shadow(2, 1, 1, 0), excluded(2, 1, 1, 0);
+    shadow.at(1, 0) = 1;
+    const std::array<std::uint8_t, 4> black{0, 0, 0, 128};
+    core::Image8 actual = base;
+    const double a = 128 / 255.0;
+    for (int c = 0; c < 4; ++c)
+        actual.at(1, 0, c) = static_cast<std::uint8_t>(std::lround(200 * (1 - a) + black[c] * a));
+    actual.at(0, 0, 2) = 199;  // unshaded, one unit off
+    BlendDiff d = compareComposite(actual, base, shadow, excluded, black);
+    ASSERT_EQ(d.mismatches, 1u);
+    EXPECT_EQ(d.firstBound, 0);
+    EXPECT_FALSE(d.firstInShadow);
+    const std::string lit = describe(d);
+    EXPECT_NE(lit.find("got 199, expected 200.00 exactly (not in shadow"), std::string::npos)
+        << lit;
+    EXPECT_EQ(lit.find("within"), std::string::npos) << lit;
+
+    actual.at(0, 0, 2) = 200;
+    actual.at(1, 0, 0) = 200;  // shadowed, far off: the blend's bound applies
+    d = compareComposite(actual, base, shadow, excluded, black);
+    ASSERT_EQ(d.mismatches, 1u);
+    const std::string shaded = describe(d);
+    EXPECT_NE(shaded.find(fmt::format("got 200, expected {:.2f} within {:.2f} (in shadow)",
+                                      200 * (1 - a), blendBound(a))),
+              std::string::npos)
+        << shaded;
+
+    actual.at(1, 0, 0) = actual.at(1, 0, 1);
+    const std::string pass = describe(compareComposite(actual, base, shadow, excluded, black));
+    EXPECT_NE(pass.find(fmt::format("the 1 shadowed within {:.2f} units, the other 1 exactly",
+                                    blendBound(a))),
+              std::string::npos)
+        << pass;
 }
 
 TEST(StencilCompare, FalseColorKeepsZeroBlackAndFullWhite) {
