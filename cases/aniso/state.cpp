@@ -134,7 +134,8 @@ Verdict roundTrip(const gl::Api& gl, const ParameterPath& path) {
         "{}Parameter{{f,i,fv,iv}} set TEXTURE_MAX_ANISOTROPY and Get{}Parameter{{fv,iv}} read "
         "it back",
         path.object, path.object));
-    v.info["value above the maximum"] =
+    // Either answer is allowed: a choice, listed in the report's table of choices.
+    v.info["choice.max_anisotropy_above_maximum"] =
         stored == above ? "stored as set (clamped when filtering)" : "clamped to the maximum";
     v.metrics["max_texture_max_anisotropy"] = max;
     return v;

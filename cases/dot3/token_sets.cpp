@@ -156,9 +156,10 @@ Verdict tokenSetCase(CaseContext& ctx, const TokenSetCase& c) {
                  analysis::dot3::checkBounds(actual, bounds).failing;
     }
     Verdict v = judge(ctx, actual, useAlt ? alt : bounds, j);
-    v.info["DOT3_RGB_EXT alpha"] = useAlt
-                                       ? "COMBINE_ALPHA's result is not multiplied by ALPHA_SCALE"
-                                       : "COMBINE_ALPHA's result is multiplied by ALPHA_SCALE";
+    // A choice the spec leaves open: under "choice." so the report's table of choices lists it.
+    v.info["choice.dot3_rgb_ext_alpha_scale"] =
+        useAlt ? "COMBINE_ALPHA's result is not multiplied by ALPHA_SCALE"
+               : "COMBINE_ALPHA's result is multiplied by ALPHA_SCALE";
     return v;
 }
 
