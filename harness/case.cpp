@@ -105,8 +105,9 @@ core::Image8 CaseContext::readStencilPixels() {
     return img;
 }
 
-void CaseContext::savePng(const std::string& name, const core::Image8& img) {
+void CaseContext::savePng(const std::string& name, const core::Image8& img, std::string caption) {
     auto t = phase(Phase::Artifacts);
+    if (!caption.empty()) captions_[name] = std::move(caption);
     if (images_ == ImagePolicy::All) writePng(name, img);
     if (images_ == ImagePolicy::Failing) heldPng_.emplace_back(name, img);
 }
@@ -125,6 +126,13 @@ void CaseContext::keepHeldImages(Status verdict) {
     }
     heldPng_.clear();
     heldExr_.clear();
+}
+
+std::map<std::string, std::string> CaseContext::captions() const {
+    std::map<std::string, std::string> written;
+    for (const auto& [name, caption] : captions_)
+        if (artifacts_.contains(name)) written[name] = caption;
+    return written;
 }
 
 void CaseContext::writePng(const std::string& name, const core::Image8& img) {

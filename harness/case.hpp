@@ -126,13 +126,17 @@ class CaseContext {
 
     // Artifacts land in the report as cases/<id>/<name>.png or .exr, now or (ImagePolicy::Failing)
     // when keepHeldImages is called.
-    void savePng(const std::string& name, const core::Image8& img);
+    // `caption` says what the image shows where its name does not (CaseResult::captions); it is
+    // recorded only if the image is written.
+    void savePng(const std::string& name, const core::Image8& img, std::string caption = {});
     void saveExr(const std::string& name, const core::ImageF& img);
     // Writes the images held back by ImagePolicy::Failing when `verdict` is not a pass.
     void keepHeldImages(Status verdict);
 
     const reports::Timing& timing() const { return timing_; }
     const std::map<std::string, std::string>& artifacts() const { return artifacts_; }
+    // The captions of the written images only.
+    std::map<std::string, std::string> captions() const;
 
   private:
     friend class PhaseScope;
@@ -155,6 +159,7 @@ class CaseContext {
     std::string artifactPrefix_;  // the same directory relative to the report root
     reports::Timing timing_;
     std::map<std::string, std::string> artifacts_;
+    std::map<std::string, std::string> captions_;  // of every image saved, written or not
 };
 
 using CaseBody = std::function<Verdict(CaseContext&)>;

@@ -51,9 +51,7 @@ std::vector<std::string> pngNames(const CaseChange& c) {
         for (const auto& [name, relative] : *artifacts)
             if (html::endsWith(relative, ".png")) names.insert(name);
     std::vector<std::string> ordered(names.begin(), names.end());
-    std::stable_sort(ordered.begin(), ordered.end(), [](const auto& a, const auto& b) {
-        return html::imageRank(a) < html::imageRank(b);
-    });
+    html::sortImageNames(ordered);
     return ordered;
 }
 
@@ -64,7 +62,7 @@ std::optional<html::Figure> figureOf(const std::map<std::string, std::string>& a
     if (it == artifacts.end() || !html::endsWith(it->second, ".png")) return std::nullopt;
     // The artifact path is relative to its run, not to this page: shown, never linked.
     return html::Figure{fmt::format("{} ({})", name, side), it->second,
-                        html::loadPng(dir / it->second), false};
+                        html::loadPng(dir / it->second), false, ""};
 }
 
 // One row per image name, before on the left and after on the right; one zoom for all rows.

@@ -1,5 +1,9 @@
 #include "reports/gate_text.hpp"
 
+#include <algorithm>
+
+#include <fmt/format.h>
+
 namespace glassay::reports {
 
 bool isGateStatus(Status s) {
@@ -31,6 +35,117 @@ std::string gateSentence(const CaseResult& c) {
                        ? "fails the gate: unexpected " + std::string(toString(c.status))
                        : "does not fail the gate";
     }
+}
+
+bool attemptsIdentical(const std::vector<Attempt>& attempts) {
+    return attempts.size() > 1 &&
+           std::all_of(attempts.begin(), attempts.end(), [&](const Attempt& a) {
+               return a.status == attempts[0].status && a.message == attempts[0].message;
+           });
+}
+
+std::string identicalAttemptsLine(const CaseResult& c) {
+    const auto [shortest, longest] = std::minmax_element(
+        c.attempts.begin(), c.attempts.end(),
+        [](const Attempt& a, const Attempt& b) { return a.duration_s < b.duration_s; });
+    const auto seconds = [](double s) { return fmt::format("{:.2f} s", s); };
+    std::string line = fmt::format(
+        "{} attempts, identical: {}, {}", c.attempts.size(), toString(c.attempts[0].status),
+        shortest->duration_s == longest->duration_s
+            ? seconds(shortest->duration_s) + " each"
+            : seconds(shortest->duration_s) + " to " + seconds(longest->duration_s));
+    const std::string_view message = firstLine(c.attempts[0].message);
+    if (!message.empty() && message != firstLine(c.message)) line += fmt::format(": {}", message);
+    return line;
+}
+
+namespace {
+
+// The first line of a case's message, cut to a length a headline can carry.
+std::string excerpt(const CaseResult& c) {
+    constexpr std::size_t kMax = 140;
+    std::string line(firstLine(c.message));
+    if (line.size() > kMax) {
+        line.resize(kMax);
+        // Cut at a character boundary: never inside a UTF-8 sequence.
+        while (!line.empty() && (static_cast<unsigned char>(line.back()) & 0xC0) == 0x80)
+            line.pop_back();
+        if (!line.empty() && static_cast<unsigned char>(line.back()) >= 0xC0) line.pop_back();
+        line += "...";
+    }
+    return line.empty() ? "" : " (" + line + ")";
+}
+
+std::string plural(std::size_t n, std::string_view one, std::string_view many) {
+    return fmt::format("{} {}", n, n == 1 ? one : many);
+}
+
+// Report order within a group is the results' order (html::casesInReportOrder is stable).
+std::vector<const CaseResult*> casesWhere(const RunResults& r, bool (*keep)(Status)) {
+    std::vector<const CaseResult*> found;
+    for (const CaseResult& c : r.cases)
+        if (keep(c.status)) found.push_back(&c);
+    return found;
+}
+
+bool isCrashOrTimeout(Status s) {
+    return s == Status::Crash || s == Status::Timeout;
+}
+bool isOtherFailure(Status s) {
+    return isFailure(s) && !isCrashOrTimeout(s);
+}
+bool isWarn(Status s) {
+    return s == Status::Warn;
+}
+bool isSkip(Status s) {
+    return s == Status::Skip;
+}
+
+}  // namespace
+
+FirstLook firstLook(const RunResults& r) {
+    if (r.cases.empty()) return {"No cases were run.", "", "", Status::Skip};
+    const auto crashed = casesWhere(r, isCrashOrTimeout), failed = casesWhere(r, isOtherFailure);
+    if (!crashed.empty()) {
+        const std::string also =
+            failed.empty()
+                ? ""
+                : fmt::format(" (and {})", plural(failed.size(), "other unexpected failure",
+                                                  "other unexpected failures"));
+        return {fmt::format("{} crashed or timed out{}: start with ",
+                            plural(crashed.size(), "case", "cases"), also),
+                crashed[0]->id,
+                fmt::format(", {}{}.", toString(crashed[0]->status), excerpt(*crashed[0])),
+                crashed[0]->status};
+    }
+    if (!failed.empty()) {
+        const CaseResult& c = *failed[0];
+        const std::string why =
+            c.status == Status::UnexpectedPass
+                ? ", which passed although the baseline lists it: remove its line."
+                : excerpt(c) + ".";
+        return {fmt::format("{}: start with ",
+                            plural(failed.size(), "unexpected failure", "unexpected failures")),
+                c.id, why, c.status};
+    }
+    const auto flaky = casesWhere(r, isFlaky);
+    if (!flaky.empty())
+        return {fmt::format("The gate passes, but {}: start with ",
+                            plural(flaky.size(), "case is flaky", "cases are flaky")),
+                flaky[0]->id, excerpt(*flaky[0]) + ".", flaky[0]->status};
+    const auto warned = casesWhere(r, isWarn), skipped = casesWhere(r, isSkip);
+    if (skipped.size() == r.cases.size())
+        return {fmt::format("Nothing ran: {} skipped, e.g. ",
+                            plural(skipped.size(), "case was", "cases were")),
+                skipped[0]->id, excerpt(*skipped[0]) + ".", Status::Skip};
+    const std::string skips = skipped.empty() ? "" : fmt::format(" ({} skipped)", skipped.size());
+    if (!warned.empty())
+        return {fmt::format("Everything passes or matches its baseline{}; {}: start with ", skips,
+                            plural(warned.size(), "warning", "warnings")),
+                warned[0]->id, excerpt(*warned[0]) + ".", Status::Warn};
+    return {fmt::format("Everything passes or matches its baseline{}: nothing to look at first.",
+                        skips),
+            "", "", Status::Pass};
 }
 
 std::string_view firstLine(std::string_view s) {

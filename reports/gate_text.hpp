@@ -3,6 +3,7 @@
 // the same thing about a case.
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "reports/results.hpp"
 
@@ -16,6 +17,26 @@ bool isFlaky(Status s);
 // Why the case does or does not fail the gate: c.gate, or for results written without a gate
 // (or a runner that left it empty) a sentence derived from the status alone.
 std::string gateSentence(const CaseResult& c);
+
+// Whether the case ran more than once and every attempt ended with the same status and message:
+// then the reports say so once ("3 attempts, identical") instead of repeating the message.
+bool attemptsIdentical(const std::vector<Attempt>& attempts);
+
+// "3 attempts, identical: fail, 1.00 s to 1.50 s each", and the attempts' message when its first
+// line is not the case's own (which the reader has just seen). Only for attemptsIdentical.
+std::string identicalAttemptsLine(const CaseResult& c);
+
+// One sentence that says what to look at first in a run, computed from its results: crashes and
+// timeouts (they hide whatever the case would have found), then the other unexpected results,
+// then flakes, then warnings; or that everything passes. `lead` + `caseId` + `detail` is the
+// sentence; caseId names the case to start with (the first of its group in report order) and is
+// empty when there is none, so that a page can link it.
+struct FirstLook {
+    std::string lead, caseId, detail;
+    Status status = Status::Pass;  // the status of the group the sentence speaks of
+    std::string text() const { return lead + caseId + detail; }
+};
+FirstLook firstLook(const RunResults& r);
 
 // The first line of a message, without a trailing carriage return.
 std::string_view firstLine(std::string_view s);

@@ -51,6 +51,21 @@ void appendBanner(std::string& out, const RunResults& r) {
                    verdict);
 }
 
+// The sentence that says what to look at first, linking the case it names.
+void appendFirstLook(std::string& out, const RunResults& r,
+                     const std::vector<const CaseResult*>& ordered) {
+    const FirstLook look = firstLook(r);
+    std::string named = escapeHtml(look.caseId);
+    for (std::size_t i = 0; i < ordered.size() && !look.caseId.empty(); ++i)
+        if (ordered[i]->id == look.caseId) {
+            named = fmt::format("<a href=\"#{}\">{}</a>", html::caseAnchor(i), named);
+            break;
+        }
+    fmt::format_to(std::back_inserter(out),
+                   "<p class=\"first-look status-{}\" id=\"first-look\">{}{}{}</p>\n",
+                   toString(look.status), escapeHtml(look.lead), named, escapeHtml(look.detail));
+}
+
 void appendSummary(std::string& out, const RunResults& r,
                    const std::vector<const CaseResult*>& ordered,
                    const std::vector<Status>& statuses) {
@@ -210,6 +225,7 @@ std::string renderHtml(const RunResults& r, const std::filesystem::path& dir) {
     out += "<body>\n";
     appendBanner(out, r);
     out += "<main>\n";
+    appendFirstLook(out, r, ordered);
     html::appendGate(out, r, ordered);
     appendSummary(out, r, ordered, statuses);
     html::appendMatrix(out, r, statuses);

@@ -129,6 +129,8 @@ button[aria-pressed="true"] { background: #24292f; color: #fff; border-color: #2
 .figures { display: flex; flex-wrap: wrap; gap: 14px; align-items: flex-start; overflow-x: auto; }
 figure { margin: 0; }
 figcaption { color: var(--muted); font-size: 12px; margin-top: 3px; }
+/* As wide as its image and never wider, so that the images of a case stay evenly spaced. */
+figcaption .what { display: block; width: 0; min-width: 100%; }
 img.artifact {
   display: block; box-sizing: content-box; max-width: none; cursor: zoom-in;
   border: 1px solid var(--border);  /* outside the size: zoomed pixels stay whole */
@@ -146,6 +148,10 @@ img.artifact {
 .gate-verdict {
   margin: 0 0 12px; padding: 8px 12px; border-radius: 6px; font-weight: 600;
   background: var(--status-bg); color: var(--status); border-left: 5px solid var(--status);
+}
+.first-look {
+  margin: 0 0 16px; padding: 10px 14px; border-radius: 6px; font-size: 15px; font-weight: 600;
+  background: var(--status-bg); border-left: 5px solid var(--status); overflow-wrap: anywhere;
 }
 .gate-group { margin-top: 16px; }
 .gate-group h3 { font-size: 14px; display: inline; }

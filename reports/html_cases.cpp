@@ -36,17 +36,18 @@ void appendTiming(std::string& out, const Timing& t) {
 }
 
 void appendArtifacts(std::string& out, const CaseResult& c, const std::filesystem::path& dir) {
-    std::vector<std::pair<std::string, std::string>> artifacts(c.artifacts.begin(),
-                                                               c.artifacts.end());
-    std::stable_sort(artifacts.begin(), artifacts.end(), [](const auto& a, const auto& b) {
-        return imageRank(a.first) < imageRank(b.first);
-    });
+    std::vector<std::string> names;
+    for (const auto& [name, relative] : c.artifacts) names.push_back(name);
+    sortImageNames(names);
 
     std::vector<Figure> figures;
     std::string files;
-    for (const auto& [name, relative] : artifacts) {
+    for (const std::string& name : names) {
+        const std::string& relative = c.artifacts.at(name);
         if (endsWith(relative, ".png")) {
-            figures.push_back({name, relative, loadPng(dir / relative)});
+            const auto caption = c.captions.find(name);
+            figures.push_back({name, relative, loadPng(dir / relative), true,
+                               caption == c.captions.end() ? "" : caption->second});
             continue;
         }
         const char* kind = endsWith(relative, ".exr") ? " (EXR: open in an image viewer)" : "";

@@ -20,9 +20,16 @@ struct Listed {
     std::size_t index;  // in report order, for the anchor
 };
 
-void appendAttempts(std::string& out, const std::vector<Attempt>& attempts) {
-    // One attempt says nothing the case's own status and message do not.
+void appendAttempts(std::string& out, const CaseResult& c) {
+    const std::vector<Attempt>& attempts = c.attempts;
+    // One attempt says nothing the case's own status and message do not; identical ones say it
+    // once, so that a retried failure does not show its message four times.
     if (attempts.size() <= 1) return;
+    if (attemptsIdentical(attempts)) {
+        fmt::format_to(std::back_inserter(out), "<p class=\"attempts identical\">{}</p>\n",
+                       escapeHtml(identicalAttemptsLine(c)));
+        return;
+    }
     fmt::format_to(std::back_inserter(out),
                    "<table class=\"attempts\"><caption>Attempts ({})</caption><thead><tr>"
                    "<th>#</th><th>status</th><th>duration</th><th>message</th></tr></thead>"
@@ -57,7 +64,7 @@ void appendItem(std::string& out, const Listed& l, bool full) {
     if (full && !c.message.empty())
         fmt::format_to(std::back_inserter(out), "<div class=\"gate-message\">{}</div>",
                        escapeHtml(firstLine(c.message)));
-    if (full) appendAttempts(out, c.attempts);
+    if (full) appendAttempts(out, c);
     out += "</li>\n";
 }
 
@@ -119,7 +126,7 @@ void appendGateDetails(std::string& out, const CaseResult& c) {
             std::back_inserter(out),
             "<p class=\"gate-baseline\"><strong>Baseline:</strong> <code>{}</code></p>\n",
             escapeHtml(c.baseline));
-    appendAttempts(out, c.attempts);
+    appendAttempts(out, c);
     out += "</div>\n";
 }
 

@@ -3,7 +3,9 @@
 #include <array>
 #include <fstream>
 #include <iterator>
+#include <set>
 #include <sstream>
+#include <tuple>
 
 #include <fmt/format.h>
 
@@ -17,13 +19,20 @@ namespace {
 // Bigger images are linked instead of embedded, to keep a page loadable.
 constexpr std::uintmax_t kMaxEmbeddedBytes = 16u << 20;
 
-// Images of a case in the order a reader compares them; other names follow alphabetically.
-constexpr std::array<std::string_view, 6> kImageOrder = {"actual", "expected", "reference",
-                                                         "error",  "diff",     "mask"};
+// Images of a case in the order a reader compares them: what was expected, what was drawn, where
+// they differ. Other names follow alphabetically.
+constexpr std::array<std::string_view, 7> kImageOrder = {
+    "expected", "reference", "actual", "error", "difference", "diff", "mask"};
+constexpr int kUnknownRank = static_cast<int>(kImageOrder.size());
 
 std::uint32_t bigEndian32(std::string_view b) {
     return (std::uint32_t(std::uint8_t(b[0])) << 24) | (std::uint32_t(std::uint8_t(b[1])) << 16) |
            (std::uint32_t(std::uint8_t(b[2])) << 8) | std::uint32_t(std::uint8_t(b[3]));
+}
+
+// What the image shows, under its name and size.
+std::string captionText(const Figure& f) {
+    return f.caption.empty() ? "" : "<span class=\"what\">" + escapeHtml(f.caption) + "</span>";
 }
 
 }  // namespace
@@ -58,6 +67,28 @@ int imageRank(std::string_view name) {
     return static_cast<int>(it - kImageOrder.begin());
 }
 
+void sortImageNames(std::vector<std::string>& names) {
+    const std::set<std::string> all(names.begin(), names.end());
+    // (unknown, suffix, rank): the suffix is "" for a plain name and for one whose set has no
+    // actual; names imageRank does not know come after every set.
+    using Key = std::tuple<bool, std::string, int>;
+    const auto key = [&](const std::string& name) {
+        if (const int rank = imageRank(name); rank < kUnknownRank) return Key{false, "", rank};
+        const auto underscore = name.find('_');
+        if (underscore != std::string::npos) {
+            const std::string suffix = name.substr(underscore + 1);
+            const int rank = imageRank(std::string_view(name).substr(0, underscore));
+            if (rank < kUnknownRank && all.contains("actual_" + suffix))
+                return Key{false, suffix, rank};
+        }
+        return Key{true, "", kUnknownRank};
+    };
+    std::sort(names.begin(), names.end(), [&](const std::string& a, const std::string& b) {
+        const Key ka = key(a), kb = key(b);
+        return ka != kb ? ka < kb : a < b;
+    });
+}
+
 int initialZoom(int largestSide) {
     for (const int zoom : {8, 4, 2})
         if (largestSide * zoom <= 256) return zoom;
@@ -72,8 +103,8 @@ void appendFigure(std::string& out, const Figure& f, int zoom) {
                    : fmt::format("<code>{}</code>", escapeHtml(f.relative));
         fmt::format_to(std::back_inserter(out),
                        "<figure><div class=\"placeholder\">not embedded: missing, unreadable or "
-                       "too large</div><figcaption>{}: {}</figcaption></figure>\n",
-                       escapeHtml(f.name), file);
+                       "too large</div><figcaption>{}: {}{}</figcaption></figure>\n",
+                       escapeHtml(f.name), file, captionText(f));
         return;
     }
     // width/height start at the initial zoom so the page reads well even without script.
@@ -81,9 +112,9 @@ void appendFigure(std::string& out, const Figure& f, int zoom) {
                    "<figure><img class=\"artifact\" alt=\"{0}\" title=\"{0}: click to zoom\" "
                    "width=\"{1}\" height=\"{2}\" data-w=\"{3}\" data-h=\"{4}\" "
                    "src=\"data:image/png;base64,{5}\"><figcaption>{0} &middot; {3}&times;{4}"
-                   "</figcaption></figure>\n",
+                   "{6}</figcaption></figure>\n",
                    escapeHtml(f.name), f.png->width * zoom, f.png->height * zoom, f.png->width,
-                   f.png->height, base64Encode(f.png->bytes));
+                   f.png->height, base64Encode(f.png->bytes), captionText(f));
 }
 
 void appendFigures(std::string& out, const std::vector<Figure>& figures) {

@@ -82,8 +82,13 @@ struct Png {
 std::optional<Png> loadPng(const std::filesystem::path& file);
 // Case-insensitive: "actual.PNG" is a PNG too. `suffix` is lower case.
 bool endsWith(std::string_view s, std::string_view suffix);
-// Position of an artifact name in the order a reader compares images (actual, expected, ...).
+// Position of an artifact name in the order a reader compares images: expected, actual, then the
+// error map, so that the reference is seen first (kImageOrder in html_images.cpp).
 int imageRank(std::string_view name);
+// Image names in that order. A set of suffixed names ("expected_alpha64", "actual_alpha64",
+// "error_alpha64": a case that draws several times) is kept together in the same order, when
+// "actual_<suffix>" is among them; names imageRank does not know follow, alphabetically.
+void sortImageNames(std::vector<std::string>& names);
 // Small renders are hard to see at 1x: the largest zoom that keeps them within 256 px.
 int initialZoom(int largestSide);
 
@@ -93,6 +98,7 @@ struct Figure {
     std::string name, relative;
     std::optional<Png> png;
     bool link = true;
+    std::string caption;  // what the image shows (CaseResult::captions); may be empty
 };
 void appendFigure(std::string& out, const Figure& f, int zoom);
 // <div class="images">, its zoom buttons and the figures, all at the same initial zoom.

@@ -45,9 +45,10 @@ void appendProperties(std::string& out, const Environment& e) {
 }
 
 // Every attempt, one per line, for a case that ran more than once: a CI dashboard shows only
-// this file, and a flake is explained by its attempts.
+// this file, and a flake is explained by its attempts. Identical attempts make one line.
 std::string attemptLines(const CaseResult& c) {
     if (c.attempts.size() <= 1) return "";
+    if (attemptsIdentical(c.attempts)) return "\n" + identicalAttemptsLine(c);
     std::string out = "\nattempts:";
     for (std::size_t i = 0; i < c.attempts.size(); ++i) {
         const Attempt& a = c.attempts[i];

@@ -156,6 +156,7 @@ json toJson(const CaseResult& c) {
         {"plots", plotsToJson(c.plots)},
         {"tables", tablesToJson(c.tables)},
         {"artifacts", stringMapToJson(c.artifacts)},
+        {"captions", stringMapToJson(c.captions)},
         {"baseline", toValidUtf8(c.baseline)},
         {"attempts", std::move(attempts)},
         {"gate", toValidUtf8(c.gate)},
@@ -293,6 +294,8 @@ CaseResult parseCase(const json& j, const std::string& path) {
         c.metrics[name] = readNumber(value, join(metricsPath, quoteForMessage(name)));
     c.info = stringMapField(j, "info", path);
     c.artifacts = stringMapField(j, "artifacts", path);
+    // Arrived with the expected images: older files have no captions.
+    if (j.contains("captions")) c.captions = stringMapField(j, "captions", path);
     // Figures arrived after the first files were written: absent means "none".
     if (j.contains("plots")) c.plots = parsePlots(j, path);
     if (j.contains("tables")) c.tables = parseTables(j, path);

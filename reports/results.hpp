@@ -81,6 +81,9 @@ struct CaseResult {
     std::vector<Table> tables;
     // name -> path relative to the report directory, e.g. "cases/<id>/actual.png".
     std::map<std::string, std::string> artifacts;
+    // artifact name -> what its image shows where the name alone does not say, e.g. "expected" ->
+    // "middle of the allowed interval per pixel"; index.html puts it under the image.
+    std::map<std::string, std::string> captions;
     // The gate's view: the baseline line this case matched ("Fail", "Crash", ... at file:line;
     // empty when none), every attempt in order, and why it does or does not fail the gate.
     std::string baseline;

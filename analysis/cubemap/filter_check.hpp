@@ -18,9 +18,17 @@ struct AllowedColor {
 struct FilterCheck {
     std::size_t checked = 0, errors = 0;
     int firstX = -1, firstY = -1;
-    double worstExcess = 0;     // 8-bit units beyond the interval plus tolerance, at worst
-    core::Image8 errorMap;  // RGB: red where a pixel lies outside its interval
+    double worstExcess = 0;  // 8-bit units beyond the interval plus tolerance, at worst
+    core::Image8 errorMap;   // RGB: red where a pixel lies outside its interval
+    // RGBA: the middle of each pixel's allowed interval per channel, rounded; mid grey (128) where
+    // the pixel is not judged. What the drawing should look like, beside the actual image.
+    core::Image8 expected;
 };
+
+// The caption of FilterCheck::expected in the report.
+inline constexpr const char* kMiddleOfIntervalCaption =
+    "expected: the middle of the allowed interval per pixel and channel, rounded; mid grey "
+    "where the pixel is not judged";
 
 // A pixel passes when every channel lies within [lo - tolerance, hi + tolerance]; a MayBeEmpty
 // pixel also passes as background (alpha below one half: the harness clears to 0).

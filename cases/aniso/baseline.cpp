@@ -63,7 +63,9 @@ Verdict baseline(CaseContext& ctx, ref::MinFilter filter, const std::vector<Foot
         diff = analysis::aniso::compareRange(actual, expected.bounds);
     }
     ctx.savePng("actual", actual);
-    ctx.savePng("expected", expected.ideal);
+    ctx.savePng("expected", expected.ideal,
+                "expected: the filter at eq. 3.21's level of detail with no error; the allowed "
+                "interval spans every level of detail the spec allows");
     ctx.savePng("error", diff.errorMap);
     ctx.saveExr("difference", analysis::difference(actual, expected.ideal));
 

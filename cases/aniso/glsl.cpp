@@ -79,7 +79,9 @@ Verdict isotropicTextureGrad(CaseContext& ctx) {
         diff = analysis::aniso::compareRange(actual, expected.bounds);
     }
     ctx.savePng("actual", actual);
-    ctx.savePng("expected", expected.ideal);
+    ctx.savePng("expected", expected.ideal,
+                "expected: the filter at eq. 3.21's level of detail with no error; the allowed "
+                "interval spans every level of detail the spec allows");
     ctx.savePng("error", diff.errorMap);
     Verdict v;
     if (diff.outside == 0) {

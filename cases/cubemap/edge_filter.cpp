@@ -219,6 +219,7 @@ Verdict wrapAtFaceEdges(CaseContext& ctx, rc::CubeWrap wrap, Seamless how,
         auto t = ctx.phase(Phase::Analysis);
         edgePixels = countEdgePixels(*expected);
     }
+    ctx.savePng("expected", check.expected, ac::kMiddleOfIntervalCaption);
     ctx.savePng("actual", actual);
     ctx.savePng("error", check.errorMap);
     return wrapVerdict(drawing, check, edgePixels);
@@ -307,6 +308,7 @@ Verdict seamlessAtFaceEdges(CaseContext& ctx, Seamless how, const gl::Program* p
             m.seams += e.crossesEdge && !e.crossesCorner;
             m.corners += e.crossesCorner;
         });
+    ctx.savePng("expected", check.expected, ac::kMiddleOfIntervalCaption);
     ctx.savePng("actual", actual);
     ctx.savePng("error", check.errorMap);
     m.checked = check.checked, m.errors = check.errors;

@@ -15,7 +15,9 @@ Verdict judge(CaseContext& ctx, const core::Image8& actual, const core::ByteBoun
         // Making the expected and difference images is part of writing them, not of the body.
         auto t = ctx.phase(Phase::Artifacts);
         ctx.savePng("actual", actual);
-        ctx.savePng("expected", analysis::dot3::exactImage(bounds));
+        ctx.savePng("expected", analysis::dot3::exactImage(bounds),
+                    "expected: the exact value per pixel and channel, rounded; the allowed "
+                    "interval around it is in the message and difference.exr");
         ctx.savePng("error", r.heatMap);
         core::ImageF diff(actual.width, actual.height, 4);
         for (std::size_t i = 0; i < diff.data.size(); ++i)

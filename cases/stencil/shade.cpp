@@ -174,7 +174,9 @@ analysis::stencil::BlendDiff shadeOnce(CaseContext& ctx, const Painter& p, Metho
     }
     const std::string suffix = fmt::format("_alpha{}", alpha);
     ctx.savePng("actual" + suffix, actual);
-    ctx.savePng("expected" + suffix, composite(base, s.mask.stencil, s.mask.excluded, color));
+    ctx.savePng("expected" + suffix, composite(base, s.mask.stencil, s.mask.excluded, color),
+                "expected: the exact blend where the reference marks shadow (within the bound "
+                "the message gives), the scene unchanged elsewhere (exactly); grey where excluded");
     ctx.savePng("error" + suffix, diff.errorMap);
     if (first) {
         ctx.savePng("scene", base);
@@ -288,8 +290,12 @@ Verdict runMultipass(CaseContext& ctx) {
                                                   mask.excluded);
     }
     ctx.savePng("actual", actual);
-    ctx.savePng("expected", analysis::stencil::additiveComposite(ambientImage, directImage,
-                                                                 mask.stencil, mask.excluded));
+    ctx.savePng("expected",
+                analysis::stencil::additiveComposite(ambientImage, directImage, mask.stencil,
+                                                     mask.excluded),
+                "expected: ambient + direct where the reference mask is clear (within the bound "
+                "the message gives), ambient alone where it is set (exactly); grey where "
+                "excluded");
     ctx.savePng("error", diff.errorMap);
     ctx.savePng("ambient", ambientImage);
     ctx.savePng("direct", directImage);

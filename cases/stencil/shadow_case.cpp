@@ -91,7 +91,9 @@ LightResult judgeLight(CaseContext& ctx, const ShadowCase& c, const Raster& rast
     }
     ctx.savePng("actual" + suffix, analysis::stencil::falseColor(actual));
     ctx.savePng("expected" + suffix,
-                analysis::stencil::falseColor(r.expected.stencil, &r.expected.excluded));
+                analysis::stencil::falseColor(r.expected.stencil, &r.expected.excluded),
+                "expected: the reference stencil in false colour, matched exactly; a grey "
+                "checker where excluded");
     ctx.savePng("error" + suffix, r.diff.errorMap);
     ctx.savePng("scene" + suffix, sceneImage);
     if (r.diff.mismatches)

@@ -184,6 +184,7 @@ reports::CaseResult executeCase(const Case& c, backend::Backend& backend, const 
     fbo.reset();
     r.timing = ctx.timing();
     r.artifacts = ctx.artifacts();
+    r.captions = ctx.captions();
     l = {};
     t.teardown_s = watch.lap();
     return finish();

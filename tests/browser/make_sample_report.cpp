@@ -119,6 +119,10 @@ RunResults sampleRun(const std::filesystem::path& dir) {
               {{"actual", checkerboard(16, 200, 40, 40)},
                {"expected", checkerboard(16, 40, 200, 40)},
                {"error", checkerboard(16, 255, 255, 0)}});
+    fail.captions = {
+        {"expected", std::string("expected: middle of the allowed interval ") + kMarkup}};
+    // Retries that ended alike: one line, not the message again per attempt.
+    fail.attempts = {{Status::Fail, fail.message, 0.4}, {Status::Fail, fail.message, 0.5}};
     writeExr(dir / "cases" / fail.id / "actual.exr", ImageF(16, 16, 4, 0.5f));
     fail.artifacts["actual_float"] = "cases/" + fail.id + "/actual.exr";
     r.cases.push_back(fail);

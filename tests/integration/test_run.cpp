@@ -122,23 +122,32 @@ TEST(Run, ImagesFailingKeepsOnlyTheImagesOfCasesThatDoNotPass) {
     nlohmann::json a = withoutTimes(readJson(all / "results.json"));
     nlohmann::json f = withoutTimes(readJson(failing / "results.json"));
     EXPECT_EQ(f["images"], "failing");
+    // The failing edge-filter cases keep their expected image, with what it shows.
+    const auto repeat = findCase(f, "cubemap.edge_filter.repeat");
+    EXPECT_TRUE(repeat["artifacts"].contains("expected")) << repeat;
+    EXPECT_TRUE(repeat["captions"].contains("expected")) << repeat;
     int kept = 0, dropped = 0;
     for (std::size_t i = 0; i < a["cases"].size(); ++i) {
         nlohmann::json& ca = a["cases"][i];
         nlohmann::json& cf = f["cases"][i];
         ASSERT_EQ(ca["id"], cf["id"]);
         EXPECT_FALSE(ca["artifacts"].empty()) << ca["id"];
+        // Captions follow their images: kept and dropped with them.
         if (ca["status"] == "pass") {
             EXPECT_TRUE(cf["artifacts"].empty()) << cf["id"];
+            EXPECT_TRUE(cf["captions"].empty()) << cf["id"];
             ++dropped;
         } else {
             EXPECT_EQ(cf["artifacts"], ca["artifacts"]) << cf["id"];
+            EXPECT_EQ(cf["captions"], ca["captions"]) << cf["id"];
             for (const auto& [name, path] : cf["artifacts"].items())
                 EXPECT_TRUE(std::filesystem::exists(failing / path.get<std::string>())) << path;
             ++kept;
         }
-        ca.erase("artifacts");
-        cf.erase("artifacts");
+        for (const char* key : {"artifacts", "captions"}) {
+            ca.erase(key);
+            cf.erase(key);
+        }
     }
     EXPECT_GT(kept, 0);
     EXPECT_GT(dropped, 0);

@@ -8,6 +8,7 @@ add_executable(glassay_reports_tests
   test_compare_html.cpp
   test_escape.cpp
   test_figures.cpp
+  test_first_look.cpp
   test_html.cpp
   test_html_gate.cpp
   test_images.cpp

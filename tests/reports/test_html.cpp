@@ -143,8 +143,46 @@ TEST(Html, PngArtifactsAreEmbeddedAndExrArtifactsLinked) {
     EXPECT_EQ(countOf(html, "data:image/png"), 1u);
     EXPECT_TRUE(containsAll(html, {"<a href=\"cases/cubemap.faces/actual.exr\">", "not embedded"}));
     EXPECT_EQ(html.find("href=\"javascript:"), std::string::npos);
-    // actual before expected, whatever the map order.
-    EXPECT_LT(html.find("alt=\"actual\""), html.find("missing.png"));
+    // expected before actual, whatever the map order.
+    EXPECT_GT(html.find("alt=\"actual\""), html.find("missing.png"));
+}
+
+// Expected, actual, error map: in that order, in one group at one zoom, each with its caption;
+// a case that draws several times keeps each drawing's three together.
+TEST(Html, ExpectedActualAndErrorMapShareOneZoomInThatOrder) {
+    TempDir dir;
+    const auto caseDir = dir.path() / "cases/cubemap.faces";
+    std::filesystem::create_directories(caseDir);
+    RunResults r = makeSampleResults();
+    CaseResult& c = r.cases[0];
+    c.artifacts.clear();
+    for (const char* name : {"error", "actual", "expected", "scene", "error_alpha64",
+                             "actual_alpha64", "expected_alpha64", "difference"}) {
+        const bool exr = std::string(name) == "difference";
+        const std::string file = std::string(name) + (exr ? ".exr" : ".png");
+        if (exr)
+            writeExr(caseDir / file, core::ImageF(16, 16, 4, 0.5f));
+        else
+            writePng(caseDir / file, core::Image8(16, 16, 4, 100));
+        c.artifacts[name] = "cases/cubemap.faces/" + file;
+    }
+    c.captions = {{"expected", "expected: middle of the allowed interval per <pixel>"}};
+    const std::string html = renderHtml(r, dir.path());
+    const auto at = [&](const char* name) {
+        return html.find(std::string("alt=\"") + name + "\"");
+    };
+    EXPECT_LT(at("expected"), at("actual"));
+    EXPECT_LT(at("actual"), at("error"));
+    EXPECT_LT(at("error"), at("expected_alpha64"));
+    EXPECT_LT(at("expected_alpha64"), at("actual_alpha64"));
+    EXPECT_LT(at("actual_alpha64"), at("error_alpha64"));
+    EXPECT_LT(at("error_alpha64"), at("scene"));
+    // One images group: every figure at the same initial zoom (16 px: 8x).
+    EXPECT_EQ(countOf(html, "<div class=\"images\" data-zoom=\"8\">"), 1u);
+    EXPECT_EQ(countOf(html, "width=\"128\" height=\"128\" data-w=\"16\" data-h=\"16\""), 7u);
+    EXPECT_NE(html.find("<span class=\"what\">expected: middle of the allowed interval per "
+                        "&lt;pixel&gt;</span>"),
+              std::string::npos);
 }
 
 TEST(Html, FilesThatAreNotPngAreNotEmbeddedAsPng) {

@@ -4,6 +4,7 @@
 
 #include "page_checks.hpp"
 #include "reports/escape.hpp"
+#include "reports/gate_text.hpp"
 #include "reports/writers.hpp"
 #include "sample_results.hpp"
 
@@ -55,7 +56,14 @@ TEST(HtmlGate, ReasonsBaselinesAndAttempts) {
         containsAll(html, {"fails the gate: ci/fails.txt:7 lists it as Crash but it ended pass",
                            "baseline: <code>Crash (ci/fails.txt:7)</code>",
                            "<strong>Baseline:</strong> <code>Fail (ci/fails.txt:3)</code>",
-                           "<caption>Attempts (2)</caption>", "<caption>Attempts (3)</caption>"}));
+                           "<caption>Attempts (2)</caption>"}));
+    // Three attempts that ended alike: one line, the message once per place it is shown (the
+    // gate's list and the case's block), not once per attempt as well.
+    EXPECT_EQ(html.find("<caption>Attempts (3)</caption>"), std::string::npos);
+    EXPECT_NE(html.find("<p class=\"attempts identical\">3 attempts, identical: fail, 1.00 s to "
+                        "1.50 s</p>"),
+              std::string::npos);
+    EXPECT_EQ(countOf(html, "lod off"), 2u);
     // First line of each attempt's message only.
     EXPECT_NE(html.find("<td>first try: off by 3</td>"), std::string::npos);
     EXPECT_EQ(html.find("second line"), std::string::npos);
@@ -102,6 +110,22 @@ TEST(HtmlGate, ShardsOfAMergedRun) {
         containsAll(html, {"<h3 class=\"sub\">Shards (2)</h3>",
                            "<tr><td>1/2</td><td>llvmpipe (LLVM 15.0.6, 256 bits)</td>",
                            "<td>runner-2</td><td>2024-05-01T12:00:00Z</td><td>3.50 s</td>"}));
+}
+
+// Identical means the same status and the same message every time; the one line names the
+// attempts' message only where it is not the case's own.
+TEST(HtmlGate, IdenticalAttemptsAreSaidOnce) {
+    CaseResult c = testing::makeCase("a.case", "a", Status::Fail, "off by 3");
+    c.attempts = {{Status::Fail, "off by 3", 0.5}, {Status::Fail, "off by 3", 0.5}};
+    EXPECT_TRUE(attemptsIdentical(c.attempts));
+    EXPECT_EQ(identicalAttemptsLine(c), "2 attempts, identical: fail, 0.50 s each");
+    c.message = "the case's own summary";
+    EXPECT_EQ(identicalAttemptsLine(c), "2 attempts, identical: fail, 0.50 s each: off by 3");
+    c.attempts[1].message = "off by 4";
+    EXPECT_FALSE(attemptsIdentical(c.attempts));
+    c.attempts[1] = {Status::Crash, "off by 3", 0.5};
+    EXPECT_FALSE(attemptsIdentical(c.attempts));
+    EXPECT_FALSE(attemptsIdentical({c.attempts[0]}));  // one attempt: nothing to say
 }
 
 TEST(HtmlGate, GateStringsAreEscaped) {

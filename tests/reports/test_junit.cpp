@@ -114,10 +114,13 @@ TEST(Junit, GateStatusesCountAsTheGateDoes) {
     EXPECT_NE(message.find("Crash (ci/fails.txt:7)"), std::string::npos) << message;
     EXPECT_NE(message.find("remove that line from the baseline"), std::string::npos) << message;
 
-    // Retried failures list every attempt.
+    // Retries that ended alike make one line, and the message is not repeated.
     const std::string retried = junit.testcase("cubemap.lod").child("failure").text().get();
     EXPECT_NE(retried.find("unexpected fail on all 3 attempts"), std::string::npos) << retried;
-    EXPECT_NE(retried.find("\n  3: fail (1.000 s): lod off"), std::string::npos) << retried;
+    EXPECT_NE(retried.find("\n3 attempts, identical: fail, 1.00 s to 1.50 s"), std::string::npos)
+        << retried;
+    EXPECT_EQ(retried.find("lod off"), retried.rfind("lod off")) << retried;
+    EXPECT_EQ(retried.find("\n  3: "), std::string::npos) << retried;
 
     for (const char* id : {"aniso.ratio", "dot3.basic", "stencil.ops"}) {
         const pugi::xml_node c = junit.testcase(id);

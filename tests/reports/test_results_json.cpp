@@ -89,6 +89,17 @@ TEST(ResultsJson, FilesWithoutImagesOrArtifactTimeStillRead) {
     EXPECT_EQ(back.cases[0].timing.artifacts_s, 0.0);
 }
 
+TEST(ResultsJson, CaptionsRoundTripAndOlderFilesHaveNone) {
+    RunResults r = testing::makeSampleResults();
+    r.cases[0].captions = {{"expected", "middle of the allowed interval per pixel"}};
+    nlohmann::json j = toJson(r);
+    EXPECT_EQ(resultsFromJson(j).cases[0].captions, r.cases[0].captions);
+    for (auto& c : j["cases"]) c.erase("captions");
+    EXPECT_TRUE(resultsFromJson(j).cases[0].captions.empty());
+    j["cases"][0]["captions"] = {{"expected", 3}};
+    EXPECT_THROW(resultsFromJson(j), ResultsError);
+}
+
 TEST(ResultsJson, ImagesPolicyRoundTripsAndUnknownOnesAreRejected) {
     RunResults r = testing::makeSampleResults();
     r.images = "failing";
