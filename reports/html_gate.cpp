@@ -92,8 +92,13 @@ std::string jsonText(const nlohmann::json& v) {
 void appendSetup(std::string& out, const nlohmann::json& gate) {
     if (!gate.is_object() || gate.empty()) return;
     static const std::map<std::string, std::string> kNames = {
-        {"baseline", "Baseline"}, {"skips", "Skips"}, {"flakes", "Flakes"},
-        {"retries", "Retries"},   {"shard", "Shard"}, {"stale", "Stale baseline lines"}};
+        {"baseline", "Baseline"},
+        {"skips", "Skips"},
+        {"flakes", "Flakes"},
+        {"retries", "Retries"},
+        {"shard", "Shard"},
+        {"stale", "Stale baseline lines"},
+        {"timeout_retries_stopped_at", "Timeouts not retried after (the driver looked wedged)"}};
     out += "<dl class=\"facts gate-setup\">";
     for (const auto& [key, value] : gate.items()) {
         const auto name = kNames.find(key);
