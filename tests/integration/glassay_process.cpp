@@ -73,6 +73,15 @@ std::string readText(const std::filesystem::path& file) {
     return s.str();
 }
 
+bool containsAnyOf(const std::string& text, const std::string& alternatives) {
+    for (std::size_t start = 0;;) {
+        const std::size_t bar = alternatives.find('|', start);
+        if (text.find(alternatives.substr(start, bar - start)) != std::string::npos) return true;
+        if (bar == std::string::npos) return false;
+        start = bar + 1;
+    }
+}
+
 nlohmann::json readJson(const std::filesystem::path& file) {
     return nlohmann::json::parse(readText(file));
 }

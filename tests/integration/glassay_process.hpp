@@ -46,6 +46,9 @@ nlohmann::json readJson(const std::filesystem::path& file);
 nlohmann::json runForResults(const std::string& dirName, const std::vector<std::string>& args,
                              const Env& env = {});
 std::string readText(const std::filesystem::path& file);
+// Whether `text` contains one of the '|'-separated `alternatives` (what a proof's message must
+// say).
+bool containsAnyOf(const std::string& text, const std::string& alternatives);
 // The case of that id in results.json, or null.
 nlohmann::json findCase(const nlohmann::json& results, const std::string& id);
 

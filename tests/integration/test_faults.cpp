@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 #include <filesystem>
-#include <fstream>
 
 #include "glassay_process.hpp"
 #include "reports/writers.hpp"
@@ -60,8 +59,7 @@ std::vector<int> processesWith(const std::string& marker) {
     for (const auto& entry : std::filesystem::directory_iterator("/proc")) {
         const std::string name = entry.path().filename();
         if (name.find_first_not_of("0123456789") != std::string::npos) continue;
-        std::ifstream in(entry.path() / "environ", std::ios::binary);
-        const std::string environ((std::istreambuf_iterator<char>(in)), {});
+        const std::string environ = readText(entry.path() / "environ");
         if (environ.find(marker + '\0') != std::string::npos) pids.push_back(std::stoi(name));
     }
     return pids;

@@ -8,6 +8,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "glassay_process.hpp"
+
 namespace glassay::testing {
 
 // What each fault's failing cases must say: the words of the rule it breaks, the same on every
@@ -43,13 +45,7 @@ inline ::testing::AssertionResult failsForItsReason(const std::string& fault,
         return ::testing::AssertionFailure() << "status " << c["status"] << ": " << c["message"];
     const std::string msg = c["message"];
     const std::string& alternatives = kReasons.at(fault);
-    for (std::size_t start = 0;;) {
-        const std::size_t bar = alternatives.find('|', start);
-        if (msg.find(alternatives.substr(start, bar - start)) != std::string::npos)
-            return ::testing::AssertionSuccess();
-        if (bar == std::string::npos) break;
-        start = bar + 1;
-    }
+    if (containsAnyOf(msg, alternatives)) return ::testing::AssertionSuccess();
     return ::testing::AssertionFailure() << "no '" << alternatives << "' in: " << msg;
 }
 

@@ -7,6 +7,8 @@
 
 #include <string>
 
+#include "glassay_process.hpp"
+
 namespace glassay::testing {
 
 // Why a dot3 case failed, as its message must show: for a stage-level fault, the colour half
@@ -26,16 +28,6 @@ constexpr Reason alpha(const char* t) {
 }
 constexpr Reason rule(const char* t) {
     return {Reason::Half::Any, t};
-}
-
-inline bool containsAny(const std::string& text, const std::string& alternatives) {
-    std::size_t start = 0;
-    while (true) {
-        const std::size_t bar = alternatives.find('|', start);
-        if (text.find(alternatives.substr(start, bar - start)) != std::string::npos) return true;
-        if (bar == std::string::npos) return false;
-        start = bar + 1;
-    }
 }
 
 // The environment drawn at the first wrong pixel, split into its RGB and alpha halves ("...,
@@ -67,7 +59,7 @@ inline std::string firstChannel(const std::string& msg) {
 // The message shows the reason the fault targets, not only that something failed.
 inline ::testing::AssertionResult showsReason(const std::string& msg, const Reason& r) {
     if (r.half == Reason::Half::Any) {
-        if (containsAny(msg, r.token)) return ::testing::AssertionSuccess();
+        if (containsAnyOf(msg, r.token)) return ::testing::AssertionSuccess();
         return ::testing::AssertionFailure() << "no '" << r.token << "' in: " << msg;
     }
     const bool wantAlpha = r.half == Reason::Half::Alpha;
@@ -78,7 +70,7 @@ inline ::testing::AssertionResult showsReason(const std::string& msg, const Reas
                << (wantAlpha ? "alpha" : "RGB") << " half the fault breaks: " << msg;
     const DrawnStage stage = drawnStage(msg);
     const std::string& half = wantAlpha ? stage.alpha : stage.rgb;
-    if (containsAny(half, r.token)) return ::testing::AssertionSuccess();
+    if (containsAnyOf(half, r.token)) return ::testing::AssertionSuccess();
     return ::testing::AssertionFailure()
            << "the " << (wantAlpha ? "alpha" : "RGB") << " half of the stage drawn there ('" << half
            << "') has no '" << r.token << "': " << msg;
