@@ -39,6 +39,24 @@ struct Verdict {
     std::map<std::string, std::string> info;
     std::vector<reports::Plot> plots;
     std::vector<reports::Table> tables;
+    // The independent rules a case checks, when it checks several: each is a row
+    // "<id>@<rule>" that a baseline can list, so that a rule newly broken in a case that already
+    // fails is not hidden by the case's line. The runner makes the case's status no better than
+    // its worst rule's. Names are [a-z0-9_]+ and public like ids: never rename one.
+    std::vector<reports::RuleResult> rules;
+    // Metrics that measure quality: which way is better and the band of noise, so that a run
+    // against an earlier one (`run --against`, `compare`) reports a worsening as a regression.
+    std::map<std::string, reports::QualityMetric> quality;
+
+    void addRule(std::string name, Status s, std::string msg) {
+        rules.push_back({std::move(name), s, std::move(msg), {}, {}});
+    }
+    // metrics[name] = value, declared a quality metric of `rule`.
+    void addQuality(const std::string& name, double value, reports::Better better, double band,
+                    std::string rule = {}) {
+        metrics[name] = value;
+        quality[name] = {std::move(rule), better, band};
+    }
 
     static Verdict pass(std::string msg = {}) { return make(Status::Pass, std::move(msg)); }
     static Verdict fail(std::string msg) { return make(Status::Fail, std::move(msg)); }

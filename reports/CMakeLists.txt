@@ -35,6 +35,8 @@ add_library(glassay_reports STATIC
   matrix_model.cpp
   results.cpp
   results_file.cpp
+  rules.cpp
+  rules_json.cpp
   strict_json.cpp
 )
 # reports/ depends on core/ alone.

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "reports/escape.hpp"
+#include "reports/rules_json.hpp"
 #include "reports/strict_json.hpp"
 
 namespace glassay::reports {
@@ -136,7 +137,7 @@ json toJson(const CaseResult& c) {
         attempts.push_back({{"status", toString(a.status)},
                             {"message", toValidUtf8(a.message)},
                             {"duration_s", finiteOrNull(a.duration_s)}});
-    return {
+    json out = {
         {"id", toValidUtf8(c.id)},
         {"api", toValidUtf8(c.api)},
         {"feature", toValidUtf8(c.feature)},
@@ -161,6 +162,8 @@ json toJson(const CaseResult& c) {
         {"attempts", std::move(attempts)},
         {"gate", toValidUtf8(c.gate)},
     };
+    addRuleFields(out, c);
+    return out;
 }
 
 json toJson(const Environment& e) {
@@ -317,6 +320,7 @@ CaseResult parseCase(const json& j, const std::string& path) {
             c.attempts.push_back(std::move(a));
         }
     }
+    readRuleFields(j, path, c);
     return c;
 }
 

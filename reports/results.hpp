@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "reports/figures.hpp"
+#include "reports/rules.hpp"
 
 namespace glassay::reports {
 
@@ -89,7 +90,19 @@ struct CaseResult {
     std::string baseline;
     std::vector<Attempt> attempts;
     std::string gate;
+    // The independent rules the case checks, each with its own outcome (reports/rules.hpp); empty
+    // for a case that checks one. The case's own status is never better than its worst rule's.
+    std::vector<RuleResult> rules;
+    // metric name -> its direction and noise band, for the metrics that measure quality.
+    std::map<std::string, QualityMetric> quality;
+    // Set by a gate run against an earlier run (`run --against`): the quality metrics that got
+    // worse than there by more than their band.
+    std::vector<QualityRegression> regressions;
 };
+
+// The quality metrics `now` declares that are worse than in `old` beyond their band.
+std::vector<QualityRegression> qualityRegressions(const CaseResult& old, const CaseResult& now);
+const RuleResult* findRule(const CaseResult& c, std::string_view name);
 
 struct Environment {
     // The API the fields below describe: the first of the run's APIs that had a context.

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <exception>
 #include <optional>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -12,6 +13,23 @@
 namespace glassay::runner {
 
 namespace {
+
+// A case is no better than its worst rule: a failed rule fails it, a warned one makes a pass a
+// warning. A rule name that cannot be a row "<id>@<rule>", or one given twice, is glassay's bug.
+Status noBetterThanItsRules(Status own, const std::vector<reports::RuleResult>& rules) {
+    Status worst = own;
+    for (std::size_t i = 0; i < rules.size(); ++i) {
+        const reports::RuleResult& rule = rules[i];
+        if (!reports::validRuleName(rule.name))
+            throw std::logic_error(fmt::format("rule name '{}' is not [a-z0-9_]+", rule.name));
+        for (std::size_t k = 0; k < i; ++k)
+            if (rules[k].name == rule.name)
+                throw std::logic_error(fmt::format("rule '{}' given twice", rule.name));
+        if (rule.status == Status::Fail && worst != Status::Crash) worst = Status::Fail;
+        if (rule.status == Status::Warn && worst == Status::Pass) worst = Status::Warn;
+    }
+    return worst;
+}
 
 // "GL 1.3 with GL_ARB_texture_env_combine"; on ES, where the cases ask for extensions of ES 1.1
 // only, just "GL_OES_texture_cube_map".
@@ -164,6 +182,9 @@ reports::CaseResult executeCase(const Case& c, backend::Backend& backend, const 
         r.info = std::move(v.info);
         r.plots = std::move(v.plots);
         r.tables = std::move(v.tables);
+        r.rules = std::move(v.rules);
+        r.quality = std::move(v.quality);
+        r.status = noBetterThanItsRules(r.status, r.rules);
     } catch (const gl::ProgramBuildError& e) {
         r.status = Status::Fail;
         r.message = e.what();
