@@ -30,6 +30,7 @@ target_link_libraries(glassay_harness_core
 add_library(glassay_cli STATIC
   gate/lists.cpp
   gate/judge.cpp
+  gate/rules_gate.cpp
   gate/shard.cpp
   gate/merge.cpp
   runner/execute_case.cpp

@@ -95,7 +95,7 @@ struct Commands {
     // run (outDir, size and images also worker)
     runner::RunOptions runOpt;
     std::string outDir = "glassay-report", size = "256x256", images = "all";
-    std::string baselineFile, skipsFile, flakesFile, shard;
+    std::string baselineFile, skipsFile, flakesFile, againstRun, shard;
     std::string reportDir;  // report
     std::string compareOld, compareNew, compareOut;
     double threshold = 5;
@@ -164,6 +164,9 @@ void Commands::addRun(CLI::App& app) {
                     "Known failures: lines case-id,Fail|Crash|Timeout|Warn");
     run->add_option("--skips", skipsFile, "Cases not to run: one regular expression per line");
     run->add_option("--flakes", flakesFile, "Known flaky cases: one regular expression per line");
+    run->add_option("--against", againstRun,
+                    "An earlier run (its directory or results.json): a quality metric worse than "
+                    "there beyond its noise band, or a rule failing that passed there, fails");
     run->add_option("--retries", runOpt.gate.retries,
                     "Extra attempts, each in a fresh process, for an unexpected failure")
         ->check(CLI::Range(0, 20))
@@ -267,6 +270,7 @@ int Commands::runCommand(const Registry& registry) {
         runOpt.gate.flakes = gate::PatternList::read(flakesFile);
         runOpt.gate.flakesPath = flakesFile;
     }
+    if (!againstRun.empty()) runOpt.gate.against = gate::Against::read(againstRun);
     runOpt.shard = gate::chooseShard(shard);
     runOpt.settings.outDir = std::filesystem::absolute(outDir);
     runOpt.settings.images = *imagePolicyFromString(images);

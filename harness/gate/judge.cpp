@@ -30,7 +30,7 @@ bool unexpectedFailure(const GateSetup& g, const reports::CaseResult& first) {
 bool wantsRetry(const GateSetup& g, const std::vector<reports::CaseResult>& attempts,
                 bool retryTimeouts) {
     const reports::CaseResult& first = attempts.front();
-    if (!unexpectedFailure(g, first)) return false;
+    if (!unexpectedFailure(g, first) && !anyRuleUnexpected(g, first)) return false;
     if (g.flakes && g.flakes->match(first.id)) return false;
     if (passed(attempts.back().status) && attempts.size() > 1) return false;
     const int retries = first.status != Status::Timeout ? g.retries
@@ -39,7 +39,11 @@ bool wantsRetry(const GateSetup& g, const std::vector<reports::CaseResult>& atte
     return static_cast<int>(attempts.size()) <= retries;
 }
 
-reports::CaseResult judge(const GateSetup& g, const std::vector<reports::CaseResult>& attempts) {
+namespace {
+
+// The case as a whole, read against its own line.
+reports::CaseResult judgeCase(const GateSetup& g,
+                              const std::vector<reports::CaseResult>& attempts) {
     reports::CaseResult r = attempts.front();
     r.attempts.clear();
     for (const reports::CaseResult& a : attempts)
@@ -97,6 +101,15 @@ reports::CaseResult judge(const GateSetup& g, const std::vector<reports::CaseRes
     return r;
 }
 
+}  // namespace
+
+reports::CaseResult judge(const GateSetup& g, const std::vector<reports::CaseResult>& attempts) {
+    reports::CaseResult r = judgeCase(g, attempts);
+    judgeRules(g, attempts.front().status, r);
+    judgeAgainst(g, r);
+    return r;
+}
+
 reports::CaseResult skippedByList(const PatternList::Pattern& p, reports::CaseResult base) {
     base.status = Status::Skip;
     base.message = fmt::format("not run: {} lists /{}/ in the skips file", p.where.text(), p.text);
@@ -105,20 +118,44 @@ reports::CaseResult skippedByList(const PatternList::Pattern& p, reports::CaseRe
     return base;
 }
 
+namespace {
+
+// The case's own outcome: its first attempt's, before the gate read it.
+Status ownOutcome(const reports::CaseResult& c) {
+    return c.attempts.empty() ? c.status : c.attempts.front().status;
+}
+
+// The lines of the rules that failed in the case's own run: those the baseline expected (listed
+// or covered by the case's line) to `kept`, the others to `added`.
+void addRuleLines(const reports::CaseResult& c, std::string& kept, std::string& added) {
+    for (const reports::RuleResult& rule : c.rules)
+        if (ruleFailedItself(rule))
+            (rule.status == Status::ExpectedFail ? kept : added) +=
+                fmt::format("{},Fail\n", reports::ruleId(c.id, rule.name));
+}
+
+}  // namespace
+
 std::string failuresTxt(const reports::RunResults& run) {
-    // c.baseline is "Fail (file:line)": its first word is the expectation that was matched.
-    auto listedAs = [](const reports::CaseResult& c) {
-        return c.baseline.substr(0, c.baseline.find(' '));
-    };
-    std::string kept, added, removed;
+    std::string kept, added, removed, worse;
     for (const reports::CaseResult& c : run.cases) {
-        if (c.status == Status::ExpectedFail) {
-            kept += fmt::format("{},{}\n", c.id, listedAs(c));
-        } else if (c.status == Status::UnexpectedPass) {
-            removed += fmt::format("#   {},{}  (listed {})\n", c.id, listedAs(c), c.baseline);
-        } else if (reports::isFailure(c.status)) {
-            added += fmt::format("{},{}\n", c.id, expectationName(c.status));
+        const Status own = ownOutcome(c);
+        // c.baseline is "Fail (file:line)": its first word is the expectation that was matched.
+        const std::string listedAs = c.baseline.substr(0, c.baseline.find(' '));
+        for (const reports::QualityRegression& q : c.regressions)
+            worse +=
+                fmt::format("#   {}: {}\n", q.rule.empty() ? c.id : reports::ruleId(c.id, q.rule),
+                            q.describe());
+        if (c.status == Status::Flake || c.status == Status::KnownFlake) continue;
+        if (c.status == Status::UnexpectedPass) {
+            removed += fmt::format("#   {},{}  (listed {})\n", c.id, listedAs, c.baseline);
+            continue;
         }
+        const bool listedWarn = own == Status::Warn && listedAs == "Warn";
+        if (!reports::isFailure(own) && !listedWarn) continue;
+        (listedAs == expectationName(own) ? kept : added) +=
+            fmt::format("{},{}\n", c.id, expectationName(own));
+        addRuleLines(c, kept, added);
     }
     std::string out = fmt::format(
         "# glassay failures on {} ({}), {}.\n"
@@ -127,6 +164,8 @@ std::string failuresTxt(const reports::RunResults& run) {
     if (!kept.empty()) out += "# Expected failures the baseline already lists:\n" + kept;
     if (!added.empty()) out += "# New in this run (unexpected):\n" + added;
     if (!removed.empty()) out += "# Passed although listed; their lines are gone:\n" + removed;
+    if (!worse.empty())
+        out += "# Worse than the earlier run (quality regressions, not baseline lines):\n" + worse;
     return out;
 }
 
@@ -134,7 +173,8 @@ std::vector<std::string> staleEntries(const GateSetup& g, const std::vector<std:
     std::vector<std::string> stale;
     if (!g.baseline) return stale;
     for (const BaselineEntry& e : g.baseline->entries())
-        if (std::find(allIds.begin(), allIds.end(), e.id) == allIds.end())
+        // A rule's line is stale when its case is: which rules a case has is known once it ran.
+        if (std::find(allIds.begin(), allIds.end(), e.id.substr(0, e.id.find('@'))) == allIds.end())
             stale.push_back(e.where.text() + " " + e.id);
     return stale;
 }

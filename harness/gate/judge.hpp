@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "harness/gate/lists.hpp"
+#include "harness/gate/rules_gate.hpp"
 #include "reports/results.hpp"
 
 namespace glassay::gate {
@@ -15,6 +16,7 @@ struct GateSetup {
     std::optional<PatternList> skips, flakes;
     std::string baselinePath, skipsPath, flakesPath;
     int retries = 2;  // extra attempts, in a fresh process, for an unexpected failure
+    std::optional<Against> against;  // `run --against`: the run whose quality this one must keep
 };
 
 // Whether another attempt is due after `attempts` (the first is the case's own run). A case whose
@@ -24,7 +26,8 @@ bool wantsRetry(const GateSetup& g, const std::vector<reports::CaseResult>& atte
                 bool retryTimeouts = true);
 
 // The final result: the first attempt's result (its images, metrics) with the gate's status,
-// the baseline line it matched, every attempt, and why it does or does not fail the gate.
+// the baseline line it matched, every attempt, and why it does or does not fail the gate; its
+// rules judged the same way (rules_gate.hpp), and its quality against g.against.
 reports::CaseResult judge(const GateSetup& g, const std::vector<reports::CaseResult>& attempts);
 
 // A case the skips list keeps from running.

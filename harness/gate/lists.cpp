@@ -76,6 +76,9 @@ Baseline Baseline::parse(const std::string& text, const std::string& name) {
         const std::string id = trim(line.substr(0, comma));
         const std::string expectation = trim(line.substr(comma + 1));
         if (id.empty()) bad("no case id before the comma");
+        if (const auto at = id.find('@');
+            at != std::string::npos && (at == 0 || !reports::validRuleName(id.substr(at + 1))))
+            bad("expected 'case-id@rule' with a rule name of a-z, 0-9 and _");
         const auto expected = expectationFromName(expectation);
         if (!expected)
             bad("unknown expectation '" + expectation + "' (Fail, Crash, Timeout, Warn)");
@@ -90,6 +93,13 @@ const BaselineEntry* Baseline::find(const std::string& id) const {
     for (const BaselineEntry& e : entries_)
         if (e.id == id) return &e;
     return nullptr;
+}
+
+bool Baseline::listsRulesOf(const std::string& caseId) const {
+    const std::string prefix = caseId + "@";
+    for (const BaselineEntry& e : entries_)
+        if (e.id.starts_with(prefix)) return true;
+    return false;
 }
 
 PatternList PatternList::read(const std::filesystem::path& file) {

@@ -1,6 +1,7 @@
 #pragma once
 // The files a CI gate keeps beside the suite, in Mesa's formats:
-//   baseline (ci/*-fails.txt):  "case-id,Fail" | ",Crash" | ",Timeout" | ",Warn" per line
+//   baseline (ci/*-fails.txt):  "case-id,Fail" | ",Crash" | ",Timeout" | ",Warn" per line, where
+//                               the id may name one rule of a case, "case-id@rule,Fail"
 //   skips, flakes (*-skips.txt, *-flakes.txt): one regular expression per line over case ids
 // '#' starts a comment line; blank lines are ignored. A file that cannot be read or has a
 // malformed line is an InputError naming the file, the line and what is wrong.
@@ -37,6 +38,9 @@ class Baseline {
     static Baseline parse(const std::string& text, const std::string& name);
 
     const BaselineEntry* find(const std::string& id) const;
+    // Whether a line names one of the case's rules ("<id>@<rule>"): then its rules are listed
+    // one by one, and a failing rule with no line of its own is unexpected.
+    bool listsRulesOf(const std::string& caseId) const;
     const std::vector<BaselineEntry>& entries() const { return entries_; }
 
   private:

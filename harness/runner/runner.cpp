@@ -39,6 +39,7 @@ nlohmann::json describeGate(const RunOptions& o, const Registry& registry) {
     if (o.gate.baseline) g["baseline"] = o.gate.baselinePath;
     if (o.gate.skips) g["skips"] = o.gate.skipsPath;
     if (o.gate.flakes) g["flakes"] = o.gate.flakesPath;
+    if (o.gate.against) g["against"] = o.gate.against->path;
     g["retries"] = o.gate.retries;
     if (o.shard) g["shard"] = o.shard->text();
     std::vector<std::string> ids;

@@ -7,6 +7,7 @@ add_executable(glassay_unit_tests
   test_stencil_reference.cpp
   test_worker_process.cpp
   test_gate.cpp
+  test_rules_gate.cpp
   test_phase_timing.cpp
   test_enum_names.cpp
   test_image_policy.cpp
