@@ -1,5 +1,6 @@
-// Two runs side by side: which cases got worse, better, appeared, vanished or stopped being run,
-// what changed in the environment, and which metrics moved.
+// Two runs side by side: which cases and rules got worse, better, appeared, vanished or stopped
+// being run, which quality metrics got worse beyond their band, what changed in the environment,
+// and which metrics moved.
 #include "reports/compare.hpp"
 
 #include <algorithm>
@@ -40,23 +41,79 @@ CaseChange makeChange(const CaseResult* oldCase, const CaseResult* newCase) {
     return change;
 }
 
-// Sorts a case seen in both runs into its list; returns false when nothing about it changed.
-bool classify(Comparison& out, const CaseResult& oldCase, const CaseResult& newCase) {
-    if (oldCase.status == newCase.status) return false;
-    const std::optional<int> before = severity(oldCase.status), after = severity(newCase.status);
+// Sorts a change seen in both runs (of a case or a rule) into its list; returns false when its
+// status did not change.
+bool classify(Comparison& out, CaseChange change) {
+    if (change.oldStatus == change.newStatus) return false;
+    const std::optional<int> before = severity(*change.oldStatus),
+                             after = severity(*change.newStatus);
     std::vector<CaseChange>& list = !before || !after  ? out.coverage
                                     : *after > *before ? out.regressions
                                     : *after < *before ? out.fixes
                                                        : out.reclassified;
-    list.push_back(makeChange(&oldCase, &newCase));
+    list.push_back(std::move(change));
     return true;
 }
 
-void compareMetrics(Comparison& out, const CaseResult& oldCase, const CaseResult& newCase) {
+// One rule of a case as one side of a comparison: its own result; or, where the case lacks it
+// but passed, a pass (a passing case passed every check it made); nothing otherwise.
+void setRuleSide(const CaseResult& c, const std::string& name, std::optional<Status>& status,
+                 std::string& message) {
+    if (const RuleResult* r = findRule(c, name)) {
+        status = r->status;
+        message = firstLine(r->message);
+    } else if (severity(c.status) == 0) {
+        status = Status::Pass;
+    }
+}
+
+// The rules of a case in both runs: the new run's in its order, then those only the old run
+// has. Returns whether any of them changed. The first rule row of a case whose own status did
+// not change carries its images, so that a worse rule of a still-failing case shows them once.
+bool compareRules(Comparison& out, const CaseResult& oldCase, const CaseResult& newCase) {
+    if (oldCase.status == Status::Skip || newCase.status == Status::Skip) return false;
+    std::vector<std::string> names;
+    for (const RuleResult& r : newCase.rules) names.push_back(r.name);
+    for (const RuleResult& r : oldCase.rules)
+        if (!findRule(newCase, r.name)) names.push_back(r.name);
+    bool changed = false, imagesShown = oldCase.status != newCase.status;
+    for (const std::string& name : names) {
+        CaseChange change;
+        change.id = ruleId(newCase.id, name);
+        setRuleSide(oldCase, name, change.oldStatus, change.oldMessage);
+        setRuleSide(newCase, name, change.newStatus, change.newMessage);
+        const auto rank = [](const std::optional<Status>& s) {
+            return s ? severity(*s) : std::nullopt;
+        };
+        const std::optional<int> before = rank(change.oldStatus), after = rank(change.newStatus);
+        if (!imagesShown && before && after && *before != *after) {
+            change.oldArtifacts = oldCase.artifacts;
+            change.newArtifacts = newCase.artifacts;
+            imagesShown = true;
+        }
+        if (!change.oldStatus) {
+            out.added.push_back(std::move(change));
+            changed = true;
+        } else if (!change.newStatus) {
+            out.removed.push_back(std::move(change));
+            changed = true;
+        } else {
+            changed = classify(out, std::move(change)) || changed;
+        }
+    }
+    return changed;
+}
+
+// The metrics in `quality` are left out: a quality regression is not repeated as a drift.
+void compareMetrics(Comparison& out, const CaseResult& oldCase, const CaseResult& newCase,
+                    const std::vector<QualityRegression>& quality) {
     for (const auto& [metric, oldValue] : oldCase.metrics) {
         // A metric only one run has is a change in the case, not a measurement that moved.
         const auto it = newCase.metrics.find(metric);
         if (it == newCase.metrics.end() || isTimeMetric(metric)) continue;
+        if (std::any_of(quality.begin(), quality.end(),
+                        [&](const QualityRegression& q) { return q.metric == metric; }))
+            continue;
         if (auto drift = metricDrift(newCase.id, metric, oldValue, it->second, out.threshold))
             out.drifts.push_back(std::move(*drift));
     }
@@ -214,8 +271,14 @@ Comparison compareRuns(const RunResults& oldRun, const RunResults& newRun, doubl
             out.added.push_back(makeChange(nullptr, &newCase));
             continue;
         }
-        if (!classify(out, *old->second, newCase)) ++out.unchanged;
-        compareMetrics(out, *old->second, newCase);
+        const CaseResult& oldCase = *old->second;
+        bool changed = classify(out, makeChange(&oldCase, &newCase));
+        changed = compareRules(out, oldCase, newCase) || changed;
+        const std::vector<QualityRegression> quality = qualityRegressionsBetween(oldCase, newCase);
+        for (const QualityRegression& q : quality)
+            out.quality.push_back({regressionRow(newCase.id, q), q});
+        if (!changed && quality.empty()) ++out.unchanged;
+        compareMetrics(out, oldCase, newCase, quality);
     }
     seen.clear();
     for (const CaseResult& oldCase : oldRun.cases)
@@ -227,7 +290,17 @@ Comparison compareRuns(const RunResults& oldRun, const RunResults& newRun, doubl
 }
 
 bool hasRegressions(const Comparison& c) {
-    return !c.regressions.empty();
+    return !c.regressions.empty() || !c.quality.empty();
+}
+
+std::vector<QualityRegression> qualityRegressionsBetween(const CaseResult& old,
+                                                         const CaseResult& now) {
+    CaseResult declared;
+    declared.metrics = now.metrics;
+    declared.quality = now.quality;
+    // emplace keeps the new run's declaration where both runs have one.
+    for (const auto& [metric, q] : old.quality) declared.quality.emplace(metric, q);
+    return qualityRegressions(old, declared);
 }
 
 }  // namespace glassay::reports

@@ -179,6 +179,34 @@ void appendEnvironment(std::string& out, const EnvironmentDiff& d) {
     out += "</section>\n";
 }
 
+// Metrics that got worse beyond their band: a table row each, the row named as results.csv names
+// it, with the direction and band that made it a regression.
+void appendQuality(std::string& out, const std::vector<QualityChange>& quality) {
+    fmt::format_to(std::back_inserter(out),
+                   "<section class=\"panel\" id=\"quality\">\n<h2>Quality regressions ({})</h2>\n",
+                   quality.size());
+    html::appendNote(out,
+                     "Quality metrics worse than in the old run by more than their noise band, "
+                     "whatever the status of their case: each one makes compare exit 1.");
+    if (html::appendNoneIfEmpty(out, quality.size())) {
+        out += "</section>\n";
+        return;
+    }
+    out +=
+        "<table class=\"list\"><thead><tr><th>rule</th><th>metric</th><th>before</th>"
+        "<th>after</th><th>better</th><th>noise band</th></tr></thead><tbody>\n";
+    for (const QualityChange& q : quality) {
+        const QualityRegression& r = q.regression;
+        fmt::format_to(std::back_inserter(out),
+                       "<tr class=\"status-fail\"><td><code>{}</code></td><td>{}</td><td>{}</td>"
+                       "<td class=\"change\">{}</td><td>{}</td><td>{}</td></tr>\n",
+                       escapeHtml(q.id), escapeHtml(r.metric), html::formatNumber(r.oldValue),
+                       html::formatNumber(r.newValue), toString(r.better),
+                       html::formatNumber(r.band));
+    }
+    out += "</tbody></table>\n</section>\n";
+}
+
 std::string changeText(const MetricDrift& d) {
     if (std::isnan(d.change)) return "not comparable";
     if (d.absolute) return fmt::format("{:+.6g} (absolute: was 0)", d.change);
@@ -227,6 +255,7 @@ void appendRunFacts(std::string& out, std::string_view side, const Environment& 
 void appendSummary(std::string& out, const Comparison& c) {
     out += "<section class=\"panel\" id=\"summary\">\n<h2>Summary</h2>\n<div class=\"tiles\">";
     appendTile(out, c.regressions.size(), "regressions", "status-fail");
+    appendTile(out, c.quality.size(), "quality regressions", "status-fail");
     appendTile(out, c.fixes.size(), "fixes", "status-pass");
     appendTile(out, c.coverage.size(), "coverage", "status-skip");
     appendTile(out, c.reclassified.size(), "reclassified", "status-expected_fail");
@@ -241,6 +270,19 @@ void appendSummary(std::string& out, const Comparison& c) {
     fmt::format_to(std::back_inserter(out), "<dt>Cases</dt><dd>{} before, {} after</dd></dl>\n",
                    c.oldCases, c.newCases);
     out += "</section>\n";
+}
+
+// "2 regressions, 1 quality regression": the parts that are not zero.
+std::string verdictText(const Comparison& c) {
+    std::string text;
+    const auto part = [&](std::size_t n, std::string_view what) {
+        if (n == 0) return;
+        fmt::format_to(std::back_inserter(text), "{}{} {}{}", text.empty() ? "" : ", ", n, what,
+                       n == 1 ? "" : "s");
+    };
+    part(c.regressions.size(), "regression");
+    part(c.quality.size(), "quality regression");
+    return text.empty() ? "no regressions" : text;
 }
 
 }  // namespace
@@ -263,12 +305,10 @@ std::string renderCompareHtml(const Comparison& c, const std::filesystem::path& 
                    "{} ({})</p></div><div class=\"verdict status-{}\">{}</div></header>\n<main>\n",
                    orDash(c.oldEnvironment.gl_renderer), orDash(c.oldEnvironment.started),
                    orDash(c.newEnvironment.gl_renderer), orDash(c.newEnvironment.started),
-                   regressed ? "fail" : "pass",
-                   regressed ? fmt::format("{} regression{}", c.regressions.size(),
-                                           c.regressions.size() == 1 ? "" : "s")
-                             : "no regressions");
+                   regressed ? "fail" : "pass", verdictText(c));
     appendSummary(out, c);
     appendChanges(out, "regressions", "Regressions", c.regressions, true, runs);
+    appendQuality(out, c.quality);
     appendChanges(out, "fixes", "Fixes", c.fixes, false, runs);
     appendList(out, "coverage", "Coverage changes",
                "Cases that became skip or stopped being skipped: neither a regression nor a fix.",

@@ -53,15 +53,19 @@ std::string renderCompareText(const Comparison& c) {
     std::string out;
     fmt::format_to(
         std::back_inserter(out),
-        "compare: {}, {}, {} new, {} removed, {}, {} reclassified, {}, {} beyond {} %; "
+        "compare: {}, {}, {}, {} new, {} removed, {}, {} reclassified, {}, {} beyond {} %; "
         "{} of {} cases unchanged\n",
         plural(c.regressions.size(), "regression", "regressions"),
+        plural(c.quality.size(), "quality regression", "quality regressions"),
         plural(c.fixes.size(), "fix", "fixes"), c.added.size(), c.removed.size(),
         plural(c.coverage.size(), "coverage change", "coverage changes"), c.reclassified.size(),
         plural(c.environment.size(), "environment difference", "environment differences"),
         plural(c.drifts.size(), "metric drift", "metric drifts"), number(c.threshold * 100),
         c.unchanged, c.newCases);
     for (const CaseChange& x : c.regressions) appendTransition(out, "regression", x);
+    for (const QualityChange& q : c.quality)
+        fmt::format_to(std::back_inserter(out), "quality regression {}: {}\n", safe(q.id),
+                       safe(q.regression.describe()));
     for (const CaseChange& x : c.fixes) appendTransition(out, "fix", x);
     for (const CaseChange& x : c.coverage) appendTransition(out, "coverage", x);
     for (const CaseChange& x : c.reclassified) appendTransition(out, "reclassified", x);

@@ -26,37 +26,61 @@ constexpr std::pair<Status, std::string_view> kDeqpNames[] = {
     {Status::Flake, "Flake"},
 };
 
-std::vector<const CaseResult*> byName(const RunResults& run) {
-    std::vector<const CaseResult*> cases;
-    for (const CaseResult& c : run.cases) cases.push_back(&c);
-    std::sort(cases.begin(), cases.end(),
-              [](const CaseResult* a, const CaseResult* b) { return a->id < b->id; });
-    return cases;
+std::string_view deqpName(Status s) {
+    const auto* row = std::find_if(std::begin(kDeqpNames), std::end(kDeqpNames),
+                                   [&](const auto& r) { return r.first == s; });
+    return row->second;
+}
+
+// One line of either file: a case, or a rule of one as "<case>@<rule>".
+struct Row {
+    std::string name, status;
+    bool failing = false;
+    double seconds = 0;
+};
+
+// Every case and every rule, sorted by name as deqp-runner sorts its results (plain byte
+// order), so a rule's row follows its case's. A rule's time is 0: the case measures none per
+// rule, and deqp-runner writes its piglit subtests with a zero duration too.
+std::vector<Row> rowsByName(const RunResults& run) {
+    std::vector<Row> rows;
+    for (const CaseResult& c : run.cases) {
+        rows.push_back({c.id, deqpStatusName(c), isFailure(c.status), c.duration_s});
+        for (const RuleResult& r : c.rules)
+            rows.push_back({ruleId(c.id, r.name), deqpStatusName(r), isFailure(r.status), 0});
+    }
+    std::stable_sort(rows.begin(), rows.end(),
+                     [](const Row& a, const Row& b) { return a.name < b.name; });
+    return rows;
 }
 
 }  // namespace
 
 std::string deqpStatusName(const CaseResult& c) {
-    const auto* row = std::find_if(std::begin(kDeqpNames), std::end(kDeqpNames),
-                                   [&](const auto& r) { return r.first == c.status; });
-    const std::string name(row->second);
+    const std::string name(deqpName(c.status));
     if (c.status != Status::UnexpectedPass) return name;
     // The first attempt's outcome; a results.json without attempts passed outright.
     const bool warned = !c.attempts.empty() && c.attempts.front().status == Status::Warn;
     return name + (warned ? "(Warn)" : "(Pass)");
 }
 
+std::string deqpStatusName(const RuleResult& r) {
+    const std::string name(deqpName(r.status));
+    // A rule has no attempts of its own: what passed is all that is known.
+    return r.status == Status::UnexpectedPass ? name + "(Pass)" : name;
+}
+
 std::string deqpResultsCsv(const RunResults& run) {
     std::string out;
-    for (const CaseResult* c : byName(run))
-        out += fmt::format("{},{},{:.3f}\n", c->id, deqpStatusName(*c), c->duration_s);
+    for (const Row& row : rowsByName(run))
+        out += fmt::format("{},{},{:.3f}\n", row.name, row.status, row.seconds);
     return out;
 }
 
 std::string deqpFailuresCsv(const RunResults& run) {
     std::string out;
-    for (const CaseResult* c : byName(run))
-        if (isFailure(c->status)) out += fmt::format("{},{}\n", c->id, deqpStatusName(*c));
+    for (const Row& row : rowsByName(run))
+        if (row.failing) out += fmt::format("{},{}\n", row.name, row.status);
     return out;
 }
 

@@ -61,10 +61,10 @@ std::string identicalAttemptsLine(const CaseResult& c) {
 
 namespace {
 
-// The first line of a case's message, cut to a length a headline can carry.
-std::string excerpt(const CaseResult& c) {
+// The first line of a message, cut to a length a headline can carry.
+std::string excerpt(std::string_view message) {
     constexpr std::size_t kMax = 140;
-    std::string line(firstLine(c.message));
+    std::string line(firstLine(message));
     if (line.size() > kMax) {
         line.resize(kMax);
         // Cut at a character boundary: never inside a UTF-8 sequence.
@@ -74,6 +74,10 @@ std::string excerpt(const CaseResult& c) {
         line += "...";
     }
     return line.empty() ? "" : " (" + line + ")";
+}
+
+std::string excerpt(const CaseResult& c) {
+    return excerpt(c.message);
 }
 
 std::string plural(std::size_t n, std::string_view one, std::string_view many) {
@@ -91,9 +95,34 @@ std::vector<const CaseResult*> casesWhere(const RunResults& r, bool (*keep)(Stat
 bool isCrashOrTimeout(Status s) {
     return s == Status::Crash || s == Status::Timeout;
 }
-bool isOtherFailure(Status s) {
-    return isFailure(s) && !isCrashOrTimeout(s);
+
+// The cases that fail the gate other than by crashing or timing out, in the results' order.
+std::vector<const CaseResult*> otherFailures(const RunResults& r) {
+    std::vector<const CaseResult*> found;
+    for (const CaseResult& c : r.cases)
+        if (failsGate(c) && !isCrashOrTimeout(c.status)) found.push_back(&c);
+    return found;
 }
+
+// What follows the start case's id: its first quality regression (the metric that got worse
+// says more than the message of the rule it failed), else its first failing rule, else its
+// own message.
+std::string startDetail(const CaseResult& c) {
+    if (!c.regressions.empty()) {
+        const QualityRegression& q = c.regressions.front();
+        return fmt::format("{}, {}.", q.rule.empty() ? "" : "@" + q.rule, q.describe());
+    }
+    const auto rules = failingRules(c);
+    if (!rules.empty())
+        return fmt::format("@{}{}.", rules.front()->name,
+                           rules.front()->message.empty()
+                               ? ", " + std::string(toString(rules.front()->status))
+                               : excerpt(rules.front()->message));
+    if (c.status == Status::UnexpectedPass)
+        return ", which passed although the baseline lists it: remove its line.";
+    return excerpt(c) + ".";
+}
+
 bool isWarn(Status s) {
     return s == Status::Warn;
 }
@@ -105,28 +134,28 @@ bool isSkip(Status s) {
 
 FirstLook firstLook(const RunResults& r) {
     if (r.cases.empty()) return {"No cases were run.", "", "", Status::Skip};
-    const auto crashed = casesWhere(r, isCrashOrTimeout), failed = casesWhere(r, isOtherFailure);
+    const auto crashed = casesWhere(r, isCrashOrTimeout);
+    const auto failed = otherFailures(r);
+    const std::string inside = insideCounts(r);
     if (!crashed.empty()) {
-        const std::string also =
-            failed.empty()
-                ? ""
-                : fmt::format(" (and {})", plural(failed.size(), "other unexpected failure",
-                                                  "other unexpected failures"));
+        std::string also = failed.empty()
+                               ? ""
+                               : "and " + plural(failed.size(), "other unexpected failure",
+                                                 "other unexpected failures");
+        if (!inside.empty()) also += (also.empty() ? "with " : ", with ") + inside;
         return {fmt::format("{} crashed or timed out{}: start with ",
-                            plural(crashed.size(), "case", "cases"), also),
+                            plural(crashed.size(), "case", "cases"),
+                            also.empty() ? "" : " (" + also + ")"),
                 crashed[0]->id,
                 fmt::format(", {}{}.", toString(crashed[0]->status), excerpt(*crashed[0])),
                 crashed[0]->status};
     }
     if (!failed.empty()) {
         const CaseResult& c = *failed[0];
-        const std::string why =
-            c.status == Status::UnexpectedPass
-                ? ", which passed although the baseline lists it: remove its line."
-                : excerpt(c) + ".";
-        return {fmt::format("{}: start with ",
-                            plural(failed.size(), "unexpected failure", "unexpected failures")),
-                c.id, why, c.status};
+        return {fmt::format("{}{}: start with ",
+                            plural(failed.size(), "unexpected failure", "unexpected failures"),
+                            inside.empty() ? "" : ", with " + inside),
+                c.id, startDetail(c), isFailure(c.status) ? c.status : Status::Fail};
     }
     const auto flaky = casesWhere(r, isFlaky);
     if (!flaky.empty())
@@ -146,6 +175,34 @@ FirstLook firstLook(const RunResults& r) {
     return {fmt::format("Everything passes or matches its baseline{}: nothing to look at first.",
                         skips),
             "", "", Status::Pass};
+}
+
+std::vector<const RuleResult*> failingRules(const CaseResult& c) {
+    std::vector<const RuleResult*> out;
+    for (const RuleResult& rule : c.rules)
+        if (isFailure(rule.status)) out.push_back(&rule);
+    return out;
+}
+
+std::string regressionRow(std::string_view caseId, const QualityRegression& q) {
+    return q.rule.empty() ? std::string(caseId) : ruleId(caseId, q.rule);
+}
+
+std::string insideCounts(const RunResults& r) {
+    std::size_t rules = 0, regressions = 0;
+    for (const CaseResult& c : r.cases) {
+        rules += failingRules(c).size();
+        regressions += c.regressions.size();
+    }
+    std::vector<std::string> parts;
+    if (rules > 0) parts.push_back(plural(rules, "failing rule", "failing rules"));
+    if (regressions > 0)
+        parts.push_back(plural(regressions, "quality regression", "quality regressions"));
+    return parts.size() == 2 ? parts[0] + " and " + parts[1] : parts.empty() ? "" : parts[0];
+}
+
+bool failsGate(const CaseResult& c) {
+    return isFailure(c.status) || !c.regressions.empty() || !failingRules(c).empty();
 }
 
 std::string_view firstLine(std::string_view s) {

@@ -29,8 +29,9 @@ void appendBanner(std::string& out, const RunResults& r) {
             if (predicate(status)) n += count;
         return n;
     };
-    // The verdict is the gate's: the same statuses that make `glassay run` exit 1.
-    const int failures = countIf(isFailure);
+    // The verdict is the gate's: what makes `glassay run` exit 1, a failing rule or a quality
+    // regression of a case included.
+    const auto failures = std::count_if(r.cases.begin(), r.cases.end(), failsGate);
     std::string_view verdict = "passed", statusClass = "pass";
     if (r.cases.empty()) {
         verdict = "no cases", statusClass = "skip";
@@ -93,7 +94,7 @@ void appendSummary(std::string& out, const RunResults& r,
     out += "</dl>\n";
 
     std::string failing;
-    for (std::size_t i = 0; i < ordered.size() && isFailure(ordered[i]->status); ++i)
+    for (std::size_t i = 0; i < ordered.size() && failsGate(*ordered[i]); ++i)
         fmt::format_to(std::back_inserter(failing), "<a href=\"#{}\">{}</a> ", html::caseAnchor(i),
                        escapeHtml(ordered[i]->id));
     if (!failing.empty())

@@ -182,6 +182,19 @@ img.artifact {
   text-transform: uppercase; padding-bottom: 2px; }
 .attempts td:last-child { overflow-wrap: anywhere; }
 .gate-setup { margin-bottom: 8px; }
+.gate-rule { font-size: 12.5px; margin-top: 2px; }
+.gate-rule .badge { min-width: 0; }
+/* A case's rules: compact, each row's left edge in its status's colour. */
+table.rules { margin: 0 0 12px; font-size: 12.5px; }
+table.rules caption { text-align: left; font-weight: 600; color: var(--muted); font-size: 12px;
+  text-transform: uppercase; padding-bottom: 2px; }
+table.rules td { padding: 2px 10px; vertical-align: top; overflow-wrap: anywhere; }
+table.rules td:first-child { border-left: 4px solid var(--status); white-space: nowrap; }
+.regressions {
+  margin: 0 0 12px; padding: 8px 12px; border-radius: 6px; font-weight: 600;
+  background: var(--status-bg); color: var(--status); border-left: 5px solid var(--status);
+}
+.regressions ul { margin: 4px 0 0; font-weight: 400; color: var(--text); }
 ul.plain { list-style: none; padding: 0; margin: 0; }
 .shards td { overflow-wrap: anywhere; }
 footer { text-align: center; color: var(--muted); padding: 0 0 30px; }

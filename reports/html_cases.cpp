@@ -59,11 +59,48 @@ void appendArtifacts(std::string& out, const CaseResult& c, const std::filesyste
         fmt::format_to(std::back_inserter(out), "<ul class=\"files\">{}</ul>\n", files);
 }
 
+// Quality regressions against an earlier run (`run --against`) come before everything else in
+// the block: the case may still read warn, as it did before, while its quality got worse.
+void appendRegressions(std::string& out, const CaseResult& c) {
+    if (c.regressions.empty()) return;
+    fmt::format_to(std::back_inserter(out),
+                   "<div class=\"regressions status-fail\"><strong>Quality regression{} against "
+                   "the earlier run</strong><ul class=\"plain\">",
+                   c.regressions.size() == 1 ? "" : "s");
+    for (const QualityRegression& q : c.regressions)
+        fmt::format_to(std::back_inserter(out), "<li><code>{}</code>: {}</li>",
+                       escapeHtml(regressionRow(c.id, q)), escapeHtml(q.describe()));
+    out += "</ul></div>\n";
+}
+
+// One row per rule, named as results.csv and the baselines name it; the gate column only when
+// the gate said something about a rule.
+void appendRules(std::string& out, const CaseResult& c) {
+    if (c.rules.empty()) return;
+    const bool gated = std::any_of(c.rules.begin(), c.rules.end(),
+                                   [](const RuleResult& r) { return !r.gate.empty(); });
+    fmt::format_to(std::back_inserter(out),
+                   "<table class=\"rules\"><caption>Rules ({})</caption><thead><tr><th>rule</th>"
+                   "<th>status</th><th>message</th>{}</tr></thead><tbody>",
+                   c.rules.size(), gated ? "<th>gate</th>" : "");
+    for (const RuleResult& r : c.rules) {
+        fmt::format_to(std::back_inserter(out),
+                       "<tr class=\"status-{}\"><td><code>{}</code></td><td>", toString(r.status),
+                       escapeHtml(ruleId(c.id, r.name)));
+        appendStatusBadge(out, r.status);
+        fmt::format_to(std::back_inserter(out), "</td><td>{}</td>",
+                       escapeHtml(firstLine(r.message)));
+        if (gated) fmt::format_to(std::back_inserter(out), "<td>{}</td>", escapeHtml(r.gate));
+        out += "</tr>";
+    }
+    out += "</tbody></table>\n";
+}
+
 void appendCase(std::string& out, const CaseResult& c, std::size_t index,
                 const std::filesystem::path& dir) {
     // Passing, skipped and expected cases start collapsed so that the problems stand out;
     // flakes stay open because they are the ones most easily forgotten.
-    const bool open = isFailure(c.status) || isFlaky(c.status) || c.status == Status::Warn;
+    const bool open = failsGate(c) || isFlaky(c.status) || c.status == Status::Warn;
     fmt::format_to(std::back_inserter(out),
                    "<details class=\"case status-{0}\" id=\"{1}\" data-status=\"{0}\"{2}>\n"
                    "<summary>",
@@ -73,12 +110,14 @@ void appendCase(std::string& out, const CaseResult& c, std::size_t index,
                    "<h3 class=\"case-id\">{}</h3><span class=\"feature\">{}</span>"
                    "<span class=\"duration\">{}</span></summary>\n<div class=\"case-body\">\n",
                    escapeHtml(c.id), escapeHtml(c.feature), formatSeconds(c.duration_s));
+    appendRegressions(out, c);
     if (!c.description.empty())
         fmt::format_to(std::back_inserter(out), "<p class=\"description\">{}</p>\n",
                        escapeHtml(c.description));
     if (!c.message.empty())
         fmt::format_to(std::back_inserter(out), "<pre class=\"message\">{}</pre>\n",
                        escapeHtml(c.message));
+    appendRules(out, c);
     appendGateDetails(out, c);
     if (!c.metrics.empty() || !c.info.empty()) {
         out += "<div class=\"tables\">\n";
@@ -123,7 +162,7 @@ std::vector<const CaseResult*> casesInReportOrder(const RunResults& r) {
     std::vector<const CaseResult*> ordered;
     for (const CaseResult& c : r.cases) ordered.push_back(&c);
     const auto group = [](const CaseResult* c) {
-        if (isFailure(c->status)) return 0;
+        if (failsGate(*c)) return 0;
         if (isFlaky(c->status)) return 1;
         if (c->status == Status::ExpectedFail) return 2;
         return c->status == Status::Warn ? 3 : 4;

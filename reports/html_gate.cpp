@@ -45,6 +45,23 @@ void appendAttempts(std::string& out, const CaseResult& c) {
     out += "</tbody></table>\n";
 }
 
+// Under a case of the gate's view: each rule that fails the gate and each quality regression,
+// one line, so that they are seen before the case's own block.
+void appendRegressionLines(std::string& out, const CaseResult& c) {
+    for (const RuleResult* r : failingRules(c)) {
+        out += "<div class=\"gate-rule\">";
+        appendStatusBadge(out, r->status);
+        fmt::format_to(std::back_inserter(out), " <code>{}</code>{}{}</div>",
+                       escapeHtml(ruleId(c.id, r->name)), r->message.empty() ? "" : ": ",
+                       escapeHtml(firstLine(r->message)));
+    }
+    for (const QualityRegression& q : c.regressions)
+        fmt::format_to(std::back_inserter(out),
+                       "<div class=\"gate-rule quality-regression\"><strong>quality regression"
+                       "</strong> <code>{}</code>: {}</div>",
+                       escapeHtml(regressionRow(c.id, q)), escapeHtml(q.describe()));
+}
+
 void appendItem(std::string& out, const Listed& l, bool full) {
     const CaseResult& c = *l.c;
     fmt::format_to(std::back_inserter(out), "<li class=\"gate-item status-{}\">",
@@ -64,6 +81,7 @@ void appendItem(std::string& out, const Listed& l, bool full) {
     if (full && !c.message.empty())
         fmt::format_to(std::back_inserter(out), "<div class=\"gate-message\">{}</div>",
                        escapeHtml(firstLine(c.message)));
+    if (full) appendRegressionLines(out, c);
     if (full) appendAttempts(out, c);
     out += "</li>\n";
 }
@@ -141,7 +159,7 @@ void appendGate(std::string& out, const RunResults& r,
     std::map<Status, int> restCounts;
     for (std::size_t i = 0; i < ordered.size(); ++i) {
         const Status s = ordered[i]->status;
-        auto& group = isFailure(s)                ? unexpected
+        auto& group = failsGate(*ordered[i])      ? unexpected
                       : isFlaky(s)                ? flaky
                       : s == Status::ExpectedFail ? expected
                                                   : rest;
@@ -149,12 +167,14 @@ void appendGate(std::string& out, const RunResults& r,
         if (&group == &rest) ++restCounts[s];
     }
 
+    const std::string inside = insideCounts(r);
     out += "<section class=\"panel\" id=\"gate\">\n<h2>Gate</h2>\n";
     if (!unexpected.empty())
         fmt::format_to(std::back_inserter(out),
                        "<p class=\"gate-verdict status-fail\">The gate fails: {} unexpected "
-                       "result{}.</p>\n",
-                       unexpected.size(), unexpected.size() == 1 ? "" : "s");
+                       "result{}{}.</p>\n",
+                       unexpected.size(), unexpected.size() == 1 ? "" : "s",
+                       inside.empty() ? "" : ", with " + escapeHtml(inside));
     else if (!flaky.empty())
         fmt::format_to(std::back_inserter(out),
                        "<p class=\"gate-verdict status-flake\">The gate passes, with {} flaky "
@@ -165,8 +185,9 @@ void appendGate(std::string& out, const RunResults& r,
     appendSetup(out, r.gate);
 
     appendGroup(out, "gate-unexpected", "Unexpected results",
-                "Fail, crash, timeout, or a pass the baseline does not expect: these fail the "
-                "gate.",
+                "Fail, crash, timeout, a pass the baseline does not expect, a failing rule the "
+                "baseline does not list, or a quality regression against an earlier run: these "
+                "fail the gate.",
                 unexpected);
     appendGroup(out, "gate-flakes", "Flakes",
                 "Failed, then passed on a retry or matched the flakes list: they do not fail the "

@@ -35,7 +35,7 @@ void appendNote(std::string& out, std::string_view note);
 // "None." where a list has no items; returns whether it had none.
 bool appendNoneIfEmpty(std::string& out, std::size_t count);
 
-// The gate's view first: unexpected results (isFailure), then flakes, then expected failures,
+// The gate's view first: unexpected results (failsGate), then flakes, then expected failures,
 // then warn, then the rest; stable within each group.
 std::vector<const CaseResult*> casesInReportOrder(const RunResults& r);
 // The anchor of the i-th case in report order.

@@ -1,4 +1,5 @@
-// junit.xml for CI dashboards: one <testsuite> named "glassay", one <testcase> per case.
+// junit.xml for CI dashboards: one <testsuite> named "glassay", one <testcase> per case (its
+// rules are lines of its text, not testcases of their own).
 // What fails the gate is a <failure> (type tells fail, crash, timeout and unexpected_pass apart);
 // warn, expected_fail, known_flake and flake pass and carry their message and the gate's reason
 // in <system-out>; skip is <skipped>.
@@ -58,6 +59,20 @@ std::string attemptLines(const CaseResult& c) {
     return out;
 }
 
+// The rules that fail the gate and the quality regressions, one line each: a dashboard shows
+// only this file, and its testcases are the cases alone (a row per rule would count twice).
+std::string ruleLines(const CaseResult& c) {
+    std::string out;
+    for (const RuleResult& r : c.rules)
+        if (isFailure(r.status))
+            fmt::format_to(std::back_inserter(out), "\nrule {}: {}{}{}", ruleId(c.id, r.name),
+                           toString(r.status), r.message.empty() ? "" : ": ", firstLine(r.message));
+    for (const QualityRegression& q : c.regressions)
+        fmt::format_to(std::back_inserter(out), "\nquality regression {}: {}",
+                       q.rule.empty() ? c.id : ruleId(c.id, q.rule), q.describe());
+    return out;
+}
+
 // What a reader of the dashboard must do about an unexpected pass: the baseline is kept true,
 // so the line that lists the case has to go.
 std::string unexpectedPassMessage(const CaseResult& c) {
@@ -76,13 +91,14 @@ void appendTestcase(std::string& out, const CaseResult& c) {
     const std::string gate = c.gate.empty() ? "" : "\ngate: " + c.gate;
     if (c.status == Status::UnexpectedPass) {
         const std::string headline = unexpectedPassMessage(c);
-        fmt::format_to(std::back_inserter(out),
-                       ">\n      <failure type=\"{}\" message=\"{}\">{}</failure>\n"
-                       "    </testcase>\n",
-                       toString(c.status), escapeXmlAttribute(headline),
-                       escapeXmlText(headline + gate + "\n" + message + attemptLines(c)));
+        fmt::format_to(
+            std::back_inserter(out),
+            ">\n      <failure type=\"{}\" message=\"{}\">{}</failure>\n"
+            "    </testcase>\n",
+            toString(c.status), escapeXmlAttribute(headline),
+            escapeXmlText(headline + gate + "\n" + message + ruleLines(c) + attemptLines(c)));
     } else if (isFailure(c.status)) {
-        const std::string details = gate + attemptLines(c);
+        const std::string details = gate + ruleLines(c) + attemptLines(c);
         fmt::format_to(
             std::back_inserter(out),
             ">\n      <failure type=\"{}\" message=\"{}\">{}</failure>\n    </testcase>\n",
@@ -95,9 +111,10 @@ void appendTestcase(std::string& out, const CaseResult& c) {
         // expected_fail, known_flake and flake pass: the gate accepted them, and says why.
         const std::string why = isGateStatus(c.status) ? "\ngate: " + gateSentence(c) : gate;
         const std::string baseline = c.baseline.empty() ? "" : "\nbaseline: " + c.baseline;
-        fmt::format_to(
-            std::back_inserter(out), ">\n      <system-out>{}: {}</system-out>\n    </testcase>\n",
-            toString(c.status), escapeXmlText(message + why + baseline + attemptLines(c)));
+        fmt::format_to(std::back_inserter(out),
+                       ">\n      <system-out>{}: {}</system-out>\n    </testcase>\n",
+                       toString(c.status),
+                       escapeXmlText(message + why + baseline + ruleLines(c) + attemptLines(c)));
     } else {
         out += "/>\n";
     }

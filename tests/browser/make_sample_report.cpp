@@ -90,6 +90,22 @@ void addGateCases(const std::filesystem::path& dir, RunResults& r) {
               std::string("ended timeout, but ci/flakes.txt:1 lists /") + kMarkup + "/"));
 }
 
+// A case with rules, one of them failing with markup in its message and the gate's sentence, and
+// a quality regression against the old run (which sampleOldRun gives it), so that the rules
+// table, the regressions on top of the case and the compare page's quality section are checked.
+void addRuleCase(RunResults& r) {
+    CaseResult c = gated(
+        makeCase("aniso.quality.sharpness_vs_ideal", Status::Fail, "sharper than the ideal allows"),
+        "Warn (ci/fails.txt:2)", std::string("fails the gate: a quality regression ") + kMarkup);
+    c.rules = {{"level_16", Status::Fail, std::string("rms 8.4\n") + kMarkup, "",
+                std::string("fails the gate: ") + kMarkup},
+               {"level_8", Status::ExpectedFail, "rms 0.5", "Warn (ci/fails.txt:2)", "expected"}};
+    c.metrics = {{"rms_error_k16", 8.4}};
+    c.quality = {{"rms_error_k16", {"level_16", Better::Lower, 1}}};
+    c.regressions = {{"rms_error_k16", "level_16", Better::Lower, 1, 0.47, 8.4}};
+    r.cases.push_back(c);
+}
+
 RunResults sampleRun(const std::filesystem::path& dir) {
     RunResults r;
     Environment& e = r.environment;
@@ -142,6 +158,7 @@ RunResults sampleRun(const std::filesystem::path& dir) {
     r.cases.push_back(crash);
 
     addGateCases(dir, r);
+    addRuleCase(r);
     // A merged report: the shards' environments, one with markup from its driver.
     for (const char* shard : {"1/2", "2/2"}) {
         nlohmann::json s = toJson(e);
@@ -177,6 +194,11 @@ RunResults sampleOldRun(const std::filesystem::path& oldDir) {
         } else if (c.id == "aniso.max") {
             c.status = Status::Skip;
             c.message = "needs GL_EXT_texture_filter_anisotropic";
+        } else if (c.id == "aniso.quality.sharpness_vs_ideal") {
+            c.status = Status::Warn;
+            c.rules[0].status = Status::Warn;
+            c.metrics["rms_error_k16"] = 0.47;
+            c.regressions.clear();
         } else if (c.id == "dot3.combine") {
             c.id = std::string("dot3.removed") + kMarkup;
         }

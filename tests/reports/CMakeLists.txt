@@ -6,6 +6,7 @@ add_executable(glassay_reports_tests
   test_base64.cpp
   test_compare.cpp
   test_compare_html.cpp
+  test_compare_rules.cpp
   test_deqp_csv.cpp
   test_escape.cpp
   test_figures.cpp
@@ -17,6 +18,7 @@ add_executable(glassay_reports_tests
   test_matrix.cpp
   test_results_file.cpp
   test_results_json.cpp
+  test_rule_reports.cpp
 )
 # The EXR test reads files back with OpenEXR itself; the JUnit test parses XML with the pugixml
 # that OpenImageIO installs (header-only).

@@ -237,7 +237,8 @@ TEST(CompareText, CountsLineFirstThenOneLinePerChange) {
 
     const std::string text = renderCompareText(compareRuns(before, after, 0.05));
     EXPECT_EQ(text.substr(0, text.find('\n')),
-              "compare: 1 regression, 1 fix, 1 new, 1 removed, 0 coverage changes, "
+              "compare: 1 regression, 0 quality regressions, 1 fix, 1 new, 1 removed, "
+              "0 coverage changes, "
               "0 reclassified, 2 environment differences, 3 metric drifts beyond 5 %; "
               "1 of 4 cases unchanged");
     for (const char* line : {
