@@ -1,5 +1,7 @@
 #include "cases/common/rules.hpp"
 
+#include <stdexcept>
+
 #include <fmt/format.h>
 
 #include "harness/gl/enum_names.hpp"
@@ -19,41 +21,74 @@ GLenum Rules::drainErrors() {
 void Rules::expectError(GLenum expected, std::string_view call, std::string_view source) {
     const GLenum actual = drainErrors();
     if (actual == expected) return;
-    broken_.push_back(fmt::format("{} generated {} where the spec demands {}; {}", call,
-                                  gl::enumName(actual), gl::enumName(expected), source));
+    broke(fmt::format("{} generated {} where the spec demands {}; {}", call, gl::enumName(actual),
+                      gl::enumName(expected), source));
 }
 
 void Rules::expectEnum(std::string_view query, GLint actual, GLenum expected,
                        std::string_view source) {
     if (static_cast<GLenum>(actual) == expected) return;
-    broken_.push_back(fmt::format("{} returned {} where the spec demands {}; {}", query,
-                                  gl::enumName(static_cast<GLenum>(actual)), gl::enumName(expected),
-                                  source));
+    broke(fmt::format("{} returned {} where the spec demands {}; {}", query,
+                      gl::enumName(static_cast<GLenum>(actual)), gl::enumName(expected), source));
 }
 
 void Rules::expectInt(std::string_view query, GLint actual, GLint expected,
                       std::string_view source) {
     if (actual == expected) return;
-    broken_.push_back(fmt::format("{} returned {} where the spec demands {}; {}", query, actual,
-                                  expected, source));
+    broke(fmt::format("{} returned {} where the spec demands {}; {}", query, actual, expected,
+                      source));
 }
 
 void Rules::expectFloat(std::string_view query, float actual, float expected,
                         std::string_view source) {
     if (actual == expected) return;
-    broken_.push_back(fmt::format("{} returned {} where the spec demands {}; {}", query, actual,
-                                  expected, source));
+    broke(fmt::format("{} returned {} where the spec demands {}; {}", query, actual, expected,
+                      source));
 }
 
 void Rules::expectTrue(bool ok, std::string_view what, std::string_view source) {
-    if (!ok) broken_.push_back(fmt::format("{}; {}", what, source));
+    if (!ok) broke(fmt::format("{}; {}", what, source));
 }
 
+void Rules::rule(std::string_view name, std::string_view demand) {
+    if (!reports::validRuleName(name))
+        throw std::logic_error(fmt::format("rule name '{}' is not [a-z0-9_]+", name));
+    for (std::size_t i = 0; i < rules_.size(); ++i)
+        if (rules_[i].name == name) {
+            current_ = i;
+            if (rules_[i].demand.empty()) rules_[i].demand = demand;
+            return;
+        }
+    rules_.push_back({std::string(name), std::string(demand), {}});
+    current_ = rules_.size() - 1;
+}
+
+void Rules::broke(std::string line) {
+    if (current_ != kNoRule) rules_[current_].broken.push_back(line);
+    broken_.push_back(std::move(line));
+}
+
+namespace {
+
+// One line as it is, several counted: "<n> <what> broken:" and a line each.
+std::string listBroken(const std::vector<std::string>& broken, std::string_view what) {
+    std::string msg = broken.size() == 1 ? "" : fmt::format("{} {} broken:", broken.size(), what);
+    for (const std::string& b : broken) msg += (msg.empty() ? "" : "\n") + b;
+    return msg;
+}
+
+}  // namespace
+
 Verdict Rules::verdict(std::string passMessage) const {
-    if (broken_.empty()) return Verdict::pass(std::move(passMessage));
-    std::string msg = broken_.size() == 1 ? "" : fmt::format("{} rules broken:\n", broken_.size());
-    for (const std::string& b : broken_) msg += (msg.empty() || msg.back() == '\n' ? "" : "\n") + b;
-    return Verdict::fail(msg);
+    Verdict v = broken_.empty() ? Verdict::pass(std::move(passMessage))
+                                : Verdict::fail(listBroken(broken_, "rules"));
+    for (const NamedRule& r : rules_) {
+        if (r.broken.empty())
+            v.addRule(r.name, Status::Pass, r.demand.empty() ? "holds" : r.demand);
+        else
+            v.addRule(r.name, Status::Fail, listBroken(r.broken, "checks"));
+    }
+    return v;
 }
 
 std::string callText(std::string_view written, std::string_view where) {

@@ -1,6 +1,12 @@
 #pragma once
 // Checks of state and errors the spec fixes exactly. Each broken rule becomes one line of the
 // verdict's message, naming the call, what the spec demands and where it says so.
+//
+// A case that checks several independent rules names them: rule("getfv_clamped", "...") starts
+// a rule that the expectations after it belong to, until the next rule(). The verdict then has
+// one RuleResult per named rule (a row "<id>@<rule>" that a baseline can list), so a rule newly
+// broken in a case that already fails is seen. Expectations before the first rule() belong to
+// the case as a whole. The case's own message lists every broken line, named rules or not.
 #include <string>
 #include <string_view>
 #include <vector>
@@ -24,15 +30,31 @@ class Rules {
     void expectFloat(std::string_view query, float actual, float expected, std::string_view source);
     void expectTrue(bool ok, std::string_view what, std::string_view source);
 
+    // Begins the rule `name` ([a-z0-9_]+, public like a case id: never rename one), or goes
+    // back to it when it was begun before (a loop whose every step checks several rules).
+    // `demand` says in one line what the rule demands: the rule's message when it holds. A name
+    // that cannot be a row is glassay's bug: std::logic_error.
+    void rule(std::string_view name, std::string_view demand = {});
+
     bool ok() const { return broken_.empty(); }
-    // Pass with `passMessage`, or fail listing every broken rule.
+    // Pass with `passMessage`, or fail listing every broken line; with one RuleResult per named
+    // rule, Pass with its demand or Fail with its own broken lines.
     Verdict verdict(std::string passMessage) const;
 
   private:
     GLenum drainErrors();
+    void broke(std::string line);  // to the case's lines and to the current rule's
+
+    struct NamedRule {
+        std::string name, demand;
+        std::vector<std::string> broken;
+    };
 
     const gl::Api& gl_;
     std::vector<std::string> broken_;
+    std::vector<NamedRule> rules_;
+    static constexpr std::size_t kNoRule = static_cast<std::size_t>(-1);
+    std::size_t current_ = kNoRule;  // index in rules_; none before the first rule()
 };
 
 // Runs `call` (a GL call expression), then checks that it generated `expected`. The message
