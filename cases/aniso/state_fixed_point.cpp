@@ -53,6 +53,9 @@ Verdict fixedPointSetters(CaseContext& ctx) {
     gl.BindTexture(GL_TEXTURE_2D, tex.id());
     Rules rules(gl);
     // Each value is at most 2.0, the least maximum any implementation has: none may be clamped.
+    rules.rule("setters_take_16_16",
+               "TexParameterx{,v}(TEXTURE_MAX_ANISOTROPY) set the degree "
+               "from a 16.16 value, read back by GetTexParameterfv");
     GLASSAY_EXPECT_NO_ERROR(
         rules, gl.TexParameterx(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY, toFixed(1.75)),
         kFixedSetSource);
@@ -62,11 +65,17 @@ Verdict fixedPointSetters(CaseContext& ctx) {
         rules, gl.TexParameterxv(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY, &oneAndHalf),
         kFixedSetSource);
     expectStored(rules, gl, "TexParameterxv({0x18000 = 1.5})", 1.5);
+    rules.rule("getiv_rounds",
+               "GetTexParameteriv(TEXTURE_MAX_ANISOTROPY) rounds the degree to "
+               "the nearest integer");
     GLint asInt = -1;
     gl.GetTexParameteriv(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY, &asInt);
     rules.expectInt("GetTexParameteriv(TEXTURE_MAX_ANISOTROPY) after TexParameterxv(1.5)", asInt, 2,
                     "es_full_spec_1.1 6.1.2 (a float is rounded to the nearest integer)");
 
+    rules.rule("below_one_rejected",
+               "TexParameterx{,v} of a degree below 1.0 give INVALID_VALUE "
+               "and leave the degree as it was");
     for (const GLfixed below : {toFixed(0.5), toFixed(1.0) - 1, GLfixed{0}}) {
         GLASSAY_EXPECT_ERROR_AT(rules, GL_INVALID_VALUE,
                                 gl.TexParameterx(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY, below),
@@ -81,6 +90,7 @@ Verdict fixedPointSetters(CaseContext& ctx) {
     expectStored(rules, gl, "the rejected TexParameterxv({0x8000})", 1.5);
 
     // Back to exactly 1.0: the value that selects the isotropic filter (3.8.5).
+    rules.rule("setters_take_16_16");
     GLASSAY_EXPECT_NO_ERROR(
         rules, gl.TexParameterx(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY, toFixed(1.0)),
         kFixedSetSource);
@@ -97,6 +107,8 @@ Verdict fixedPointQueries(CaseContext& ctx) {
     gl::Texture tex(gl);
     gl.BindTexture(GL_TEXTURE_2D, tex.id());
     Rules rules(gl);
+    rules.rule("getxv_degree",
+               "GetTexParameterxv(TEXTURE_MAX_ANISOTROPY) returns the degree times 2^16");
     GLfixed initial = -1;
     GLASSAY_EXPECT_NO_ERROR(
         rules, gl.GetTexParameterxv(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY, &initial),
@@ -111,6 +123,8 @@ Verdict fixedPointQueries(CaseContext& ctx) {
     rules.expectInt("GetTexParameterxv(TEXTURE_MAX_ANISOTROPY) after TexParameterf(1.75)", set,
                     toFixed(1.75), kFixedGetSource);
 
+    rules.rule("getfixedv_max",
+               "GetFixedv(MAX_TEXTURE_MAX_ANISOTROPY) returns GetFloatv's maximum times 2^16");
     GLfloat maxFloat = 0;
     gl.GetFloatv(GL_MAX_TEXTURE_MAX_ANISOTROPY, &maxFloat);
     GLfixed maxFixed = -1;

@@ -59,13 +59,17 @@ Verdict singleCoordinatesRejected(CaseContext& ctx) {
     Rules rules(gl);
     texGenMode(gl, GL_NORMAL_MAP);
     for (GLenum coord : {GL_S, GL_T, GL_R, GL_Q}) {
+        rules.rule("texgen_coordinates_rejected",
+                   "glTexGeniOES on GL_S, GL_T, GL_R or GL_Q is INVALID_ENUM and changes nothing");
         GLASSAY_EXPECT_ERROR_AT(rules, GL_INVALID_ENUM,
                                 gl.TexGeni(coord, GL_TEXTURE_GEN_MODE, GL_REFLECTION_MAP),
                                 "coord = " + gl::enumName(coord), kTexgenSource);
+        rules.rule("texgen_enables_rejected", "Enable(TEXTURE_GEN_S/T/R/Q) is INVALID_ENUM");
         GLASSAY_EXPECT_ERROR_AT(rules, GL_INVALID_ENUM,
                                 gl.Enable(GL_TEXTURE_GEN_S + (coord - GL_S)),
                                 "coord = " + gl::enumName(coord), kTexgenSource);
     }
+    rules.rule("texgen_coordinates_rejected");
     expectMode(rules, gl, GL_NORMAL_MAP, "glTexGeniOES on GL_S, GL_T, GL_R and GL_Q");
     return rules.verdict(
         "glTexGeniOES on GL_S, GL_T, GL_R, GL_Q and Enable(TEXTURE_GEN_S/T/R/Q) are "
@@ -98,15 +102,23 @@ Verdict fixedPointMode(CaseContext& ctx) {
     const auto& gl = ctx.gl;
     Rules rules(gl);
     constexpr const char* kSource = "OES_texture_cube_map 2.11.4; es_full_spec_1.1 2.1.2";
+    // Three rules a driver can break apart: the setter accepts the enum, the fixed-point query
+    // returns it, and the mode the setter stored is the one the integer query sees.
     for (GLenum mode : {GL_NORMAL_MAP, GL_REFLECTION_MAP}) {
+        rules.rule("texgenx_accepted",
+                   "glTexGenxOES takes NORMAL_MAP_OES and REFLECTION_MAP_OES "
+                   "as enum values without error");
         GLASSAY_EXPECT_ERROR_AT(
             rules, GL_NO_ERROR,
             gl.TexGenxOES(GL_TEXTURE_GEN_STR_OES, GL_TEXTURE_GEN_MODE, GLfixed(mode)),
             "mode = " + gl::enumName(mode), kSource);
         GLfixed fixed = 0;
+        rules.rule("getxv_reads_mode",
+                   "glGetTexGenxvOES returns the mode glTexGenxOES set, as its enum value");
         gl.GetTexGenxvOES(GL_TEXTURE_GEN_STR_OES, GL_TEXTURE_GEN_MODE, &fixed);
         rules.expectEnum(fmt::format("glGetTexGenxvOES after glTexGenxOES({})", gl::enumName(mode)),
                          GLint(fixed), mode, kSource);
+        rules.rule("texgenx_sets_mode", "glGetTexGenivOES sees the mode glTexGenxOES set");
         expectMode(rules, gl, mode, "glTexGenxOES(" + gl::enumName(mode) + ")");
     }
     return rules.verdict(
@@ -124,9 +136,12 @@ Verdict copyMustBeSquare(CaseContext& ctx) {
     for (GLenum face = GL_TEXTURE_CUBE_MAP_POSITIVE_X; face <= GL_TEXTURE_CUBE_MAP_NEGATIVE_Z;
          ++face) {
         const std::string where = "face = " + gl::enumName(face);
+        rules.rule("non_square_rejected",
+                   "CopyTexImage2D of a non-square face image is INVALID_VALUE");
         GLASSAY_EXPECT_ERROR_AT(rules, GL_INVALID_VALUE,
                                 gl.CopyTexImage2D(face, 0, GL_RGBA, 0, 0, 16, 8, 0), where,
                                 kSource);
+        rules.rule("square_accepted", "CopyTexImage2D of a square face image is accepted");
         GLASSAY_EXPECT_ERROR_AT(rules, GL_NO_ERROR,
                                 gl.CopyTexImage2D(face, 0, GL_RGBA, 0, 0, 8, 8, 0), where, kSource);
     }
@@ -143,9 +158,13 @@ Verdict desktopWrapsRejected(CaseContext& ctx) {
     gl.BindTexture(GL_TEXTURE_CUBE_MAP, tex.id());
     Rules rules(gl);
     constexpr const char* kSource = "es_full_spec_1.1 3.7.5, table 3.13, and 2.5";
+    rules.rule("wrap_r_rejected", "TEXTURE_WRAP_R is no parameter of ES 1.1: INVALID_ENUM");
     GLASSAY_EXPECT_ERROR(rules, GL_INVALID_ENUM,
                          gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_R, GL_CLAMP_TO_EDGE),
                          kSource);
+    rules.rule("desktop_wrap_modes_rejected",
+               "CLAMP and CLAMP_TO_BORDER for TEXTURE_WRAP_S are "
+               "INVALID_ENUM and leave it REPEAT");
     for (GLint wrap : {GL_CLAMP, GL_CLAMP_TO_BORDER})
         GLASSAY_EXPECT_ERROR_AT(rules, GL_INVALID_ENUM,
                                 gl.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_S, wrap),

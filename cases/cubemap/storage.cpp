@@ -119,6 +119,9 @@ Verdict storageRules(CaseContext& ctx) {
     gl::Texture bad(gl), tex(gl);
     gl.BindTexture(GL_TEXTURE_CUBE_MAP, bad.id());
     // Faces of a cube are square: the pseudocode's TexImage2D fails (es_spec_3.2 8.5).
+    rules.rule("bad_storage_rejected",
+               "TexStorage2D of non-square faces, too many levels, an unsized format or zero "
+               "levels is rejected and leaves the texture mutable");
     GLASSAY_EXPECT_ERROR(rules, GL_INVALID_VALUE,
                          gl.TexStorage2D(GL_TEXTURE_CUBE_MAP, 1, GL_RGBA8, 16, 8), src);
     GLASSAY_EXPECT_ERROR(rules, GL_INVALID_OPERATION,
@@ -132,6 +135,9 @@ Verdict storageRules(CaseContext& ctx) {
     rules.expectInt("TEXTURE_IMMUTABLE_FORMAT after the failed TexStorage2D calls", immutable,
                     GL_FALSE, src);
     gl.BindTexture(GL_TEXTURE_CUBE_MAP, tex.id());
+    rules.rule("storage_made_immutable",
+               "TexStorage2D of 5 levels succeeds and makes them immutable (IMMUTABLE_FORMAT, "
+               "IMMUTABLE_LEVELS 5)");
     GLASSAY_EXPECT_NO_ERROR(rules, gl.TexStorage2D(GL_TEXTURE_CUBE_MAP, 5, GL_RGBA8, 16, 16), src);
     GLint levels = -1;
     gl.GetTexParameteriv(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_IMMUTABLE_FORMAT, &immutable);
@@ -139,12 +145,16 @@ Verdict storageRules(CaseContext& ctx) {
     rules.expectInt("TEXTURE_IMMUTABLE_FORMAT", immutable, GL_TRUE, src);
     rules.expectInt("TEXTURE_IMMUTABLE_LEVELS", levels, 5, src);
     std::vector<std::uint8_t> texels(16 * 16 * 4, 0);
+    rules.rule("immutable_respecification_rejected",
+               "TexImage2D and TexStorage2D on immutable storage give INVALID_OPERATION");
     GLASSAY_EXPECT_ERROR(rules, GL_INVALID_OPERATION,
                          gl.TexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_Y, 0, GL_RGBA8, 16, 16, 0,
                                        GL_RGBA, GL_UNSIGNED_BYTE, texels.data()),
                          src);
     GLASSAY_EXPECT_ERROR(rules, GL_INVALID_OPERATION,
                          gl.TexStorage2D(GL_TEXTURE_CUBE_MAP, 1, GL_RGBA8, 16, 16), src);
+    rules.rule("immutable_sub_image_accepted",
+               "TexSubImage2D into a level of immutable storage is accepted");
     GLASSAY_EXPECT_NO_ERROR(rules,
                             gl.TexSubImage2D(GL_TEXTURE_CUBE_MAP_NEGATIVE_Z, 4, 0, 0, 1, 1, GL_RGBA,
                                              GL_UNSIGNED_BYTE, texels.data()),

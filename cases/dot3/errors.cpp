@@ -25,6 +25,8 @@ Verdict alphaRejectsDot3(CaseContext& ctx) {
     std::vector<GLenum> tokens = {GL_DOT3_RGB, GL_DOT3_RGBA};
     if (ctx.glInfo.has("GL_EXT_texture_env_dot3"))
         tokens.insert(tokens.end(), {GL_DOT3_RGB_EXT, GL_DOT3_RGBA_EXT});
+    rules.rule("combine_alpha_rejects_dot3",
+               "COMBINE_ALPHA rejects DOT3_RGB and DOT3_RGBA with INVALID_ENUM and keeps MODULATE");
     for (GLenum t : tokens) {
         GLASSAY_EXPECT_ERROR_AT(rules, GL_INVALID_ENUM,
                                 gl.TexEnvi(GL_TEXTURE_ENV, GL_COMBINE_ALPHA, static_cast<GLint>(t)),
@@ -38,6 +40,8 @@ Verdict alphaRejectsDot3(CaseContext& ctx) {
             es ? "es_full_spec_1.1 2.5 (a command that generates an error has no effect)"
                : "glspec21 2.5 (a command that generates an error has no effect)");
     }
+    rules.rule("operand_alpha_rejects_src_color",
+               "OPERANDn_ALPHA rejects SRC_COLOR with INVALID_ENUM");
     for (GLenum pname : {GL_OPERAND0_ALPHA, GL_OPERAND1_ALPHA, GL_OPERAND2_ALPHA}) {
         GLASSAY_EXPECT_ERROR_AT(rules, GL_INVALID_ENUM,
                                 gl.TexEnvi(GL_TEXTURE_ENV, pname, GL_SRC_COLOR),

@@ -69,6 +69,8 @@ Verdict roundTrip(CaseContext& ctx) {
     Rules rules(gl);
     gl.ActiveTexture(GL_TEXTURE1);
     gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_COMBINE);
+    rules.rule("combiner_enums_round_trip",
+               "every COMBINE enum parameter is accepted and reads back what was set");
     for (const auto& s : kEnumState) {
         GLASSAY_EXPECT_ERROR_AT(
             rules, GL_NO_ERROR, gl.TexEnvi(GL_TEXTURE_ENV, s.pname, static_cast<GLint>(s.other)),
@@ -77,6 +79,7 @@ Verdict roundTrip(CaseContext& ctx) {
             fmt::format("GetTexEnviv({}) after setting {}", s.name, tokenName(s.other)),
             texEnvInt(gl, s.pname), s.other, source);
     }
+    rules.rule("env_color_round_trip", "TEXTURE_ENV_COLOR inside [0, 1] reads back as set");
     const GLfloat color[4] = {0.25f, 0.5f, 0.75f, 1.0f};
     gl.TexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, color);
     GLfloat got[4] = {-1, -1, -1, -1};
@@ -87,6 +90,7 @@ Verdict roundTrip(CaseContext& ctx) {
     // Unit 0 keeps its own environment (the state is per texture unit, "2* x" in the state
     // tables: glspec21 6.2x, es_full_spec_1.1 6.15).
     gl.ActiveTexture(GL_TEXTURE0);
+    rules.rule("state_per_unit", "setting unit 1's environment leaves unit 0's as it was");
     rules.expectEnum("GetTexEnviv(COMBINE_RGB) of unit 0 after setting unit 1",
                      texEnvInt(gl, GL_COMBINE_RGB), GL_MODULATE, source);
     return rules.verdict("every combiner parameter reads back what was set, per unit");
@@ -106,14 +110,21 @@ Verdict colorClamped(CaseContext& ctx) {
     GLfixed x[4] = {-1, -1, -1, -1};
     gl.GetTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, f);
     gl.GetTexEnvxv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, x);
+    // Each query form is a rule of its own: a driver may clamp in one Get path and not another.
     for (int i = 0; i < 4; ++i) {
+        rules.rule("getfv_clamped", "GetTexEnvfv(TEXTURE_ENV_COLOR) returns the colour clamped");
         rules.expectFloat(
             fmt::format("GetTexEnvfv(TEXTURE_ENV_COLOR)[{}] after setting {}", i, set[i]), f[i],
             clamped[i], kSource);
+        rules.rule("getxv_clamped",
+                   "GetTexEnvxv(TEXTURE_ENV_COLOR) returns the clamped colour times 2^16");
         rules.expectInt(
             fmt::format("GetTexEnvxv(TEXTURE_ENV_COLOR)[{}] after setting {}", i, set[i]), x[i],
             toFixed(clamped[i]), kSource);
     }
+    rules.rule("no_error",
+               "TexEnvfv, GetTexEnvfv and GetTexEnvxv of TEXTURE_ENV_COLOR raise no "
+               "error for values outside [0, 1]");
     rules.expectNoError("TexEnvfv / GetTexEnvfv / GetTexEnvxv of TEXTURE_ENV_COLOR", kSource);
     // And what the combiner reads: MODULATE(CONSTANT, PRIMARY_COLOR) of a grey primary color
     // gives the clamped constant times 128 / 255, one pixel read.
@@ -131,6 +142,8 @@ Verdict colorClamped(CaseContext& ctx) {
     gl.TexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, set);
     drawMesh(gl, ref::gridMesh(0, 0, w, h, 1, {4, {128, 128, 128, 128}}), 1, {0, 0, w, h});
     const core::Image8 img = ctx.readColor();
+    rules.rule("combiner_reads_clamped",
+               "the combiner's CONSTANT source is the clamped TEXTURE_ENV_COLOR");
     for (int c = 0; c < 4; ++c) {
         const int got = img.at(w / 2, h / 2, c), want = static_cast<int>(clamped[c] * 128 + 0.5);
         rules.expectTrue(std::abs(got - want) <= 1,
