@@ -49,6 +49,36 @@ constexpr double kAliasBar = 2.0;      // RMS units of row pattern beyond trilin
 constexpr double kRecoveredBar = 0.5;  // of the grating trilinear loses, the share to win back
 constexpr double kWorseBar = 2.0;      // RMS units of error beyond trilinear's
 
+// The rules the bars test, each a row "<id>@<rule>" (public: never rename one).
+constexpr const char* kNoMoreAliasing = "no_more_aliasing_than_trilinear";
+constexpr const char* kWinsBack = "wins_back_sharpness";
+constexpr const char* kNoFurther = "no_further_from_ideal";
+
+QualityBars declaredRules() {
+    QualityBars bars;
+    bars.rule(kNoMoreAliasing,
+              fmt::format("where the ideal averages the row pattern flat, no level of anisotropy "
+                          "lets more of it through than trilinear (+{} RMS)",
+                          kAliasBar));
+    bars.rule(kWinsBack,
+              fmt::format("the highest level wins back {} of the grating trilinear loses",
+                          kRecoveredBar));
+    bars.rule(kNoFurther, fmt::format("the highest level is no further from the ideal than "
+                                      "trilinear (RMS error + {})",
+                                      kWorseBar));
+    return bars;
+}
+
+// The noise bands of the quality metrics. Readbacks are RGBA8: a conforming rendering that rounds
+// another way differs by at most one code value per pixel and frame. The error, the aliasing (the
+// RMS of (frame 0 - frame 2) / 2 against the ideal's) and the sparkle (the RMS over pixels of
+// each pixel's deviation over the frames) are norms of something such a change moves by at most
+// 1 per pixel, so each moves by at most 1 (triangle inequality). Sharpness is the least-squares
+// gain cov(static, ideal static) / var(ideal static) (analysis/aniso/motion_quality): by
+// Cauchy-Schwarz a change of at most 1 per pixel moves it by at most 1 / std(ideal static) of the
+// band.
+constexpr double kRmsBand = 1.0;
+
 struct FilterRun {
     std::string name;  // for metrics, images and the table
     GLenum minFilter;
@@ -117,6 +147,26 @@ Banding bandsOf(const ref::RecedingPlane& plane, int w, int h) {
     return out;
 }
 
+// Per band, the standard deviation over its pixels of the ideal's static image (the mean of the
+// frames): the scale of the sharpness gain's noise band.
+std::vector<double> staticDeviation(const std::vector<core::ImageF>& ideals,
+                                    const core::Image<int>& band) {
+    std::vector<double> n(kBands, 0), s(kBands, 0), s2(kBands, 0);
+    for (int y = 0; y < band.height; ++y)
+        for (int x = 0; x < band.width; ++x) {
+            const int b = band.at(x, y);
+            if (b < 0 || b >= kBands) continue;
+            double mean = 0;
+            for (const core::ImageF& f : ideals) mean += f.at(x, y, 0) / ideals.size();
+            n[b] += 1, s[b] += mean, s2[b] += mean * mean;
+        }
+    std::vector<double> out(kBands, 0);
+    for (int b = 0; b < kBands; ++b)
+        if (n[b] > 0)
+            out[b] = std::sqrt(std::max(0.0, s2[b] / n[b] - (s[b] / n[b]) * (s[b] / n[b])));
+    return out;
+}
+
 std::vector<FilterRun> filterRuns(const gl::Api& gl) {
     GLfloat max = 1;
     gl.GetFloatv(GL_MAX_TEXTURE_MAX_ANISOTROPY, &max);
@@ -159,17 +209,25 @@ struct MotionMetrics {
     std::vector<double> renderMs;                       // [run]: the fastest frame
     std::vector<std::vector<aq::MotionQuality>> bands;  // [run][band]
     std::vector<aq::MotionQuality> pooled;              // [run]: ratio 2 and up
+    std::vector<double> idealStaticDeviation;           // [band]: std of the ideal's static image
 
     void writeTo(Verdict& v) const {
+        using reports::Better;
         for (std::size_t r = 0; r < runs.size(); ++r) {
             v.metrics[runs[r].name + "_render_ms"] = renderMs[r];
+            // Bilinear and trilinear are the case's own; the anisotropic runs are their rules'.
+            const bool aniso = r >= 2;
+            const std::string alias = aniso ? kNoMoreAliasing : "";
+            const std::string sharp = aniso ? kWinsBack : "", error = aniso ? kNoFurther : "";
             for (int b = 0; b < kBands; ++b) {
                 const auto& m = bands[r][b];
                 const std::string k = fmt::format("{}_ratio{}", runs[r].name, bandName(b));
-                v.metrics["rms_error_" + k] = m.rmsError;
-                v.metrics["sharpness_" + k] = m.sharpness;
-                v.metrics["aliasing_" + k] = m.aliasing;
-                v.metrics["sparkle_" + k] = m.sparkle;
+                const double sd = idealStaticDeviation[b];
+                v.addQuality("rms_error_" + k, m.rmsError, Better::Lower, kRmsBand, error);
+                v.addQuality("sharpness_" + k, m.sharpness, Better::Higher, sd > 0 ? 1.0 / sd : 1.0,
+                             sharp);
+                v.addQuality("aliasing_" + k, m.aliasing, Better::Lower, kRmsBand, alias);
+                v.addQuality("sparkle_" + k, m.sparkle, Better::Lower, kRmsBand, alias);
             }
         }
         for (int b = 0; b < kBands; ++b)
@@ -238,8 +296,8 @@ std::vector<reports::Plot> motionPlots(const MotionMetrics& m) {
 }
 
 // The bars, where the ideal is flat for the row pattern (ratio 2 and up).
-std::vector<std::string> missedBars(const MotionMetrics& m) {
-    std::vector<std::string> missed;
+QualityBars missedBars(const MotionMetrics& m) {
+    QualityBars bars = declaredRules();
     const auto& q = m.bands;
     const auto& runs = m.runs;
     const std::size_t top = runs.size() - 1;
@@ -247,26 +305,32 @@ std::vector<std::string> missedBars(const MotionMetrics& m) {
         const auto &bi0 = q[0][b], &tr = q[1][b];
         for (std::size_t r = 2; r < runs.size(); ++r)
             if (bi0.idealMoving < kFlatIdeal && q[r][b].aliasing > tr.aliasing + kAliasBar)
-                missed.push_back(fmt::format(
-                    "at footprint ratio {} anisotropy {} lets through RMS {:.2f} of a row pattern "
-                    "the ideal averages flat (ideal {:.2f}; trilinear {:.2f}, bilinear {:.2f}; bar "
-                    "trilinear + {}): sparkle {:.2f} against trilinear's {:.2f}",
-                    bandName(b), runs[r].level, q[r][b].aliasing, bi0.idealMoving, tr.aliasing,
-                    bi0.aliasing, kAliasBar, q[r][b].sparkle, tr.sparkle));
+                bars.miss(
+                    kNoMoreAliasing,
+                    fmt::format("at footprint ratio {} anisotropy {} lets through RMS {:.2f} of a "
+                                "row pattern "
+                                "the ideal averages flat (ideal {:.2f}; trilinear {:.2f}, bilinear "
+                                "{:.2f}; bar "
+                                "trilinear + {}): sparkle {:.2f} against trilinear's {:.2f}",
+                                bandName(b), runs[r].level, q[r][b].aliasing, bi0.idealMoving,
+                                tr.aliasing, bi0.aliasing, kAliasBar, q[r][b].sparkle, tr.sparkle));
         const double needed = tr.sharpness + kRecoveredBar * (1 - tr.sharpness);
         if (top >= 2 && q[top][b].sharpness < needed)
-            missed.push_back(fmt::format(
-                "at footprint ratio {} anisotropy {} keeps {:.3f} of the ideal's grating, "
-                "trilinear {:.3f}: wins back less than {} of what trilinear loses (bar {:.3f})",
-                bandName(b), runs[top].level, q[top][b].sharpness, tr.sharpness, kRecoveredBar,
-                needed));
+            bars.miss(
+                kWinsBack,
+                fmt::format(
+                    "at footprint ratio {} anisotropy {} keeps {:.3f} of the ideal's grating, "
+                    "trilinear {:.3f}: wins back less than {} of what trilinear loses (bar {:.3f})",
+                    bandName(b), runs[top].level, q[top][b].sharpness, tr.sharpness, kRecoveredBar,
+                    needed));
         if (top >= 2 && q[top][b].rmsError > tr.rmsError + kWorseBar)
-            missed.push_back(fmt::format(
-                "at footprint ratio {} anisotropy {} is further from the ideal (RMS {:.2f}) than "
-                "trilinear ({:.2f}; bar + {})",
-                bandName(b), runs[top].level, q[top][b].rmsError, tr.rmsError, kWorseBar));
+            bars.miss(kNoFurther, fmt::format("at footprint ratio {} anisotropy {} is further from "
+                                              "the ideal (RMS {:.2f}) than "
+                                              "trilinear ({:.2f}; bar + {})",
+                                              bandName(b), runs[top].level, q[top][b].rmsError,
+                                              tr.rmsError, kWorseBar));
     }
-    return missed;
+    return bars;
 }
 
 Verdict motionVerdict(const MotionMetrics& m) {
@@ -281,7 +345,9 @@ Verdict motionVerdict(const MotionMetrics& m) {
             "{:.2f}",
             m.runs[r].name, m.pooled[r].rmsError, m.pooled[r].sharpness, m.pooled[r].aliasing,
             m.pooled[r].sparkle);
-    const std::vector<std::string> missed = missedBars(m);
+    const QualityBars bars = missedBars(m);
+    bars.addRulesTo(v);
+    const std::vector<std::string>& missed = bars.missed();
     if (missed.empty()) {
         v.status = Status::Pass;
         v.message = fmt::format(
@@ -319,6 +385,7 @@ Verdict filterComparison(CaseContext& ctx, const std::function<void(double)>& dr
     }
     MotionMetrics m;
     m.runs = filterRuns(ctx.gl);
+    m.idealStaticDeviation = staticDeviation(ideals, banding.band);
     gl::Texture glTex = uploadMipChain(ctx.gl, ref::mipChainOf(tex));
     ctx.gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     for (std::size_t r = 0; r < m.runs.size(); ++r) {

@@ -1,7 +1,7 @@
 #pragma once
 // What the two aniso quality cases share: the verdict when a bar is missed (the filtering scheme
-// is implementation-defined, EXT_texture_filter_anisotropic 3.8.5, so a miss warns, never fails)
-// and the cost of a draw, which both report.
+// is implementation-defined, EXT_texture_filter_anisotropic 3.8.5, so a miss warns, never fails),
+// the bars grouped into the rules they test, and the cost of a draw, which both report.
 #include <string>
 #include <string_view>
 #include <vector>
@@ -14,6 +14,29 @@ namespace glassay::cases::aniso {
 // miss on its own line, then `details`.
 void warnQualityMissed(Verdict& v, std::string_view where, const std::vector<std::string>& missed,
                        const std::string& details);
+
+// The bars of a quality case grouped by the rule each one tests. Every rule becomes a row
+// "<id>@<rule>": Warn with the bars it missed (never Fail: quality is not specified), or Pass
+// with what it demands. Rule names are public like case ids: never rename one.
+class QualityBars {
+  public:
+    // Declares a rule, in the order the verdict lists them, and its demand in one line.
+    void rule(std::string name, std::string demand);
+    // A bar `rule` (declared before) missed; the case's message lists every miss in this order.
+    void miss(std::string_view rule, std::string line);
+
+    const std::vector<std::string>& missed() const { return missed_; }
+    // One RuleResult per declared rule.
+    void addRulesTo(Verdict& v) const;
+
+  private:
+    struct Rule {
+        std::string name, demand;
+        std::vector<std::string> missed;
+    };
+    std::vector<Rule> rules_;
+    std::vector<std::string> missed_;
+};
 
 // Runs `draw` in a Render phase of its own and returns that phase's milliseconds: the phase ends
 // with glFinish, so the draw's GL work is in them. Inside another open phase it still counts
