@@ -92,10 +92,21 @@ float maxAnisotropy(const gl::Api& gl) {
     return v;
 }
 
+// The rules of roundTrip: a driver can store the degree right and convert it wrong for the
+// integer query, or clamp above the maximum to something else.
+constexpr const char* kInitialRule = "initial_one";
+constexpr const char* kSetRule = "set_and_read_back";
+constexpr const char* kIntegerRule = "getiv_rounds";
+constexpr const char* kAboveRule = "above_maximum_set_or_clamped";
+
 void expectBoth(Rules& rules, const ParameterPath& path, const std::string& after, float wanted) {
+    rules.rule(kSetRule);
     rules.expectFloat(
         fmt::format("Get{}Parameterfv(TEXTURE_MAX_ANISOTROPY) after {}", path.object, after),
         path.getf(), wanted, path.source);
+    rules.rule(kIntegerRule,
+               "Get...Parameteriv(TEXTURE_MAX_ANISOTROPY) returns the degree "
+               "rounded to the nearest integer");
     rules.expectInt(
         fmt::format("Get{}Parameteriv(TEXTURE_MAX_ANISOTROPY) after {}", path.object, after),
         path.geti(), static_cast<GLint>(std::lround(wanted)), kConversionSource);
@@ -106,20 +117,30 @@ void expectBoth(Rules& rules, const ParameterPath& path, const std::string& afte
 // set or the maximum ("implementations are free to clamp", Overview): reported, not judged.
 Verdict roundTrip(const gl::Api& gl, const ParameterPath& path) {
     Rules rules(gl);
+    rules.rule(kInitialRule, "TEXTURE_MAX_ANISOTROPY starts at 1.0");
     rules.expectFloat(
         fmt::format("Get{}Parameterfv(TEXTURE_MAX_ANISOTROPY) initially", path.object), path.getf(),
         reference::kInitialMaxAnisotropy, path.source);
+    rules.rule(kSetRule,
+               "Parameter{f,i,fv,iv} set TEXTURE_MAX_ANISOTROPY without error and "
+               "Get...Parameterfv reads it back");
     GLASSAY_EXPECT_ERROR_AT(rules, GL_NO_ERROR, path.setf(1.75f), path.where, path.source);
     expectBoth(rules, path, fmt::format("{}Parameterf(1.75)", path.object), 1.75f);
+    rules.rule(kSetRule);
     GLASSAY_EXPECT_ERROR_AT(rules, GL_NO_ERROR, path.seti(2), path.where, path.source);
     expectBoth(rules, path, fmt::format("{}Parameteri(2)", path.object), 2.0f);
+    rules.rule(kSetRule);
     GLASSAY_EXPECT_ERROR_AT(rules, GL_NO_ERROR, path.setfv(1.25f), path.where, path.source);
     expectBoth(rules, path, fmt::format("{}Parameterfv({{1.25}})", path.object), 1.25f);
+    rules.rule(kSetRule);
     GLASSAY_EXPECT_ERROR_AT(rules, GL_NO_ERROR, path.setiv(2), path.where, path.source);
     expectBoth(rules, path, fmt::format("{}Parameteriv({{2}})", path.object), 2.0f);
 
     const float max = maxAnisotropy(gl);
     const float above = max + 3.5f;
+    rules.rule(kAboveRule,
+               "a degree above the maximum is accepted and stored as set or as the "
+               "maximum");
     GLASSAY_EXPECT_ERROR_AT(
         rules, GL_NO_ERROR, path.setf(above),
         fmt::format("above = {} (the maximum {} + 3.5), {}", above, max, path.where), path.source);
