@@ -14,6 +14,7 @@ add_library(glassay_fault_table OBJECT
   faults_cubemap.cpp
   faults_cubemap_shader.cpp
   faults_aniso.cpp
+  faults_aniso_quality.cpp
   faults_dot3.cpp
   faults_dot3_raster.cpp
   faults_dot3_shader.cpp

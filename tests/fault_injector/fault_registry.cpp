@@ -10,8 +10,8 @@ using FamilyFn = std::span<const Fault> (*)();
 
 // One line per family file.
 constexpr FamilyFn kFamilies[] = {
-    &harness_faults, &cubemap_faults,     &cubemap_shader_faults, &aniso_faults,
-    &dot3_faults,    &dot3_shader_faults, &stencil_faults,
+    &harness_faults,       &cubemap_faults, &cubemap_shader_faults, &aniso_faults,
+    &aniso_quality_faults, &dot3_faults,    &dot3_shader_faults,    &stencil_faults,
 };
 
 }  // namespace

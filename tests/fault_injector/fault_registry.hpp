@@ -12,6 +12,7 @@ std::span<const Fault> harness_faults();  // faults_harness.cpp: crashes, hangs,
 std::span<const Fault> cubemap_faults();  // faults_cubemap.cpp
 std::span<const Fault> cubemap_shader_faults();  // faults_cubemap_shader.cpp: GLSL path only
 std::span<const Fault> aniso_faults();           // faults_aniso.cpp
+std::span<const Fault> aniso_quality_faults();   // faults_aniso_quality.cpp: quality only
 std::span<const Fault> dot3_faults();            // faults_dot3.cpp
 std::span<const Fault> dot3_shader_faults();     // faults_dot3_shader.cpp: GLSL path only
 std::span<const Fault> stencil_faults();         // faults_stencil.cpp

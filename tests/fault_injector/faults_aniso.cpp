@@ -258,78 +258,6 @@ void lod_one_level_coarse(Next<ep::glTexParameteri> next, GLenum target, GLenum 
     }
 }
 
-// ---- the quality of the highest degree ----------------------------------------------------------
-
-// The anisotropic path at the implementation's highest degree takes its taps from a coarser level,
-// as a driver regression in the code for the largest tap count would: every other degree, and the
-// state queries, stay right, so only the quality of the top degree shows it. Imitated by a level
-// of detail bias while the stored degree is the maximum: the texture's TEXTURE_LOD_BIAS on
-// desktop GL (compatibility and core), the texture unit's on ES 1.1 (EXT_texture_lod_bias) and
-// TEXTURE_MIN_LOD on ES 3, which has no bias. The stored degree is read from the driver before
-// and after each call, so every form of the setter, and a rejected value, are handled alike.
-enum class ContextApi { Desktop, Es1, Es3 };
-template <class E>
-ContextApi contextApi(const Next<E>& next) {
-    auto getString = next.template real<ep::glGetString>();
-    const auto* v = getString ? reinterpret_cast<const char*>(getString(GL_VERSION)) : nullptr;
-    if (!v || std::strncmp(v, "OpenGL ES", 9) != 0) return ContextApi::Desktop;
-    return std::strncmp(v, "OpenGL ES-CM", 12) == 0 || std::strncmp(v, "OpenGL ES-CL", 12) == 0
-               ? ContextApi::Es1
-               : ContextApi::Es3;
-}
-
-template <class E>
-bool atTopDegree(const Next<E>& next, GLenum target) {
-    GLfloat max = 0, degree = 1;
-    if (auto get = next.template real<ep::glGetFloatv>())
-        get(GL_MAX_TEXTURE_MAX_ANISOTROPY_EXT, &max);
-    if (auto get = next.template real<ep::glGetTexParameterfv>()) get(target, kAniso, &degree);
-    return max > 1.0f && degree >= max;
-}
-
-// Adds `bias` levels to the level of detail of `target` (removes them when negative).
-template <class E>
-void shiftLod(const Next<E>& next, GLenum target, GLfloat bias) {
-    auto getTex = next.template real<ep::glGetTexParameterfv>();
-    auto setTex = next.template real<ep::glTexParameterf>();
-    auto getEnv = next.template real<ep::glGetTexEnvfv>();
-    auto setEnv = next.template real<ep::glTexEnvf>();
-    GLfloat b = 0;
-    switch (contextApi(next)) {
-        case ContextApi::Desktop:
-            if (!getTex || !setTex) return;
-            getTex(target, GL_TEXTURE_LOD_BIAS, &b);
-            setTex(target, GL_TEXTURE_LOD_BIAS, b + bias);
-            return;
-        case ContextApi::Es1:
-            if (!getEnv || !setEnv) return;
-            getEnv(GL_TEXTURE_FILTER_CONTROL_EXT, GL_TEXTURE_LOD_BIAS_EXT, &b);
-            setEnv(GL_TEXTURE_FILTER_CONTROL_EXT, GL_TEXTURE_LOD_BIAS_EXT, b + bias);
-            return;
-        case ContextApi::Es3:
-            // No bias: the minimum level of detail, raised from its initial -1000 and put back.
-            if (setTex) setTex(target, GL_TEXTURE_MIN_LOD, bias > 0 ? bias : -1000.0f);
-            return;
-    }
-}
-
-// kBias256: the bias in 1/256ths of a level (a template argument of integral type).
-template <int kBias256, class E, class Value>
-void top_degree_biased(Next<E> next, GLenum target, GLenum pname, Value v) {
-    if (pname != kAniso) return next(target, pname, v);
-    const bool before = atTopDegree(next, target);
-    next(target, pname, v);
-    const bool after = atTopDegree(next, target);
-    if (before != after) shiftLod(next, target, (after ? 1 : -1) * kBias256 / 256.0f);
-}
-
-// A bias of 1.5 levels: at degree 16 the k = 16 plane of aniso.quality.sharpness_vs_ideal takes
-// its taps between levels 1 and 2, where its 8-texel grating is 4 and 2 texels a period.
-constexpr int kBlurBias256 = 384;
-// 1/256 of a level: a trilinear blend weight moved by 1/256, so no pixel by more than about
-// one code value (the quality metrics' noise bands).
-constexpr int kNudgeBias256 = 1;
-
 }  // namespace
 
 std::span<const Fault> aniso_faults() {
@@ -404,29 +332,6 @@ std::span<const Fault> aniso_faults() {
         hook<ep::glTexParameterxv>(&fixed_vector<ClampToTwo>),
     };
 
-    static const Hook top_blurs_hooks[] = {
-        hook<ep::glTexParameterf>(&top_degree_biased<kBlurBias256, ep::glTexParameterf, GLfloat>),
-        hook<ep::glTexParameteri>(&top_degree_biased<kBlurBias256, ep::glTexParameteri, GLint>),
-        hook<ep::glTexParameterfv>(
-            &top_degree_biased<kBlurBias256, ep::glTexParameterfv, const GLfloat*>),
-        hook<ep::glTexParameteriv>(
-            &top_degree_biased<kBlurBias256, ep::glTexParameteriv, const GLint*>),
-        hook<ep::glTexParameterx>(&top_degree_biased<kBlurBias256, ep::glTexParameterx, GLfixed>),
-        hook<ep::glTexParameterxv>(
-            &top_degree_biased<kBlurBias256, ep::glTexParameterxv, const GLfixed*>),
-    };
-    static const Hook top_nudge_hooks[] = {
-        hook<ep::glTexParameterf>(&top_degree_biased<kNudgeBias256, ep::glTexParameterf, GLfloat>),
-        hook<ep::glTexParameteri>(&top_degree_biased<kNudgeBias256, ep::glTexParameteri, GLint>),
-        hook<ep::glTexParameterfv>(
-            &top_degree_biased<kNudgeBias256, ep::glTexParameterfv, const GLfloat*>),
-        hook<ep::glTexParameteriv>(
-            &top_degree_biased<kNudgeBias256, ep::glTexParameteriv, const GLint*>),
-        hook<ep::glTexParameterx>(&top_degree_biased<kNudgeBias256, ep::glTexParameterx, GLfixed>),
-        hook<ep::glTexParameterxv>(
-            &top_degree_biased<kNudgeBias256, ep::glTexParameterxv, const GLfixed*>),
-    };
-
     static const Fault faults[] = {
         {"aniso-max-reported-as-one",
          "glGetFloatv(GL_MAX_TEXTURE_MAX_ANISOTROPY) returns 1.0 though the extension is exposed",
@@ -473,16 +378,6 @@ std::span<const Fault> aniso_faults() {
          "the degree of anisotropy is clamped to 2 where it is stored, while "
          "MAX_TEXTURE_MAX_ANISOTROPY still reports the real maximum",
          clamp_two_hooks},
-        {"aniso-top-degree-blurs",
-         "at the highest degree of anisotropy (TEXTURE_MAX_ANISOTROPY at the maximum) the filter "
-         "takes its taps 1.5 levels too coarse; every lower degree and every query stay right "
-         "(imitated by a LOD bias, TEXTURE_MIN_LOD on ES 3)",
-         top_blurs_hooks},
-        {"harmless-aniso-top-degree-nudge",
-         "at the highest degree of anisotropy the level of detail is 1/256 of a level coarser: "
-         "no pixel moves by more than about one code value, so every quality metric stays within "
-         "its noise band",
-         top_nudge_hooks},
     };
     return faults;
 }
