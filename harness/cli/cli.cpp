@@ -270,6 +270,11 @@ int Commands::runCommand(const Registry& registry) {
         runOpt.gate.flakes = gate::PatternList::read(flakesFile);
         runOpt.gate.flakesPath = flakesFile;
     }
+    if (!againstRun.empty() && gtest)
+        // deqp-runner reads each test's own status: a comparison with another run is not one.
+        throw runner::UsageError(
+            "--against is not a GoogleTest flag: compare the runs with glassay compare, or run "
+            "glassay run --against outside deqp-runner");
     if (!againstRun.empty()) runOpt.gate.against = gate::Against::read(againstRun);
     runOpt.shard = gate::chooseShard(shard);
     runOpt.settings.outDir = std::filesystem::absolute(outDir);

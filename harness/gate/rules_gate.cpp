@@ -156,6 +156,23 @@ void judgeRules(const GateSetup& g, Status own, CaseResult& r) {
         failCase(r, failingRulesText(r, failing));
 }
 
+namespace {
+
+// "<failed>; worse than PATH: m1; m2 (and 3 more metrics)", naming the first `shown` metrics.
+std::string worseText(const std::string& failed, const std::string& path,
+                      const std::vector<std::string>& metrics, std::size_t shown) {
+    std::string text = failed;
+    if (metrics.empty()) return text;
+    text += fmt::format("{}worse than {}: ", failed.empty() ? "" : "; ", path);
+    for (std::size_t i = 0; i < metrics.size() && i < shown; ++i)
+        text += (i ? "; " : "") + metrics[i];
+    if (metrics.size() > shown)
+        text += fmt::format(" (and {} more metrics)", metrics.size() - shown);
+    return text;
+}
+
+}  // namespace
+
 void judgeAgainst(const GateSetup& g, CaseResult& r) {
     if (!g.against) return;
     const auto old = g.against->cases.find(r.id);
@@ -163,9 +180,9 @@ void judgeAgainst(const GateSetup& g, CaseResult& r) {
     r.regressions = reports::qualityRegressions(old->second, r);
     std::vector<std::string> worse;  // one line per rule or case-wide metric, in order
     for (RuleResult& rule : r.rules) {
-        std::string quality;
+        std::vector<std::string> quality;
         for (const reports::QualityRegression& q : r.regressions)
-            if (q.rule == rule.name) quality += (quality.empty() ? "" : "; ") + q.describe();
+            if (q.rule == rule.name) quality.push_back(q.describe());
         // A rule the baseline covers only through its case's line is new if the earlier run
         // passed it: that line was written before the rule failed.
         const RuleResult* before = reports::findRule(old->second, rule.name);
@@ -174,16 +191,16 @@ void judgeAgainst(const GateSetup& g, CaseResult& r) {
             rule.status == Status::ExpectedFail && !listed && before &&
             (passed(before->status) || before->status == Status::UnexpectedPass);
         if (quality.empty() && !newlyFailing) continue;
-        std::string why =
+        const std::string failed =
             newlyFailing ? fmt::format("failed, where {} passed it", g.against->path) : "";
-        if (!quality.empty())
-            why += fmt::format("{}worse than {}: {}", why.empty() ? "" : "; ", g.against->path,
-                               quality);
-        const std::string text = "fails the gate: " + why;
-        rule.gate =
-            rule.gate.empty() || rule.gate.starts_with("expected") ? text : rule.gate + "; " + why;
+        const std::string why = worseText(failed, g.against->path, quality, quality.size());
+        rule.gate = rule.gate.empty() || rule.gate.starts_with("expected")
+                        ? "fails the gate: " + why
+                        : rule.gate + "; " + why;
         if (!reports::isFailure(rule.status)) rule.status = Status::Fail;
-        worse.push_back(fmt::format("{}@{} {}", r.id, rule.name, why));
+        // The case's message names the first metric only; the rule's row has them all.
+        worse.push_back(fmt::format("{}@{} {}", r.id, rule.name,
+                                    worseText(failed, g.against->path, quality, 1)));
     }
     for (const reports::QualityRegression& q : r.regressions)
         if (!reports::findRule(r, q.rule))
@@ -191,7 +208,9 @@ void judgeAgainst(const GateSetup& g, CaseResult& r) {
                 fmt::format("{} worse than {}: {}", r.id, g.against->path, q.describe()));
     if (worse.empty()) return;
     std::string text = "fails the gate: " + worse.front();
-    if (worse.size() > 1) text += fmt::format(" (and {} more)", worse.size() - 1);
+    if (worse.size() > 1)
+        text += fmt::format("; and {} more {}", worse.size() - 1,
+                            r.regressions.size() == worse.size() ? "metrics" : "rules or metrics");
     failCase(r, text);
 }
 

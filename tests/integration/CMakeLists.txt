@@ -17,6 +17,7 @@ add_executable(glassay_integration_tests
   test_faults.cpp
   test_exit_codes.cpp
   test_gate.cpp
+  test_gate_rules.cpp
   test_matrix.cpp)
 target_link_libraries(glassay_integration_tests PRIVATE glassay_it_support GTest::gtest_main)
 target_compile_definitions(glassay_integration_tests PRIVATE
