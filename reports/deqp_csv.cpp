@@ -60,7 +60,7 @@ std::string deqpStatusName(const CaseResult& c) {
     const std::string name(deqpName(c.status));
     if (c.status != Status::UnexpectedPass) return name;
     // The first attempt's outcome; a results.json without attempts passed outright.
-    const bool warned = !c.attempts.empty() && c.attempts.front().status == Status::Warn;
+    const bool warned = ownOutcome(c) == Status::Warn;
     return name + (warned ? "(Warn)" : "(Pass)");
 }
 

@@ -3,7 +3,6 @@
 // file, and the error names the exact field so it can be found.
 #include "reports/results.hpp"
 
-#include <cmath>
 #include <type_traits>
 
 #include <fmt/format.h>
@@ -67,6 +66,10 @@ std::map<std::string, json> contextsByApi(const json& apis) {
     return out;
 }
 
+Status ownOutcome(const CaseResult& c) {
+    return c.attempts.empty() ? c.status : c.attempts.front().status;
+}
+
 std::map<Status, int> RunResults::summary() const {
     std::map<Status, int> counts;
     for (const Status status : kAllStatuses) counts[status] = 0;
@@ -78,10 +81,7 @@ std::map<Status, int> RunResults::summary() const {
 
 namespace {
 
-// JSON has no NaN or infinity; null stands for "not a number" and reads back as NaN.
-json finiteOrNull(double v) {
-    return std::isfinite(v) ? json(v) : json(nullptr);
-}
+using strict::finiteOrNull;
 
 // Driver strings may be broken UTF-8, which nlohmann::json refuses to serialise.
 json stringMapToJson(const std::map<std::string, std::string>& m) {
@@ -261,14 +261,6 @@ std::vector<Table> parseTables(const json& j, const std::string& path) {
     return tables;
 }
 
-Status parseStatus(const json& object, const std::string& path) {
-    const std::string status = stringField(object, "status", path);
-    const std::optional<Status> parsed = statusFromString(status);
-    if (!parsed)
-        fail(join(path, "status"), fmt::format("unknown status '{}'", quoteForMessage(status)));
-    return *parsed;
-}
-
 CaseResult parseCase(const json& j, const std::string& path) {
     expectObject(j, path);
     CaseResult c;
@@ -277,7 +269,7 @@ CaseResult parseCase(const json& j, const std::string& path) {
     if (j.contains("api")) c.api = stringField(j, "api", path);
     c.feature = stringField(j, "feature", path);
     c.description = stringField(j, "description", path);
-    c.status = parseStatus(j, path);
+    c.status = statusField(j, path);
     c.message = stringField(j, "message", path);
     c.duration_s = numberField(j, "duration_s", path);
 
@@ -314,7 +306,7 @@ CaseResult parseCase(const json& j, const std::string& path) {
             const std::string p = index(attemptsPath, i);
             expectObject(attempts[i], p);
             Attempt a;
-            a.status = parseStatus(attempts[i], p);
+            a.status = statusField(attempts[i], p);
             a.message = stringField(attempts[i], "message", p);
             a.duration_s = numberField(attempts[i], "duration_s", p);
             c.attempts.push_back(std::move(a));

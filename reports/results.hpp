@@ -100,6 +100,10 @@ struct CaseResult {
     std::vector<QualityRegression> regressions;
 };
 
+// What the case itself did, before a gate read it against a baseline, flakes or retries: its
+// first attempt's status (a result without attempts had no gate).
+Status ownOutcome(const CaseResult& c);
+
 // The quality metrics `now` declares that are worse than in `old` beyond their band.
 std::vector<QualityRegression> qualityRegressions(const CaseResult& old, const CaseResult& now);
 const RuleResult* findRule(const CaseResult& c, std::string_view name);

@@ -29,6 +29,11 @@ void writeResultsJson(const std::filesystem::path& dir, const RunResults& r) {
     writeFileAtomically(dir / "results.json", text + "\n");
 }
 
+std::filesystem::path resultsFileOf(const std::filesystem::path& dirOrFile) {
+    std::error_code ec;
+    return std::filesystem::is_directory(dirOrFile, ec) ? dirOrFile / "results.json" : dirOrFile;
+}
+
 RunResults readResultsJson(const std::filesystem::path& file) {
     const std::string name = file.string();
     std::error_code ec;

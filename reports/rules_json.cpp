@@ -1,7 +1,5 @@
 #include "reports/rules_json.hpp"
 
-#include <cmath>
-
 #include <fmt/format.h>
 
 #include "reports/escape.hpp"
@@ -14,29 +12,11 @@ using namespace strict;
 
 namespace {
 
-json numberOrNull(double v) {
-    return std::isfinite(v) ? json(v) : json(nullptr);
-}
-
-Status ruleStatus(const json& object, const std::string& path) {
-    const std::string s = stringField(object, "status", path);
-    const std::optional<Status> parsed = statusFromString(s);
-    if (!parsed) fail(join(path, "status"), fmt::format("unknown status '{}'", quoteForMessage(s)));
-    return *parsed;
-}
-
 Better betterField(const json& object, const std::string& path) {
     const std::string s = stringField(object, "better", path);
     const std::optional<Better> b = betterFromString(s);
     if (!b) fail(join(path, "better"), fmt::format("expected lower or higher, got '{}'", s));
     return *b;
-}
-
-const json& arrayMember(const json& j, std::string_view key, const std::string& path) {
-    const json& a = member(j, key, path);
-    if (!a.is_array())
-        fail(join(path, key), fmt::format("expected an array, got {}", a.type_name()));
-    return a;
 }
 
 }  // namespace
@@ -59,8 +39,8 @@ void addRuleFields(json& out, const CaseResult& c) {
                                {"rule", toValidUtf8(r.rule)},
                                {"better", toString(r.better)},
                                {"band", r.band},
-                               {"old", numberOrNull(r.oldValue)},
-                               {"new", numberOrNull(r.newValue)}});
+                               {"old", finiteOrNull(r.oldValue)},
+                               {"new", finiteOrNull(r.newValue)}});
     out["rules"] = std::move(rules);
     out["quality"] = std::move(quality);
     out["regressions"] = std::move(regressions);
@@ -68,11 +48,11 @@ void addRuleFields(json& out, const CaseResult& c) {
 
 void readRuleFields(const json& j, const std::string& path, CaseResult& c) {
     if (j.contains("rules")) {
-        const json& rules = arrayMember(j, "rules", path);
+        const json& rules = arrayField(j, "rules", path);
         for (std::size_t i = 0; i < rules.size(); ++i) {
             const std::string p = index(join(path, "rules"), i);
             expectObject(rules[i], p);
-            RuleResult r{stringField(rules[i], "name", p), ruleStatus(rules[i], p),
+            RuleResult r{stringField(rules[i], "name", p), statusField(rules[i], p),
                          stringField(rules[i], "message", p), stringField(rules[i], "baseline", p),
                          stringField(rules[i], "gate", p)};
             if (!validRuleName(r.name))
@@ -91,7 +71,7 @@ void readRuleFields(const json& j, const std::string& path, CaseResult& c) {
         }
     }
     if (j.contains("regressions")) {
-        const json& regressions = arrayMember(j, "regressions", path);
+        const json& regressions = arrayField(j, "regressions", path);
         for (std::size_t i = 0; i < regressions.size(); ++i) {
             const std::string p = index(join(path, "regressions"), i);
             expectObject(regressions[i], p);

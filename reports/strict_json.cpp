@@ -1,6 +1,8 @@
 #include "reports/strict_json.hpp"
 
+#include <cmath>
 #include <limits>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -42,6 +44,18 @@ double readNumber(const json& j, const std::string& path) {
     if (j.is_null()) return std::numeric_limits<double>::quiet_NaN();
     if (!j.is_number()) fail(path, fmt::format("expected a number, got {}", j.type_name()));
     return j.get<double>();
+}
+
+json finiteOrNull(double v) {
+    return std::isfinite(v) ? json(v) : json(nullptr);
+}
+
+Status statusField(const json& object, const std::string& path) {
+    const std::string status = stringField(object, "status", path);
+    const std::optional<Status> parsed = statusFromString(status);
+    if (!parsed)
+        fail(join(path, "status"), fmt::format("unknown status '{}'", quoteForMessage(status)));
+    return *parsed;
 }
 
 std::string stringField(const json& object, std::string_view key, const std::string& path) {

@@ -9,6 +9,10 @@
 
 #include <nlohmann/json.hpp>
 
+namespace glassay::reports {
+enum class Status;
+}
+
 namespace glassay::reports::strict {
 
 std::string join(const std::string& path, std::string_view key);            // "path.key"
@@ -22,6 +26,9 @@ const nlohmann::json& member(const nlohmann::json& object, std::string_view key,
 std::string readString(const nlohmann::json& j, const std::string& path);
 // A number, or NaN for null: a value that was not finite when written.
 double readNumber(const nlohmann::json& j, const std::string& path);
+// What readNumber reads back: the value, or null where it is not finite (JSON has no NaN or
+// infinity).
+nlohmann::json finiteOrNull(double v);
 
 std::string stringField(const nlohmann::json& object, std::string_view key,
                         const std::string& path);
@@ -32,6 +39,8 @@ const nlohmann::json& arrayField(const nlohmann::json& object, std::string_view 
                                  const std::string& path);
 std::map<std::string, std::string> stringMapField(const nlohmann::json& object,
                                                   std::string_view key, const std::string& path);
+// The field "status" of `object`: a status by its results.json name ("pass", "expected_fail").
+Status statusField(const nlohmann::json& object, const std::string& path);
 std::vector<std::string> stringArrayField(const nlohmann::json& object, std::string_view key,
                                           const std::string& path);
 

@@ -14,6 +14,8 @@ void writeFileAtomically(const std::filesystem::path& path, const std::string& c
 
 void writeResultsJson(const std::filesystem::path& dir, const RunResults& r);  // dir/results.json
 RunResults readResultsJson(const std::filesystem::path& file);  // throws ResultsError
+// A report directory stands for its results.json; any other path is the file itself.
+std::filesystem::path resultsFileOf(const std::filesystem::path& dirOrFile);
 
 std::string renderJunit(const RunResults& r);
 std::string renderHtml(const RunResults& r, const std::filesystem::path& dir);  // embeds artifacts

@@ -23,11 +23,8 @@ struct Run {
     fs::path dir;  // the artifact paths in results.json are relative to it
 };
 
-// A report directory stands for its results.json, as `glassay report DIR` takes it.
 Run readRun(const std::string& path) {
-    fs::path file = path;
-    std::error_code ec;
-    if (fs::is_directory(file, ec)) file /= "results.json";
+    const fs::path file = reports::resultsFileOf(path);
     Run run{reports::readResultsJson(file), file.parent_path()};
     if (run.dir.empty()) run.dir = ".";
     return run;

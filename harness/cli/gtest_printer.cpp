@@ -22,12 +22,6 @@ std::string count(std::size_t n, const char* noun) {
     return fmt::format("{} {}{}", n, noun, n == 1 ? "" : "s");
 }
 
-// What the case itself did, before the gate read it against a baseline, flakes or retries:
-// deqp-runner applies its own baseline and retries to what it sees.
-Status ownOutcome(const reports::CaseResult& r) {
-    return r.attempts.empty() ? r.status : r.attempts.front().status;
-}
-
 }  // namespace
 
 std::string gtestSuiteOf(const std::string& id) {
@@ -100,7 +94,8 @@ bool GtestPrinter::finished(const reports::CaseResult& r) {
                      defusedMessageLine(r.message.substr(start, end - start)).c_str());
         start = end + 1;
     }
-    const Status own = ownOutcome(r);
+    // What the case itself did: deqp-runner applies its own baseline and retries to it.
+    const Status own = reports::ownOutcome(r);
     if (own == Status::Crash || own == Status::Timeout) {
         std::fflush(out_);
         return true;

@@ -10,10 +10,6 @@ namespace {
 
 using reports::Status;
 
-bool passed(Status s) {
-    return s == Status::Pass || s == Status::Warn;
-}
-
 const BaselineEntry* entryFor(const GateSetup& g, const std::string& id) {
     return g.baseline ? g.baseline->find(id) : nullptr;
 }
@@ -26,6 +22,10 @@ bool unexpectedFailure(const GateSetup& g, const reports::CaseResult& first) {
 }
 
 }  // namespace
+
+bool passed(reports::Status s) {
+    return s == reports::Status::Pass || s == reports::Status::Warn;
+}
 
 bool wantsRetry(const GateSetup& g, const std::vector<reports::CaseResult>& attempts,
                 bool retryTimeouts) {
@@ -50,7 +50,7 @@ reports::CaseResult judgeCase(const GateSetup& g,
         r.attempts.push_back({a.status, a.message, a.duration_s});
     const Status outcome = r.status;
     const BaselineEntry* e = entryFor(g, r.id);
-    if (e) r.baseline = fmt::format("{} ({})", expectationName(e->expected), e->where.text());
+    if (e) r.baseline = e->text();
 
     if (e && outcome == e->expected) {
         r.status = Status::ExpectedFail;
@@ -120,11 +120,6 @@ reports::CaseResult skippedByList(const PatternList::Pattern& p, reports::CaseRe
 
 namespace {
 
-// The case's own outcome: its first attempt's, before the gate read it.
-Status ownOutcome(const reports::CaseResult& c) {
-    return c.attempts.empty() ? c.status : c.attempts.front().status;
-}
-
 // The lines of the rules that failed in the case's own run: those the baseline expected (listed
 // or covered by the case's line) to `kept`, the others to `added`.
 void addRuleLines(const reports::CaseResult& c, std::string& kept, std::string& added) {
@@ -139,7 +134,7 @@ void addRuleLines(const reports::CaseResult& c, std::string& kept, std::string& 
 std::string failuresTxt(const reports::RunResults& run) {
     std::string kept, added, removed, worse;
     for (const reports::CaseResult& c : run.cases) {
-        const Status own = ownOutcome(c);
+        const Status own = reports::ownOutcome(c);
         // c.baseline is "Fail (file:line)": its first word is the expectation that was matched.
         const std::string listedAs = c.baseline.substr(0, c.baseline.find(' '));
         for (const reports::QualityRegression& q : c.regressions)

@@ -19,6 +19,9 @@ struct GateSetup {
     std::optional<Against> against;  // `run --against`: the run whose quality this one must keep
 };
 
+// Pass or warn: an outcome that passes the gate without a baseline line.
+bool passed(reports::Status s);
+
 // Whether another attempt is due after `attempts` (the first is the case's own run). A case whose
 // own run timed out is retried once at most (each retry waits the whole --timeout again), and
 // not at all when `retryTimeouts` is false (the run found the driver wedged).

@@ -60,6 +60,10 @@ std::string expectationName(reports::Status s) {
     }
 }
 
+std::string BaselineEntry::text() const {
+    return fmt::format("{} ({})", expectationName(expected), where.text());
+}
+
 Baseline Baseline::read(const std::filesystem::path& file) {
     return parse(readWhole(file), file.string());
 }

@@ -30,6 +30,8 @@ struct BaselineEntry {
     std::string id;
     reports::Status expected;  // Fail, Crash, Timeout or Warn
     Where where;
+    // "Fail (fails.txt:3)": a matched line, as results.json's "baseline" names it.
+    std::string text() const;
 };
 
 class Baseline {

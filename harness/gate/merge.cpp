@@ -24,7 +24,7 @@ struct Shard {
 };
 
 Shard readShard(const fs::path& input) {
-    const fs::path file = fs::is_directory(input) ? input / "results.json" : input;
+    const fs::path file = reports::resultsFileOf(input);
     return {file.parent_path(), reports::readResultsJson(file)};
 }
 

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "harness/gate/judge.hpp"
+#include "reports/gate_text.hpp"
 #include "reports/writers.hpp"
 
 namespace glassay::gate {
@@ -15,10 +16,6 @@ using reports::Status;
 
 // Marks the gate text of a rule that fails only because an earlier run was better.
 constexpr std::string_view kWorseThan = "fails the gate: worse than ";
-
-bool passed(Status s) {
-    return s == Status::Pass || s == Status::Warn;
-}
 
 enum class Reading { Fine, Listed, Covered, UnexpectedPass, Unexpected };
 
@@ -39,10 +36,6 @@ Reading readRule(const GateSetup& g, const std::string& caseId, Status own, cons
         return Reading::Covered;
     }
     return Reading::Unexpected;
-}
-
-std::string baselineText(const BaselineEntry& e) {
-    return fmt::format("{} ({})", expectationName(e.expected), e.where.text());
 }
 
 // The gate's reading of one rule that fails unexpectedly.
@@ -84,11 +77,8 @@ void failCase(CaseResult& r, const std::string& why) {
 Against Against::read(const std::filesystem::path& file) {
     Against a;
     a.path = file.string();
-    std::filesystem::path json = file;
-    std::error_code ec;
-    if (std::filesystem::is_directory(json, ec)) json /= "results.json";
     try {
-        for (CaseResult& c : reports::readResultsJson(json).cases) {
+        for (CaseResult& c : reports::readResultsJson(reports::resultsFileOf(file)).cases) {
             const std::string id = c.id;
             a.cases.emplace(id, std::move(c));
         }
@@ -118,11 +108,10 @@ std::string failingRulesText(const CaseResult& r, const std::vector<const RuleRe
 }
 
 void judgeRules(const GateSetup& g, Status own, CaseResult& r) {
-    std::vector<const RuleResult*> failing;
     for (RuleResult& rule : r.rules) {
         const BaselineEntry* line = nullptr;
         const Reading reading = readRule(g, r.id, own, rule, &line);
-        if (line) rule.baseline = baselineText(*line);
+        if (line) rule.baseline = line->text();
         const std::string ended = std::string(toString(rule.status));
         switch (reading) {
             case Reading::Fine:
@@ -150,8 +139,8 @@ void judgeRules(const GateSetup& g, Status own, CaseResult& r) {
                 unexpectedRule(g, r, line, rule);
                 break;
         }
-        if (reports::isFailure(rule.status)) failing.push_back(&rule);
     }
+    const std::vector<const RuleResult*> failing = reports::failingRules(r);
     if (!failing.empty() && !reports::isFailure(r.status))
         failCase(r, failingRulesText(r, failing));
 }

@@ -1,6 +1,7 @@
 #pragma once
 // A small run with one case per interesting status, shared by the tests.
 #include <string>
+#include <vector>
 
 #include "reports/results.hpp"
 
@@ -49,6 +50,13 @@ inline RunResults makeSampleResults() {
     r.cases.push_back(makeCase("stencil.ops", "stencil", Status::Skip, "no stencil bits"));
     r.cases.push_back(makeCase("stencil.wrap", "stencil", Status::Crash, "SIGSEGV in glDraw"));
     r.cases.push_back(makeCase("cubemap.lod", "cubemap", Status::Timeout, "over 10 s"));
+    return r;
+}
+
+// The sample run's environment with `cases` instead of its cases.
+inline RunResults runOf(std::vector<CaseResult> cases) {
+    RunResults r = makeSampleResults();
+    r.cases = std::move(cases);
     return r;
 }
 

@@ -16,15 +16,10 @@ namespace {
 
 using testing::makeCase;
 using testing::makeSampleResults;
+using testing::runOf;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-RunResults runOf(std::vector<CaseResult> cases) {
-    RunResults r = makeSampleResults();
-    r.cases = std::move(cases);
-    return r;
-}
 
 std::vector<std::string> ids(const std::vector<CaseChange>& changes) {
     std::vector<std::string> out;

@@ -19,12 +19,6 @@ namespace {
 
 using namespace testing;  // the sample runs and the page checks
 
-RunResults runOf(std::vector<CaseResult> cases) {
-    RunResults r = makeSampleResults();
-    r.cases = std::move(cases);
-    return r;
-}
-
 TEST(CompareHtml, BeforeAndAfterImagesSideBySide) {
     TempDir oldDir, newDir;
     for (const auto* dir : {&oldDir, &newDir})

@@ -14,12 +14,7 @@ namespace glassay::reports {
 namespace {
 
 using testing::makeCase;
-
-RunResults runOf(std::vector<CaseResult> cases) {
-    RunResults r = testing::makeSampleResults();
-    r.cases = std::move(cases);
-    return r;
-}
+using testing::runOf;
 
 std::vector<std::string> ids(const std::vector<CaseChange>& changes) {
     std::vector<std::string> out;

@@ -13,12 +13,7 @@ namespace glassay::reports {
 namespace {
 
 using testing::makeCase;
-
-RunResults runOf(std::vector<CaseResult> cases) {
-    RunResults r = testing::makeSampleResults();
-    r.cases = std::move(cases);
-    return r;
-}
+using testing::runOf;
 
 TEST(FirstLook, CrashesComeFirstAndCountTheOtherFailures) {
     const FirstLook look = firstLook(runOf(
