@@ -88,6 +88,53 @@ TEST(QualityRegression, HarmlessChangesStayWithinTheNoiseBands) {
     }
 }
 
+// The same on every API, through EGL: the fixed-function case on gl and gles1, its GLSL twin
+// (textureGrad) on gles3 and glcore. The fault blurs each API's own way (TEXTURE_LOD_BIAS, the
+// unit's bias on ES 1.1, TEXTURE_MIN_LOD on ES 3); a readback one unit off stays in the bands.
+TEST(QualityRegression, OnEveryApiTheBlurRegressesAndAOneUnitReadbackDoesNot) {
+    const std::vector<std::string> everyApi = {"run",
+                                               "--backend",
+                                               "egl",
+                                               "--api",
+                                               "gl,gles1,gles3,glcore",
+                                               "--filter",
+                                               "*aniso.quality.sharpness_vs_ideal",
+                                               "--filter",
+                                               "*aniso.glsl_quality.planes_texture_grad",
+                                               "--jobs",
+                                               "2"};
+    // On llvmpipe: softpipe's glcore textureGrad case does not move under the blur (its
+    // TEXTURE_LOD_BIAS seems not to reach textureGrad there; not yet checked against the spec).
+    auto run = [&](const std::filesystem::path& out, std::vector<std::string> extra, Env env) {
+        env.push_back({"GALLIUM_DRIVER", "llvmpipe"});
+        std::vector<std::string> args = everyApi;
+        args.insert(args.end(), {"--out", out.string()});
+        args.insert(args.end(), extra.begin(), extra.end());
+        return runGlassay(args, env);
+    };
+    const auto before = freshDir("quality-apis-before");
+    ASSERT_EQ(run(before, {}, {}).exitCode, 0);
+    const std::vector<std::string> ids = {kCase, "gles1." + kCase,
+                                          "gles3.aniso.glsl_quality.planes_texture_grad",
+                                          "glcore.aniso.glsl_quality.planes_texture_grad"};
+    const auto blurred = freshDir("quality-apis-blurred");
+    EXPECT_EQ(
+        run(blurred, {"--against", before.string()}, withFaults("aniso-top-degree-blurs")).exitCode,
+        1);
+    const auto ulp = freshDir("quality-apis-ulp");
+    EXPECT_EQ(
+        run(ulp, {"--against", before.string()}, withFaults("harmless-readback-ulp")).exitCode, 0);
+    for (const std::string& id : ids) {
+        const nlohmann::json b = findCase(readJson(blurred / "results.json"), id);
+        const nlohmann::json u = findCase(readJson(ulp / "results.json"), id);
+        ASSERT_FALSE(b.is_null() || u.is_null()) << id << " did not run";
+        EXPECT_EQ(b["status"], "fail") << id;
+        EXPECT_FALSE(b["regressions"].empty()) << id;
+        EXPECT_TRUE(u["regressions"].empty()) << id << ": " << u["regressions"].dump(1);
+        EXPECT_EQ(u["status"], findCase(readJson(before / "results.json"), id)["status"]) << id;
+    }
+}
+
 TEST(QualityRegression, AnUnreadableEarlierRunIsOneLineAndExit2) {
     const auto dir = freshDir("quality-bad-against");
     const Finished f = runCase(dir / "out", {"--against", (dir / "missing").string()});
